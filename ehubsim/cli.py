@@ -1,0 +1,104 @@
+"""Command line: ``ehubsim route`` (and the subcommands later issues add)."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import logging
+import sys
+
+from .errors import EhubsimError, ProfileError
+from .hubs import HubState, load_layout
+from .journey import Journey, Status
+from .network import Network
+from .preferences import Preferences, load_profile
+from .routing import Algorithm, make_router
+
+log = logging.getLogger("ehubsim")
+
+
+def _alpha(text: str) -> tuple[str, float]:
+    mode, sep, value = text.partition("=")
+    if not sep:
+        raise argparse.ArgumentTypeError(f"expected MODE=VALUE, got {text!r}")
+    try:
+        return mode, float(value)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"alpha value is not a number: {text!r}") from None
+
+
+def _parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(prog="ehubsim", description=__doc__)
+    p.add_argument("-v", "--verbose", action="store_true", help="log progress to stderr")
+    sub = p.add_subparsers(dest="command", required=True)
+    r = sub.add_parser("route", help="route O-D pairs through a hub layout")
+    r.add_argument("net", help="SUMO network (.net.xml or .net.xml.gz)")
+    r.add_argument("--hubs", required=True, help="hub layout YAML")
+    r.add_argument("--od", required=True, help="O-D CSV")
+    r.add_argument("--algorithm", default="exact", choices=[a.value for a in Algorithm])
+    r.add_argument("--max-transitions", type=int, default=None, metavar="N",
+                   help="T_max, the most mode changes (default 4, or the profile's)")
+    r.add_argument("--ban", nargs="+", default=[], metavar="MODE", help="modes not to use")
+    r.add_argument("--alpha", nargs="+", type=_alpha, default=[], metavar="MODE=VALUE",
+                   help="preference factor per mode (1 = neutral, 1e5 = not preferred)")
+    r.add_argument("--profile", help="YAML profile with alpha, ban, max_transitions")
+    r.add_argument("--out", help="write JSON lines here instead of standard output")
+    return p
+
+
+def _preferences(args) -> Preferences:
+    base = load_profile(args.profile) if args.profile else Preferences()
+    alpha = {str(m): v for m, v in base.alpha.items()}
+    alpha.update(dict(args.alpha))
+    ban = {str(m) for m in base.banned} | set(args.ban)
+    tmax = base.max_transitions if args.max_transitions is None else args.max_transitions
+    if tmax < 0:
+        raise ProfileError("must be >= 0", field="--max-transitions", value=tmax)
+    return Preferences.build(alpha=alpha, ban=sorted(ban), max_transitions=tmax)
+
+
+def cmd_route(args) -> int:
+    from .demand import read_od
+
+    prefs = _preferences(args)
+    net = Network(args.net)
+    hubs = load_layout(args.hubs, net)
+    pairs = read_od(args.od, net)
+    state = HubState(hubs, net.params)
+    router = make_router(net, state, algorithm=args.algorithm)
+    out = open(args.out, "w") if args.out else sys.stdout  # noqa: SIM115
+    counts = {s: 0 for s in Status}
+    try:
+        for pair in pairs:
+            if not pair.valid:
+                journey = Journey(Status.INVALID, algorithm=router.name, exact=router.exact,
+                                  reason=pair.reason)
+            else:
+                journey = router.route(pair.origin, pair.destination, prefs)
+            counts[journey.status] += 1
+            out.write(json.dumps(journey.as_dict(pair.id)) + "\n")
+    finally:
+        if args.out:
+            out.close()
+    if args.out:
+        summary = ", ".join(f"{n} {s}" for s, n in counts.items() if n)
+        print(f"routed {len(pairs)} O-D pairs with {router.name}: {summary} -> {args.out}")
+    return 0
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = _parser().parse_args(argv)
+    logging.basicConfig(level=logging.INFO if args.verbose else logging.WARNING,
+                        format="%(levelname)s %(name)s: %(message)s")
+    try:
+        if args.command == "route":
+            return cmd_route(args)
+    except EhubsimError as exc:
+        print(f"ehubsim: error: {exc}", file=sys.stderr)
+        return 2
+    return 1
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
+

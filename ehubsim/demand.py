@@ -1,0 +1,130 @@
+"""Demand: origin-destination rows for routing, and travellers for the simulation."""
+
+from __future__ import annotations
+
+import csv
+import math
+from dataclasses import dataclass
+from pathlib import Path
+
+from .errors import ODError
+from .journey import Place
+from .modes import Mode
+from .network import Network
+
+_EDGE_COLS = ("id", "from_edge", "to_edge")
+_GEO_COLS = ("id", "from_lon", "from_lat", "to_lon", "to_lat")
+
+
+@dataclass(frozen=True)
+class ODPair:
+    """One O-D row: a valid query, or (``reason`` set) an invalid one with its reason."""
+
+    id: str
+    origin: Place | None
+    destination: Place | None
+    reason: str = ""
+
+    @property
+    def valid(self) -> bool:
+        return not self.reason
+
+
+def read_od(path: str | Path, network: Network) -> list[ODPair]:
+    """Read an O-D CSV: ``id,from_edge,to_edge[,from_pos,to_pos]`` or
+    ``id,from_lon,from_lat,to_lon,to_lat``.
+
+    A bad file (missing, no usable header, lon/lat on a net without projection) raises
+    :class:`ODError`; a bad row becomes an invalid :class:`ODPair` with its reason.
+    """
+    path = Path(path)
+    if not path.is_file():
+        raise ODError("O-D file not found", file=path)
+    with path.open(newline="") as fh:
+        reader = csv.DictReader(fh)
+        cols = [c.strip() for c in (reader.fieldnames or [])]
+        reader.fieldnames = cols
+        rows = list(reader)
+    if all(c in cols for c in _EDGE_COLS):
+        geo = False
+    elif all(c in cols for c in _GEO_COLS):
+        geo = True
+        if not network.has_geo:
+            raise ODError("lon/lat columns given but the network has no geo projection",
+                          file=path, field="from_lon")
+    else:
+        raise ODError(f"header must have columns {list(_EDGE_COLS)} or {list(_GEO_COLS)}",
+                      file=path, field="header", value=cols)
+    if not rows:
+        raise ODError("O-D file has no rows", file=path)
+    pairs = []
+    seen = set()
+    for n, row in enumerate(rows, start=2):
+        rid = (row.get("id") or "").strip() or f"line{n}"
+        if rid in seen:
+            raise ODError("duplicate O-D id", file=path, field=f"line {n}: id", value=rid)
+        seen.add(rid)
+        try:
+            if geo:
+                o = _geo_place(network, row, "from")
+                d = _geo_place(network, row, "to")
+            else:
+                o = _edge_place(network, row, "from")
+                d = _edge_place(network, row, "to")
+        except _BadRow as bad:
+            pairs.append(ODPair(rid, None, None, str(bad)))
+            continue
+        if o.edge == d.edge and abs(o.pos_m - d.pos_m) < 1e-6:
+            pairs.append(ODPair(rid, o, d, "origin equals destination"))
+            continue
+        pairs.append(ODPair(rid, o, d))
+    return pairs
+
+
+class _BadRow(Exception):
+    pass
+
+
+def check_place(network: Network, edge: str, pos: float | None, what: str) -> Place:
+    """A walkable place, or :class:`ValueError` saying why not."""
+    idx = network.index_of(edge)
+    if idx is None:
+        raise ValueError(f"unknown {what} edge {edge!r}")
+    if not network.allows[Mode.WALK][idx]:
+        raise ValueError(f"{what} edge {edge!r} does not allow pedestrians")
+    if not network.main_component[Mode.WALK][idx]:
+        raise ValueError(f"{what} edge {edge!r} is not connected to the rest of the "
+                         "walking network")
+    length = float(network.length_m[idx])
+    if pos is None:
+        pos = length / 2
+    if not (math.isfinite(pos) and 0 <= pos <= length):
+        raise ValueError(f"{what} position {pos} is beyond edge {edge!r} "
+                         f"(length {length:.2f} m)")
+    return Place(edge, float(pos))
+
+
+def _edge_place(network: Network, row, side: str) -> Place:
+    edge = (row.get(f"{side}_edge") or "").strip()
+    raw = (row.get(f"{side}_pos") or "").strip()
+    try:
+        pos = float(raw) if raw else None
+    except ValueError:
+        raise _BadRow(f"{side}_pos is not a number: {raw!r}") from None
+    try:
+        return check_place(network, edge, pos, side)
+    except ValueError as exc:
+        raise _BadRow(str(exc)) from None
+
+
+def _geo_place(network: Network, row, side: str) -> Place:
+    try:
+        lon = float(row[f"{side}_lon"])
+        lat = float(row[f"{side}_lat"])
+    except (TypeError, ValueError):
+        raise _BadRow(f"{side}_lon/{side}_lat are not numbers") from None
+    if not (-180 <= lon <= 180 and -90 <= lat <= 90):
+        raise _BadRow(f"{side} lon/lat out of range: {lon}, {lat}")
+    x, y = network.lonlat_to_xy(lon, lat)
+    snap = network.snap(x, y, (Mode.WALK,))
+    return Place(snap.edge, snap.pos_m)

@@ -1,0 +1,408 @@
+"""Hub layouts (YAML, validated against the network) and live hub state.
+
+Layout format::
+
+    hubs:
+      - id: h1
+        edge: "-123#0"        # or  lon: .. lat: ..   or  x: .. y: ..  (snapped, see below)
+        pos: 12.5             # metres along the edge; default: the middle
+        modes:
+          ebike:    {vehicles: 8, docks: 15, soc: 0.9}
+          escooter: {vehicles: 5, docks: 10, soc: [0.9, 0.5, 0.2, 1.0, 0.7]}
+          ecar:     {vehicles: 2, docks: 3, soc: 0.8, charge_power_w: 11000}
+
+A hub given by coordinates snaps to the nearest edge that allows every mode the hub offers
+(and walking) and lies in each mode's largest strongly connected component. ``soc`` is one value
+for all vehicles or a list with one value per vehicle, each in [0, 1]. ``charge_power_w`` is
+optional (default: the mode's ``charge_power_w``).
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+import yaml
+
+from .errors import LayoutError
+from .modes import VEHICLE_MODES, Mode, ModeParams
+from .network import Network
+
+_HUB_KEYS = {"id", "edge", "pos", "lon", "lat", "x", "y", "modes", "name"}
+_MODE_KEYS = {"vehicles", "docks", "soc", "charge_power_w"}
+
+
+@dataclass(frozen=True)
+class HubMode:
+    """What a hub offers of one vehicle mode at the start."""
+
+    docks: int
+    soc: tuple[float, ...]  #: one state of charge (0..1) per vehicle present
+    charge_power_w: float
+
+    @property
+    def vehicles(self) -> int:
+        return len(self.soc)
+
+
+@dataclass(frozen=True)
+class Hub:
+    """A hub: a point of the network and the vehicle modes it offers."""
+
+    id: str
+    edge: str
+    pos_m: float
+    modes: Mapping[Mode, HubMode]
+    name: str = ""
+
+    def offers(self, mode: Mode) -> bool:
+        return mode is Mode.WALK or mode in self.modes
+
+
+def _number(value, *, file, field, integer=False):
+    if isinstance(value, bool) or not isinstance(value, (int, float)):
+        raise LayoutError("must be a number", file=file, field=field, value=value)
+    if isinstance(value, float) and math.isnan(value):
+        raise LayoutError("must not be NaN", file=file, field=field, value=value)
+    if integer and (not float(value).is_integer()):
+        raise LayoutError("must be a whole number", file=file, field=field, value=value)
+    return int(value) if integer else float(value)
+
+
+def load_layout(path: str | Path, network: Network) -> list[Hub]:
+    """Read and validate a hub layout against ``network``.
+
+    Raises
+    ------
+    LayoutError
+        naming the file, hub id, field and value of the first problem found.
+    """
+    path = Path(path)
+    if not path.is_file():
+        raise LayoutError("hub layout file not found", file=path)
+    try:
+        doc = yaml.safe_load(path.read_text())
+    except yaml.YAMLError as exc:
+        raise LayoutError(f"not valid YAML: {exc}", file=path) from exc
+    if doc is None:
+        raise LayoutError("hub layout file is empty", file=path)
+    if not isinstance(doc, Mapping) or set(doc) - {"hubs"}:
+        raise LayoutError("a layout is a mapping with the single key 'hubs'", file=path,
+                          field="(top level)", value=sorted(doc) if isinstance(doc, Mapping)
+                          else type(doc).__name__)
+    entries = doc.get("hubs")
+    if not isinstance(entries, list) or not entries:
+        raise LayoutError("'hubs' must be a non-empty list", file=path, field="hubs",
+                          value=entries)
+    return parse_hubs(entries, network, file=path)
+
+
+def parse_hubs(entries: Sequence[Mapping], network: Network, *, file=None) -> list[Hub]:
+    """Validate hub entries (the items of a layout's ``hubs`` list)."""
+    hubs: list[Hub] = []
+    seen: set[str] = set()
+    for n, entry in enumerate(entries):
+        if not isinstance(entry, Mapping):
+            raise LayoutError("each hub must be a mapping", file=file, field=f"hubs[{n}]",
+                              value=entry)
+        hid = entry.get("id")
+        if hid is None or (isinstance(hid, str) and not hid.strip()):
+            raise LayoutError("hub without id", file=file, field=f"hubs[{n}].id", value=hid)
+        hid = str(hid)
+        where = f"hubs[{hid}]"
+        if hid in seen:
+            raise LayoutError("duplicate hub id", file=file, field=f"{where}.id", value=hid)
+        seen.add(hid)
+        unknown = set(entry) - _HUB_KEYS
+        if unknown:
+            raise LayoutError(f"unknown key; expected some of {sorted(_HUB_KEYS)}", file=file,
+                              field=f"{where}.{sorted(unknown)[0]}", value=sorted(unknown)[0])
+        modes_doc = entry.get("modes")
+        if not isinstance(modes_doc, Mapping) or not modes_doc:
+            raise LayoutError("'modes' must be a non-empty mapping", file=file,
+                              field=f"{where}.modes", value=modes_doc)
+        modes: dict[Mode, HubMode] = {}
+        for name, spec in modes_doc.items():
+            mode = Mode.parse(name, file=file, field=f"{where}.modes", error=LayoutError)
+            if mode is Mode.WALK:
+                raise LayoutError("walking is offered everywhere; a hub lists vehicle modes",
+                                  file=file, field=f"{where}.modes", value=name)
+            modes[mode] = _parse_mode(spec, network.params[mode], file=file,
+                                      where=f"{where}.modes.{mode}")
+        edge, pos = _place(entry, list(modes), network, file=file, where=where)
+        hubs.append(Hub(hid, edge, pos, modes, str(entry.get("name", ""))))
+    return hubs
+
+
+def _parse_mode(spec, params: ModeParams, *, file, where) -> HubMode:
+    if not isinstance(spec, Mapping):
+        raise LayoutError("mode entry must be a mapping", file=file, field=where, value=spec)
+    unknown = set(spec) - _MODE_KEYS
+    if unknown:
+        key = sorted(unknown)[0]
+        raise LayoutError(f"unknown key; expected some of {sorted(_MODE_KEYS)}", file=file,
+                          field=f"{where}.{key}", value=key)
+    for key in ("vehicles", "docks"):
+        if key not in spec:
+            raise LayoutError("missing", file=file, field=f"{where}.{key}")
+    vehicles = _number(spec["vehicles"], file=file, field=f"{where}.vehicles", integer=True)
+    docks = _number(spec["docks"], file=file, field=f"{where}.docks", integer=True)
+    if vehicles < 0:
+        raise LayoutError("must be >= 0", file=file, field=f"{where}.vehicles", value=vehicles)
+    if docks < 0:
+        raise LayoutError("must be >= 0", file=file, field=f"{where}.docks", value=docks)
+    if vehicles > docks:
+        raise LayoutError(f"more vehicles than docks ({docks})", file=file,
+                          field=f"{where}.vehicles", value=vehicles)
+    soc_doc = spec.get("soc", 1.0)
+    if isinstance(soc_doc, list):
+        if len(soc_doc) != vehicles:
+            raise LayoutError(f"soc list must have one value per vehicle ({vehicles})",
+                              file=file, field=f"{where}.soc", value=soc_doc)
+        given = [_number(s, file=file, field=f"{where}.soc") for s in soc_doc]
+        socs = given
+    else:
+        given = [_number(soc_doc, file=file, field=f"{where}.soc")]
+        socs = given * vehicles
+    for s in given:
+        if not 0.0 <= s <= 1.0:
+            raise LayoutError("soc must be in [0, 1]", file=file, field=f"{where}.soc", value=s)
+    power = spec.get("charge_power_w", params.charge_power_w)
+    power = _number(power, file=file, field=f"{where}.charge_power_w")
+    if power < 0 or not math.isfinite(power):
+        raise LayoutError("must be a finite number >= 0", file=file,
+                          field=f"{where}.charge_power_w", value=power)
+    return HubMode(docks=docks, soc=tuple(float(s) for s in socs), charge_power_w=power)
+
+
+def _place(entry, modes: list[Mode], network: Network, *, file, where) -> tuple[str, float]:
+    has_edge = "edge" in entry
+    has_geo = "lon" in entry or "lat" in entry
+    has_xy = "x" in entry or "y" in entry
+    if has_edge + has_geo + has_xy != 1:
+        raise LayoutError("give exactly one of edge, lon/lat or x/y", file=file, field=where,
+                          value={k: entry[k] for k in ("edge", "lon", "lat", "x", "y")
+                                 if k in entry})
+    needed = [Mode.WALK, *modes]
+    if has_edge:
+        edge = str(entry["edge"])
+        idx = network.index_of(edge)
+        if idx is None:
+            raise LayoutError("unknown edge", file=file, field=f"{where}.edge", value=edge)
+        for mode in needed:
+            if not network.allows[mode][idx]:
+                raise LayoutError(f"edge does not allow {mode} "
+                                  f"(vClass {network.params[mode].vclass})", file=file,
+                                  field=f"{where}.edge", value=edge)
+            if not network.main_component[mode][idx]:
+                raise LayoutError(f"edge is outside the largest connected part of the {mode} "
+                                  "network; trips could not leave or reach it", file=file,
+                                  field=f"{where}.edge", value=edge)
+        length = float(network.length_m[idx])
+        if "pos" in entry:
+            pos = _number(entry["pos"], file=file, field=f"{where}.pos")
+            if not 0.0 <= pos <= length:
+                raise LayoutError(f"pos beyond the edge (length {length:.2f} m)", file=file,
+                                  field=f"{where}.pos", value=pos)
+        else:
+            pos = length / 2
+        return edge, pos
+    if "pos" in entry:
+        raise LayoutError("pos goes with edge, not with coordinates", file=file,
+                          field=f"{where}.pos", value=entry["pos"])
+    keys = ("lon", "lat") if has_geo else ("x", "y")
+    for key in keys:
+        if key not in entry:
+            raise LayoutError(f"{keys[0]} and {keys[1]} go together", file=file,
+                              field=f"{where}.{key}")
+    a = _number(entry[keys[0]], file=file, field=f"{where}.{keys[0]}")
+    b = _number(entry[keys[1]], file=file, field=f"{where}.{keys[1]}")
+    if has_geo:
+        if not network.has_geo:
+            raise LayoutError("lon/lat given but the network has no geo projection",
+                              file=file, field=f"{where}.lon", value=(a, b))
+        if not (-180 <= a <= 180 and -90 <= b <= 90):
+            raise LayoutError("lon/lat out of range", file=file, field=f"{where}.lon",
+                              value=(a, b))
+        x, y = network.lonlat_to_xy(a, b)
+    else:
+        x, y = a, b
+    snap = network.snap(x, y, needed)
+    return snap.edge, snap.pos_m
+
+
+# ---------------------------------------------------------------------- live state
+@dataclass
+class _Slot:
+    """Live state of one mode at one hub."""
+
+    docks: int
+    power_w: float
+    docked: list[str] = field(default_factory=list)  # vehicle ids, in arrival order
+    held: set[str] = field(default_factory=set)       # docked vehicles held for a traveller
+    dock_holds: int = 0                               # docks held for riders on their way
+
+
+class HubState:
+    """Stock, charge and holds of every hub, as they are now.
+
+    Vehicles have ids ``<hub>/<mode>/<n>``. The arrays :attr:`best_soc`, :attr:`free_docks`
+    and :attr:`version` (per vehicle mode, one entry per hub) are what routers read; every
+    change bumps the version of the (hub, mode) it touches, so a router refreshes only those.
+    """
+
+    def __init__(self, hubs: Sequence[Hub], params: Mapping[Mode, ModeParams]):
+        self.hubs = list(hubs)
+        self.params = dict(params)
+        self.index = {h.id: i for i, h in enumerate(self.hubs)}
+        k = len(self.hubs)
+        self.soc: dict[str, float] = {}
+        self.mode_of: dict[str, Mode] = {}
+        self._slots: dict[tuple[int, Mode], _Slot] = {}
+        self.best_soc = {m: np.full(k, -1.0) for m in VEHICLE_MODES}
+        self.free_docks = {m: np.zeros(k, dtype=np.int64) for m in VEHICLE_MODES}
+        self.version = {m: np.zeros(k, dtype=np.int64) for m in VEHICLE_MODES}
+        for i, hub in enumerate(self.hubs):
+            for mode, spec in hub.modes.items():
+                slot = _Slot(spec.docks, spec.charge_power_w)
+                for n, soc in enumerate(spec.soc):
+                    vid = f"{hub.id}/{mode}/{n}"
+                    self.soc[vid] = soc
+                    self.mode_of[vid] = mode
+                    slot.docked.append(vid)
+                self._slots[(i, mode)] = slot
+                self._refresh(i, mode)
+
+    # read -------------------------------------------------------------------
+    def offers(self, hub: int, mode: Mode) -> bool:
+        return mode is Mode.WALK or (hub, mode) in self._slots
+
+    def stock(self, hub: int, mode: Mode) -> int:
+        """Vehicles docked (held or not)."""
+        slot = self._slots.get((hub, mode))
+        return len(slot.docked) if slot else 0
+
+    def available(self, hub: int, mode: Mode) -> int:
+        slot = self._slots.get((hub, mode))
+        return len(slot.docked) - len(slot.held) if slot else 0
+
+    def docks(self, hub: int, mode: Mode) -> int:
+        slot = self._slots.get((hub, mode))
+        return slot.docks if slot else 0
+
+    def dock_holds(self, hub: int, mode: Mode) -> int:
+        slot = self._slots.get((hub, mode))
+        return slot.dock_holds if slot else 0
+
+    def held(self, hub: int, mode: Mode) -> int:
+        slot = self._slots.get((hub, mode))
+        return len(slot.held) if slot else 0
+
+    def docked(self, hub: int, mode: Mode) -> tuple[str, ...]:
+        slot = self._slots.get((hub, mode))
+        return tuple(slot.docked) if slot else ()
+
+    def mean_soc(self, hub: int, mode: Mode) -> float:
+        ids = self.docked(hub, mode)
+        return float(np.mean([self.soc[v] for v in ids])) if ids else math.nan
+
+    def slots(self):
+        """(hub index, mode) of every hub mode."""
+        return list(self._slots)
+
+    # change -----------------------------------------------------------------
+    def _slot(self, hub: int, mode: Mode) -> _Slot:
+        try:
+            return self._slots[(hub, mode)]
+        except KeyError:
+            raise KeyError(f"hub {self.hubs[hub].id} does not offer {mode}") from None
+
+    def _best(self, slot: _Slot) -> str | None:
+        free = [v for v in slot.docked if v not in slot.held]
+        return max(free, key=lambda v: (self.soc[v], v)) if free else None
+
+    def _refresh(self, hub: int, mode: Mode) -> None:
+        slot = self._slots[(hub, mode)]
+        best = self._best(slot)
+        self.best_soc[mode][hub] = self.soc[best] if best else -1.0
+        self.free_docks[mode][hub] = slot.docks - len(slot.docked) - slot.dock_holds
+        self.version[mode][hub] += 1
+
+    def hold_vehicle(self, hub: int, mode: Mode) -> str | None:
+        """Hold the best-charged free vehicle for a traveller; None if there is none."""
+        slot = self._slot(hub, mode)
+        vid = self._best(slot)
+        if vid is not None:
+            slot.held.add(vid)
+            self._refresh(hub, mode)
+        return vid
+
+    def release_vehicle(self, hub: int, mode: Mode, vehicle: str) -> None:
+        slot = self._slot(hub, mode)
+        slot.held.discard(vehicle)
+        self._refresh(hub, mode)
+
+    def hold_dock(self, hub: int, mode: Mode) -> bool:
+        slot = self._slot(hub, mode)
+        if slot.docks - len(slot.docked) - slot.dock_holds <= 0:
+            return False
+        slot.dock_holds += 1
+        self._refresh(hub, mode)
+        return True
+
+    def release_dock(self, hub: int, mode: Mode) -> None:
+        slot = self._slot(hub, mode)
+        if slot.dock_holds <= 0:
+            raise RuntimeError(f"no dock hold to release at {self.hubs[hub].id} {mode}")
+        slot.dock_holds -= 1
+        self._refresh(hub, mode)
+
+    def take(self, hub: int, mode: Mode, vehicle: str | None = None) -> str | None:
+        """Unlock a vehicle: the held one given, else the best-charged free one."""
+        slot = self._slot(hub, mode)
+        if vehicle is None:
+            vehicle = self._best(slot)
+            if vehicle is None:
+                return None
+        elif vehicle not in slot.docked:
+            raise RuntimeError(f"vehicle {vehicle} is not docked at {self.hubs[hub].id}")
+        slot.held.discard(vehicle)
+        slot.docked.remove(vehicle)
+        self._refresh(hub, mode)
+        return vehicle
+
+    def can_dock(self, hub: int, mode: Mode, *, held: bool = False) -> bool:
+        slot = self._slots.get((hub, mode))
+        if slot is None:
+            return False
+        return held or slot.docks - len(slot.docked) - slot.dock_holds > 0
+
+    def dock(self, hub: int, mode: Mode, vehicle: str, soc: float, *, held: bool = False) -> None:
+        """Return a vehicle with charge ``soc``; ``held`` uses a dock held for this rider."""
+        slot = self._slot(hub, mode)
+        if held:
+            if slot.dock_holds <= 0:
+                raise RuntimeError(f"no dock held at {self.hubs[hub].id} {mode}")
+            slot.dock_holds -= 1
+        elif slot.docks - len(slot.docked) - slot.dock_holds <= 0:
+            raise RuntimeError(f"no free dock at {self.hubs[hub].id} {mode}")
+        self.soc[vehicle] = min(max(float(soc), 0.0), 1.0)
+        slot.docked.append(vehicle)
+        self._refresh(hub, mode)
+
+    def charge(self, seconds: float) -> None:
+        """Recharge every docked vehicle for ``seconds`` at its hub's power, up to full."""
+        for (hub, mode), slot in self._slots.items():
+            if not slot.docked or slot.power_w <= 0:
+                continue
+            gain = slot.power_w * seconds / 3600.0 / self.params[mode].battery_wh
+            changed = False
+            for v in slot.docked:
+                if self.soc[v] < 1.0:
+                    self.soc[v] = min(1.0, self.soc[v] + gain)
+                    changed = True
+            if changed:
+                self._refresh(hub, mode)

@@ -1,0 +1,136 @@
+"""Modes of travel and their parameters, with real defaults.
+
+Defaults for the e-bike and e-scooter are the medians of measured trips in Dublin
+(``ehubsim/data/emobility/``, SFIEssential DualEMobilityData, MIT licence):
+e-bike 9.29 Wh/km at 15.7 km/h (4.36 m/s), Eleglide T1 with a 450 Wh battery;
+e-scooter 19.87 Wh/km at 3.975 m/s, Xiaomi Mi Pro 2 with a 446 Wh battery.
+The e-car figures (150 Wh/km, 40 kWh) are those of a small battery-electric car
+(e.g. Nissan Leaf 40 kWh), as in ``shared/MODEL.md``.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import enum
+import math
+from collections.abc import Mapping
+from dataclasses import dataclass
+
+from .errors import InputError
+
+
+class Mode(str, enum.Enum):
+    """A mode of travel. Walking is possible everywhere; the others are rented at hubs."""
+
+    WALK = "walk"
+    EBIKE = "ebike"
+    ESCOOTER = "escooter"
+    ECAR = "ecar"
+
+    @property
+    def is_vehicle(self) -> bool:
+        return self is not Mode.WALK
+
+    @classmethod
+    def parse(cls, text: str, *, file=None, field=None, error=InputError) -> Mode:
+        try:
+            return cls(str(text).strip().lower())
+        except ValueError:
+            raise error(
+                f"unknown mode; expected one of {[m.value for m in cls]}",
+                file=file, field=field, value=text,
+            ) from None
+
+    def __str__(self) -> str:
+        return self.value
+
+
+VEHICLE_MODES: tuple[Mode, ...] = (Mode.EBIKE, Mode.ESCOOTER, Mode.ECAR)
+
+
+@dataclass(frozen=True)
+class ModeParams:
+    """Parameters of one mode.
+
+    Attributes
+    ----------
+    speed_mps : planning speed; ride legs use min(speed_mps, lane limit), e-cars the live
+        SUMO edge speed capped by this value.
+    energy_wh_per_km : energy rate rho (0 for walking).
+    battery_wh : battery capacity of one vehicle (0 for walking).
+    vclass : the SUMO vehicle class the mode travels as.
+    pickup_s, dropoff_s : time to unlock and to dock a vehicle at a hub; the mode-change
+        time D(h, s -> s') is dropoff_s of s plus pickup_s of s'.
+    reserve_soc : charge a rider must not use; a leg needs rho * d <= (soc - reserve_soc) * battery.
+    charge_power_w : power with which a docked vehicle recharges.
+    """
+
+    speed_mps: float
+    energy_wh_per_km: float
+    battery_wh: float
+    vclass: str
+    pickup_s: float
+    dropoff_s: float
+    reserve_soc: float
+    charge_power_w: float
+
+    def range_m(self, soc: float) -> float:
+        """Distance in metres a vehicle at ``soc`` may ride before reaching its reserve."""
+        if self.energy_wh_per_km <= 0:
+            return math.inf
+        usable_wh = (soc - self.reserve_soc) * self.battery_wh
+        return max(usable_wh, 0.0) / self.energy_wh_per_km * 1000.0
+
+    def energy_wh(self, distance_m: float) -> float:
+        return self.energy_wh_per_km * distance_m / 1000.0
+
+
+DEFAULT_PARAMS: Mapping[Mode, ModeParams] = {
+    Mode.WALK: ModeParams(1.39, 0.0, 0.0, "pedestrian", 0.0, 0.0, 0.0, 0.0),
+    Mode.EBIKE: ModeParams(4.36, 9.29, 450.0, "bicycle", 30.0, 30.0, 0.05, 100.0),
+    Mode.ESCOOTER: ModeParams(3.975, 19.87, 446.0, "scooter", 20.0, 20.0, 0.05, 100.0),
+    Mode.ECAR: ModeParams(13.89, 150.0, 40000.0, "passenger", 60.0, 60.0, 0.05, 7400.0),
+}
+
+_FIELDS = {f.name: f.type for f in dataclasses.fields(ModeParams)}
+
+
+def mode_params(overrides: Mapping | None = None, *, file=None) -> dict[Mode, ModeParams]:
+    """The parameters of every mode: the defaults, with per-scenario ``overrides``.
+
+    ``overrides`` maps a mode name to a mapping of field -> value, e.g.
+    ``{"ebike": {"speed_mps": 5.0}, "escooter": {"vclass": "bicycle"}}``.
+    """
+    params = dict(DEFAULT_PARAMS)
+    for name, fields in (overrides or {}).items():
+        mode = Mode.parse(name, file=file, field="modes")
+        if not isinstance(fields, Mapping):
+            raise InputError("mode overrides must be a mapping", file=file,
+                             field=f"modes.{mode}", value=fields)
+        changes = {}
+        for key, value in fields.items():
+            where = f"modes.{mode}.{key}"
+            if key not in _FIELDS:
+                raise InputError(f"unknown mode parameter; expected one of {sorted(_FIELDS)}",
+                                 file=file, field=where, value=key)
+            if key == "vclass":
+                if not isinstance(value, str) or not value:
+                    raise InputError("vclass must be a SUMO vehicle class name",
+                                     file=file, field=where, value=value)
+                changes[key] = value
+                continue
+            try:
+                number = float(value)
+            except (TypeError, ValueError):
+                raise InputError("must be a number", file=file, field=where, value=value) from None
+            if not math.isfinite(number) or number < 0:
+                raise InputError("must be a finite number >= 0", file=file, field=where,
+                                 value=value)
+            if key == "speed_mps" and number <= 0:
+                raise InputError("speed must be > 0", file=file, field=where, value=value)
+            if key == "reserve_soc" and number >= 1:
+                raise InputError("reserve_soc must be in [0, 1)", file=file, field=where,
+                                 value=value)
+            changes[key] = number
+        params[mode] = dataclasses.replace(params[mode], **changes)
+    return params

@@ -1,0 +1,323 @@
+"""Per-mode graphs built from a SUMO network, with live car speeds.
+
+Two kinds of graph, chosen so that every planned leg is one SUMO accepts:
+
+* Vehicle modes ride on an *edge graph*: nodes are SUMO edges, arcs are SUMO connections whose
+  from-lane and to-lane both allow the mode's vClass. The weight of an arc e -> e' is the time to
+  traverse e'. A shortest path from e_a to e_b therefore gives the time from the end of e_a to the
+  end of e_b, and the edge list is a route SUMO accepts for that vClass.
+* Walking uses the *junction graph*: nodes are junctions, undirected arcs are edges with a lane
+  that allows pedestrians. SUMO pedestrians walk an edge in either direction and, on a network
+  without walking areas, may move between any two pedestrian edges that meet at a junction
+  (SUMO docs, Simulation/Pedestrians), so junction paths are exactly the walks SUMO accepts.
+
+Internal (junction) lanes are not counted in lengths; they add a few metres per junction.
+"""
+
+from __future__ import annotations
+
+import logging
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import scipy.sparse as sp
+import sumolib
+from scipy.sparse.csgraph import connected_components
+
+from .errors import NetworkError
+from .modes import VEHICLE_MODES, Mode, ModeParams, mode_params
+
+log = logging.getLogger(__name__)
+
+#: Live speeds below this floor (m/s) are raised to it, so a jammed edge is slow, not closed.
+MIN_LIVE_SPEED_MPS = 0.5
+
+
+@dataclass(frozen=True)
+class Snap:
+    """A point of the network: an edge and a position along it."""
+
+    edge: str
+    pos_m: float
+    offset_m: float  #: distance from the snapped point to the point given
+
+
+class Network:
+    """The SUMO network as graphs per mode.
+
+    Parameters
+    ----------
+    net_file : path of a SUMO ``.net.xml`` (or ``.net.xml.gz``).
+    params : per-mode parameters (see :func:`ehubsim.modes.mode_params`).
+    """
+
+    def __init__(self, net_file: str | Path, params: Mapping[Mode, ModeParams] | None = None):
+        self.path = Path(net_file)
+        if not self.path.is_file():
+            raise NetworkError("network file not found", file=self.path)
+        self.params = dict(params or mode_params())
+        try:
+            net = sumolib.net.readNet(str(self.path), withConnections=True,
+                                      withPedestrianConnections=False)
+        except Exception as exc:  # sumolib raises bare Exceptions and SAX errors
+            raise NetworkError(f"cannot read SUMO network: {exc}", file=self.path) from exc
+        self._net = net
+        edges = [e for e in net.getEdges(withInternal=False) if e.getFunction() == ""]
+        if not edges:
+            raise NetworkError("network has no normal edges", file=self.path)
+        self.edge_ids: list[str] = [e.getID() for e in edges]
+        self.edge_index: dict[str, int] = {eid: i for i, eid in enumerate(self.edge_ids)}
+        nodes = sorted({e.getFromNode().getID() for e in edges}
+                       | {e.getToNode().getID() for e in edges})
+        self.node_ids = nodes
+        node_index = {n: i for i, n in enumerate(nodes)}
+        self.from_node = np.array([node_index[e.getFromNode().getID()] for e in edges])
+        self.to_node = np.array([node_index[e.getToNode().getID()] for e in edges])
+        self.length_m = np.array([e.getLength() for e in edges], dtype=float)
+        self.has_geo = bool(net.hasGeoProj())
+
+        vclasses = {m: self.params[m].vclass for m in Mode}
+        self.allows: dict[Mode, np.ndarray] = {}
+        self.lane_speed_mps: dict[Mode, np.ndarray] = {}
+        for mode, vclass in vclasses.items():
+            allow = np.zeros(len(edges), dtype=bool)
+            speed = np.zeros(len(edges))
+            for i, e in enumerate(edges):
+                lanes = [ln for ln in e.getLanes() if ln.allows(vclass)]
+                if lanes:
+                    allow[i] = True
+                    speed[i] = max(ln.getSpeed() for ln in lanes)
+            self.allows[mode] = allow
+            self.lane_speed_mps[mode] = speed
+
+        # vehicle edge graphs: unique (from edge, to edge) pairs per mode, CSR in row order
+        self._arcs: dict[Mode, tuple[np.ndarray, np.ndarray]] = {}
+        for mode in VEHICLE_MODES:
+            vclass = vclasses[mode]
+            pairs = set()
+            for i, e in enumerate(edges):
+                if not self.allows[mode][i]:
+                    continue
+                for to_edge, conns in e.getOutgoing().items():
+                    j = self.edge_index.get(to_edge.getID())
+                    if j is None or not self.allows[mode][j]:
+                        continue
+                    if any(c.getFromLane().allows(vclass) and c.getToLane().allows(vclass)
+                           for c in conns):
+                        pairs.add((i, j))
+            arr = np.array(sorted(pairs), dtype=np.int64).reshape(-1, 2)
+            self._arcs[mode] = (arr[:, 0], arr[:, 1])
+
+        # walking junction graph, undirected, the shortest pedestrian edge per junction pair
+        walk = np.flatnonzero(self.allows[Mode.WALK])
+        best: dict[tuple[int, int], int] = {}
+        for i in walk:
+            u, v = int(self.from_node[i]), int(self.to_node[i])
+            if u == v:
+                continue
+            key = (min(u, v), max(u, v))
+            if key not in best or self.length_m[i] < self.length_m[best[key]]:
+                best[key] = i
+        keys = sorted(best)
+        self.walk_pair_edge: dict[tuple[int, int], int] = {k: best[k] for k in keys}
+        self._walk_u = np.array([k[0] for k in keys], dtype=np.int64)
+        self._walk_v = np.array([k[1] for k in keys], dtype=np.int64)
+        self._walk_len = self.length_m[[best[k] for k in keys]] if keys else np.zeros(0)
+
+        self._live_speed = self.lane_speed_mps[Mode.ECAR].copy()
+        self.speed_version = 0
+        self._graphs: dict[Mode, sp.csr_matrix] = {}
+        for mode in VEHICLE_MODES:
+            self._graphs[mode] = self._edge_graph(mode)
+        self.main_component = self._components()
+        self._segments = None
+
+    # ----------------------------------------------------------------- graphs
+    @property
+    def n_edges(self) -> int:
+        return len(self.edge_ids)
+
+    @property
+    def n_nodes(self) -> int:
+        return len(self.node_ids)
+
+    def ride_speed_mps(self, mode: Mode) -> np.ndarray:
+        """Planning speed per edge for a vehicle mode (0 where the mode may not go)."""
+        cap = self.params[mode].speed_mps
+        if mode is Mode.ECAR:
+            speed = np.maximum(np.minimum(self._live_speed, cap), MIN_LIVE_SPEED_MPS)
+        else:
+            speed = np.minimum(self.lane_speed_mps[mode], cap)
+        return np.where(self.allows[mode], speed, 0.0)
+
+    def edge_time_s(self, mode: Mode) -> np.ndarray:
+        """Time to traverse each edge by ``mode`` (inf where not allowed)."""
+        if mode is Mode.WALK:
+            return np.where(self.allows[Mode.WALK], self.length_m / self.params[mode].speed_mps,
+                            np.inf)
+        speed = self.ride_speed_mps(mode)
+        with np.errstate(divide="ignore"):
+            return np.where(speed > 0, self.length_m / np.where(speed > 0, speed, 1.0), np.inf)
+
+    def _edge_graph(self, mode: Mode, weight: np.ndarray | None = None) -> sp.csr_matrix:
+        src, dst = self._arcs[mode]
+        w = self.edge_time_s(mode) if weight is None else weight
+        indptr = np.zeros(self.n_edges + 1, dtype=np.int64)
+        np.add.at(indptr, src + 1, 1)
+        indptr = np.cumsum(indptr)
+        return sp.csr_matrix((w[dst].astype(float), dst, indptr),
+                             shape=(self.n_edges, self.n_edges))
+
+    def ride_graph(self, mode: Mode) -> sp.csr_matrix:
+        """Edge graph of a vehicle mode weighted by travel time (s) of the arc's target edge."""
+        return self._graphs[mode]
+
+    def ride_length_graph(self, mode: Mode) -> sp.csr_matrix:
+        """The same edge graph weighted by the length (m) of the arc's target edge."""
+        return self._edge_graph(mode, self.length_m)
+
+    def ride_arcs(self, mode: Mode) -> tuple[np.ndarray, np.ndarray]:
+        """(from edge, to edge) index arrays of a vehicle mode's connections."""
+        return self._arcs[mode]
+
+    def walk_arcs(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Undirected junction arcs (u, v, length_m) of the walking graph."""
+        return self._walk_u, self._walk_v, self._walk_len
+
+    def walk_edge_between(self, u: int, v: int) -> int:
+        """Index of the shortest pedestrian edge joining junctions u and v."""
+        return self.walk_pair_edge[(min(u, v), max(u, v))]
+
+    def time_proportional_to_length(self, mode: Mode) -> bool:
+        """True when every edge of the mode is ridden at the same speed (fastest = shortest)."""
+        speed = self.ride_speed_mps(mode)[self.allows[mode]]
+        return bool(speed.size == 0 or np.ptp(speed) <= 1e-9 * max(speed.max(), 1.0))
+
+    # ------------------------------------------------------------ live speeds
+    def update_speeds(self, speeds: Mapping[str, float] | Sequence[float] | np.ndarray) -> None:
+        """Set the live car speeds (m/s) and update car travel times in place, no rebuild.
+
+        ``speeds`` maps edge id -> m/s, or is an array aligned with :attr:`edge_ids`.
+        Edges not named keep their speed. NaN and negative values are ignored.
+        """
+        if isinstance(speeds, Mapping):
+            idx = np.fromiter((self.edge_index.get(k, -1) for k in speeds), dtype=np.int64,
+                              count=len(speeds))
+            val = np.fromiter(speeds.values(), dtype=float, count=len(speeds))
+            keep = idx >= 0
+            idx, val = idx[keep], val[keep]
+        else:
+            val = np.asarray(speeds, dtype=float)
+            if val.shape != (self.n_edges,):
+                raise ValueError(f"speeds array must have shape ({self.n_edges},), "
+                                 f"got {val.shape}")
+            idx = np.arange(self.n_edges)
+        ok = np.isfinite(val) & (val >= 0)
+        self._live_speed[idx[ok]] = val[ok]
+        graph = self._graphs[Mode.ECAR]
+        graph.data[:] = self.edge_time_s(Mode.ECAR)[graph.indices]
+        self.speed_version += 1
+
+    # -------------------------------------------------------------- components
+    def _components(self) -> dict[Mode, np.ndarray]:
+        """Edges in the largest strongly connected component of each mode."""
+        comp: dict[Mode, np.ndarray] = {}
+        for mode in VEHICLE_MODES:
+            allowed = self.allows[mode]
+            graph = self._graphs[mode]
+            if not allowed.any():
+                comp[mode] = allowed.copy()
+                continue
+            _, labels = connected_components(graph, directed=True, connection="strong")
+            counts = np.bincount(labels[allowed])
+            comp[mode] = allowed & (labels == counts.argmax())
+        allowed = self.allows[Mode.WALK]
+        if allowed.any():
+            u, v, length = self.walk_arcs()
+            g = sp.coo_matrix((length, (u, v)), shape=(self.n_nodes, self.n_nodes))
+            _, labels = connected_components(g, directed=False)
+            big = np.bincount(labels[self.from_node[allowed]]).argmax()
+            comp[Mode.WALK] = allowed & (labels[self.from_node] == big)
+        else:
+            comp[Mode.WALK] = allowed.copy()
+        return comp
+
+    def component_shares(self) -> dict[Mode, float]:
+        """Share of each mode's edges that lie in its largest strongly connected component."""
+        return {m: float(self.main_component[m].sum() / max(self.allows[m].sum(), 1))
+                for m in Mode}
+
+    # --------------------------------------------------------------- snapping
+    def edge_id(self, index: int) -> str:
+        return self.edge_ids[index]
+
+    def index_of(self, edge_id: str) -> int | None:
+        return self.edge_index.get(edge_id)
+
+    def lonlat_to_xy(self, lon: float, lat: float, *, file=None, field=None) -> tuple[float, float]:
+        if not self.has_geo:
+            raise NetworkError("lon/lat given but the network has no geo projection",
+                               file=file, field=field, value=(lon, lat))
+        x, y = self._net.convertLonLat2XY(lon, lat)
+        return float(x), float(y)
+
+    def xy_to_lonlat(self, x: float, y: float) -> tuple[float, float]:
+        lon, lat = self._net.convertXY2LonLat(x, y)
+        return float(lon), float(lat)
+
+    def _segment_table(self):
+        if self._segments is None:
+            rows = []
+            for i, eid in enumerate(self.edge_ids):
+                shape = np.asarray(self._net.getEdge(eid).getShape(), dtype=float)[:, :2]
+                seglen = np.hypot(*np.diff(shape, axis=0).T)
+                total = seglen.sum()
+                scale = self.length_m[i] / total if total > 0 else 0.0
+                start = np.concatenate([[0.0], np.cumsum(seglen)[:-1]]) * scale
+                for k in range(len(shape) - 1):
+                    rows.append((i, *shape[k], *shape[k + 1], start[k], seglen[k] * scale))
+            self._segments = np.array(rows, dtype=float)
+        return self._segments
+
+    def snap(self, x: float, y: float, modes: Sequence[Mode] = (Mode.WALK,)) -> Snap:
+        """The nearest point on an edge that allows every mode in ``modes`` and lies in each
+        mode's largest connected component."""
+        seg = self._segment_table()
+        ok = np.ones(self.n_edges, dtype=bool)
+        for mode in modes:
+            ok &= self.main_component[mode]
+        seg = seg[ok[seg[:, 0].astype(int)]]
+        if seg.size == 0:
+            raise NetworkError(f"no edge allows all of {[str(m) for m in modes]}",
+                               file=self.path)
+        p0, p1 = seg[:, 1:3], seg[:, 3:5]
+        d = p1 - p0
+        dd = np.einsum("ij,ij->i", d, d)
+        t = np.clip(np.einsum("ij,ij->i", np.array([x, y]) - p0, d) / np.where(dd > 0, dd, 1), 0, 1)
+        proj = p0 + d * t[:, None]
+        dist = np.hypot(proj[:, 0] - x, proj[:, 1] - y)
+        k = int(np.argmin(dist))
+        edge = int(seg[k, 0])
+        pos = float(np.clip(seg[k, 5] + t[k] * seg[k, 6], 0.0, self.length_m[edge]))
+        return Snap(self.edge_ids[edge], pos, float(dist[k]))
+
+    def edge_endpoints_xy(self) -> tuple[np.ndarray, np.ndarray]:
+        """(E, 2) arrays of the from- and to-junction coordinates of every edge."""
+        xy = np.array([self._net.getNode(n).getCoord()[:2] for n in self.node_ids], dtype=float)
+        return xy[self.from_node], xy[self.to_node]
+
+    def min_length_ratio(self, mode: Mode = Mode.WALK) -> float:
+        """min over the mode's edges of length / straight-line distance of its junctions (<= 1
+        on ordinary nets); scales a straight-line lower bound so that it stays a lower bound."""
+        a, b = self.edge_endpoints_xy()
+        straight = np.hypot(*(b - a).T)
+        ok = self.allows[mode] & (straight > 0)
+        if not ok.any():
+            return 1.0
+        return float(min(1.0, np.min(self.length_m[ok] / straight[ok])))
+
+    def __repr__(self) -> str:
+        return f"Network({self.path.name!r}, edges={self.n_edges}, junctions={self.n_nodes})"
+

@@ -1,0 +1,51 @@
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from ehubsim.hubs import HubState, parse_hubs
+from ehubsim.modes import mode_params
+from ehubsim.network import Network
+from ehubsim.routing import make_router
+
+from .oracle import Oracle
+
+NETS = Path(__file__).parent / "nets"
+ROOT = Path(__file__).parent.parent
+
+
+@pytest.fixture(scope="session")
+def range_net():
+    return Network(NETS / "range.net.xml")
+
+
+@pytest.fixture(scope="session")
+def grid_net():
+    return Network(NETS / "grid.net.xml")
+
+
+@pytest.fixture(scope="session")
+def range_oracle():
+    return Oracle(NETS / "range.net.xml", mode_params())
+
+
+@pytest.fixture(scope="session")
+def grid_oracle():
+    return Oracle(NETS / "grid.net.xml", mode_params())
+
+
+def build(net, entries, algorithm="exact"):
+    hubs = parse_hubs(entries, net)
+    state = HubState(hubs, net.params)
+    return hubs, state, make_router(net, state, algorithm=algorithm)
+
+
+def stock_of(state):
+    """{(hub id, mode): (best soc or None, free docks)} for the oracle."""
+    out = {}
+    for i, mode in state.slots():
+        soc = state.best_soc[mode][i]
+        out[(state.hubs[i].id, mode)] = (None if soc < 0 else float(soc),
+                                         int(state.free_docks[mode][i]))
+    return out

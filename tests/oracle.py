@@ -1,0 +1,242 @@
+"""Independent checks for routers: recompute a journey from its legs, and a brute-force optimum.
+
+Nothing here uses the router's matrices: graphs come from sumolib through networkx, and
+journeys are enumerated hub by hub.
+"""
+
+from __future__ import annotations
+
+import itertools
+import math
+
+import networkx as nx
+import sumolib
+
+from ehubsim.modes import VEHICLE_MODES, Mode
+
+TOL = 1e-6
+
+
+class Oracle:
+    def __init__(self, net_file, params):
+        self.params = params
+        self.net = sumolib.net.readNet(str(net_file), withConnections=True)
+        self.edges = {e.getID(): e for e in self.net.getEdges() if e.getFunction() == ""}
+        self.walk = nx.Graph()
+        for e in self.edges.values():
+            if any(ln.allows("pedestrian") for ln in e.getLanes()):
+                u, v = e.getFromNode().getID(), e.getToNode().getID()
+                w = e.getLength()
+                if not self.walk.has_edge(u, v) or self.walk[u][v]["weight"] > w:
+                    self.walk.add_edge(u, v, weight=w)
+        self._walk_cache = {}
+
+    # ---------------------------------------------------------------- pieces
+    def length(self, e):
+        return self.edges[e].getLength()
+
+    def speed(self, mode: Mode, e: str, car_speed=None) -> float:
+        vc = self.params[mode].vclass
+        lane = max(ln.getSpeed() for ln in self.edges[e].getLanes() if ln.allows(vc))
+        if mode is Mode.ECAR and car_speed is not None and e in car_speed:
+            lane = max(car_speed[e], 0.5)
+        return min(lane, self.params[mode].speed_mps)
+
+    def allows(self, mode: Mode, e: str) -> bool:
+        vc = self.params[mode].vclass
+        return any(ln.allows(vc) for ln in self.edges[e].getLanes())
+
+    def connected(self, mode: Mode, a: str, b: str) -> bool:
+        vc = self.params[mode].vclass
+        conns = self.edges[a].getOutgoing().get(self.edges[b], [])
+        return any(c.getFromLane().allows(vc) and c.getToLane().allows(vc) for c in conns)
+
+    def walk_dist(self, a: tuple[str, float], b: tuple[str, float]) -> float:
+        key = (a, b)
+        if key in self._walk_cache:
+            return self._walk_cache[key]
+        (ea, pa), (eb, pb) = a, b
+        best = abs(pa - pb) if ea == eb else math.inf
+        A, B = self.edges[ea], self.edges[eb]
+        for na, ca in ((A.getFromNode().getID(), pa), (A.getToNode().getID(), A.getLength() - pa)):
+            for nb, cb in ((B.getFromNode().getID(), pb),
+                           (B.getToNode().getID(), B.getLength() - pb)):
+                try:
+                    d = nx.shortest_path_length(self.walk, na, nb, weight="weight")
+                except (nx.NetworkXNoPath, nx.NodeNotFound):
+                    continue
+                best = min(best, ca + d + cb)
+        self._walk_cache[key] = best
+        return best
+
+    def ride(self, mode, a, b, budget_m, car_speed=None):
+        """(time, length) of the fastest ride a -> b with length <= budget, or None."""
+        (ea, pa), (eb, pb) = a, b
+        sp = lambda e: self.speed(mode, e, car_speed)  # noqa: E731
+        if ea == eb and pb >= pa:
+            d = pb - pa
+            return ((d / sp(ea), d) if d <= budget_m + TOL else None)
+        g = nx.DiGraph()
+        for e in self.edges:
+            if not self.allows(mode, e):
+                continue
+            for f in self.edges[e].getOutgoing():
+                f = f.getID()
+                if f in self.edges and self.allows(mode, f) and self.connected(mode, e, f):
+                    src = "START" if e == ea else e
+                    g.add_edge(src, f, t=self.length(f) / sp(f), d=self.length(f))
+                    if e == ea and e != eb:
+                        g.add_edge(e, f, t=self.length(f) / sp(f), d=self.length(f))
+        g.add_edge(eb, "END", t=0.0, d=0.0)
+        la, lb = self.length(ea), self.length(eb)
+        t0, d0 = (la - pa) / sp(ea), la - pa
+        t1, d1 = (lb - pb) / sp(eb), lb - pb
+        if "START" not in g:
+            return None
+        try:  # no path fits when even the shortest does not: stop before enumerating
+            if d0 + nx.shortest_path_length(g, "START", "END", weight="d") - d1 > budget_m + TOL:
+                return None
+        except nx.NetworkXNoPath:
+            return None
+        try:
+            for path in nx.shortest_simple_paths(g, "START", "END", weight="t"):
+                d = d0 + sum(g[u][v]["d"] for u, v in itertools.pairwise(path)) - d1
+                t = t0 + sum(g[u][v]["t"] for u, v in itertools.pairwise(path)) - t1
+                if d <= budget_m + TOL:
+                    return t, d
+        except nx.NetworkXNoPath:
+            return None
+        return None
+
+    # ------------------------------------------------------------- optimum
+    def optimum(self, hubs, stock, o, d, prefs, car_speed=None) -> float:
+        """Brute-force optimal cost. ``stock[(hub id, mode)] = (best soc or None, free docks)``."""
+        P = self.params
+        ws = P[Mode.WALK].speed_mps
+        aw = prefs.factor(Mode.WALK)
+        place = {h.id: (h.edge, h.pos_m) for h in hubs}
+        best = aw * self.walk_dist(o, d) / ws
+        D = lambda a, b: P[a].dropoff_s + P[b].pickup_s  # noqa: E731
+        modes = [m for m in VEHICLE_MODES if prefs.allows(m)]
+        rides = {}
+
+        def ride(m, h1, h2):
+            key = (m, h1, h2)
+            if key not in rides:
+                soc, _ = stock[(h1, m)]
+                budget = P[m].range_m(soc)
+                r = self.ride(m, place[h1], place[h2], budget, car_speed) if budget > 0 else None
+                rides[key] = r
+            return rides[key]
+
+        def pickups(h, arrived):
+            for s in modes:
+                if s is arrived or (h, s) not in stock or stock[(h, s)][0] is None:
+                    continue
+                yield s
+
+        def expand(h, m, t, cost):
+            nonlocal best
+            if cost >= best:
+                return
+            # m is a vehicle mode just arrived at h (dock known free)
+            if t + 1 <= prefs.max_transitions:
+                best = min(best, cost + D(m, Mode.WALK) + aw * self.walk_dist(place[h], d) / ws)
+            for s in pickups(h, m):  # direct change
+                start(h, s, t + 1, cost + D(m, s))
+            if t + 3 <= prefs.max_transitions:  # dock, walk to another hub, unlock there
+                for h2 in place:
+                    w = aw * self.walk_dist(place[h], place[h2]) / ws
+                    for s in pickups(h2, Mode.WALK):
+                        start(h2, s, t + 2, cost + D(m, Mode.WALK) + w + D(Mode.WALK, s))
+
+        def start(h, s, t, cost):
+            if t + 1 > prefs.max_transitions:
+                return
+            for h2 in place:
+                if h2 == h or (h2, s) not in stock or stock[(h2, s)][1] <= 0:
+                    continue
+                r = ride(s, h, h2)
+                if r is not None:
+                    expand(h2, s, t, cost + prefs.factor(s) * r[0])
+
+        for h in place:
+            w = aw * self.walk_dist(o, place[h]) / ws
+            for s in pickups(h, Mode.WALK):
+                start(h, s, 1, w + D(Mode.WALK, s))
+        return best
+
+    # ----------------------------------------------------------- recompute
+    def recompute(self, journey, prefs, hubs_by_id, car_speed=None):
+        """Recompute a journey's cost, travel time, distances and energies from its legs,
+        and check its structure. Returns (cost, travel time)."""
+        P = self.params
+        legs = journey.legs
+        assert legs[0].mode is Mode.WALK and legs[-1].mode is Mode.WALK
+        assert journey.transitions == len(legs) - 1 <= prefs.max_transitions
+        cost = time = 0.0
+        for n, leg in enumerate(legs):
+            assert leg.mode is Mode.WALK or prefs.allows(leg.mode)
+            if leg.mode is Mode.WALK:
+                dist = self.walk_edges_dist(leg.edges, leg.from_pos_m, leg.to_pos_m)
+                t = dist / P[Mode.WALK].speed_mps
+                assert leg.energy_wh == 0
+            else:
+                hub_a, hub_b = hubs_by_id[leg.from_hub], hubs_by_id[leg.to_hub]
+                assert (leg.edges[0], leg.from_pos_m) == (hub_a.edge, hub_a.pos_m)
+                assert (leg.edges[-1], leg.to_pos_m) == (hub_b.edge, hub_b.pos_m)
+                assert leg.mode in hub_a.modes and leg.mode in hub_b.modes
+                for e, f in itertools.pairwise(leg.edges):
+                    assert self.connected(leg.mode, e, f), (e, f)
+                dist, t = self.ride_edges(leg.mode, leg.edges, leg.from_pos_m, leg.to_pos_m,
+                                          car_speed)
+                assert math.isclose(leg.energy_wh, P[leg.mode].energy_wh(dist), rel_tol=1e-6,
+                                    abs_tol=1e-6)
+            assert math.isclose(leg.distance_m, dist, rel_tol=1e-6, abs_tol=1e-6), (leg, dist)
+            assert math.isclose(leg.time_s, t, rel_tol=1e-6, abs_tol=1e-6), (leg, t)
+            cost += prefs.factor(leg.mode) * t
+            time += t
+            if n:
+                prev = legs[n - 1]
+                assert prev.mode is not leg.mode
+                ch = P[prev.mode].dropoff_s + P[leg.mode].pickup_s
+                cost += ch
+                time += ch
+                hub = prev.to_hub or leg.from_hub
+                assert hub is not None, "mode change away from a hub"
+        for a, b in itertools.pairwise(legs):
+            assert a.edges[-1] == b.edges[0] and math.isclose(a.to_pos_m, b.from_pos_m)
+        assert math.isclose(journey.cost, cost, rel_tol=1e-6, abs_tol=1e-6)
+        assert math.isclose(journey.travel_time_s, time, rel_tol=1e-6, abs_tol=1e-6)
+        return cost, time
+
+    def walk_edges_dist(self, edges, p0, p1) -> float:
+        if len(edges) == 1:
+            return abs(p1 - p0)
+        ends = lambda e: (self.edges[e].getFromNode().getID(),  # noqa: E731
+                          self.edges[e].getToNode().getID())
+        f, t = ends(edges[0])
+        reach = {f: p0, t: self.length(edges[0]) - p0}
+        for e in edges[1:-1]:
+            u, v = ends(e)
+            nxt = {}
+            if u in reach:
+                nxt[v] = reach[u] + self.length(e)
+            if v in reach:
+                nxt[u] = min(nxt.get(u, math.inf), reach[v] + self.length(e))
+            reach = nxt
+        u, v = ends(edges[-1])
+        last = self.length(edges[-1])
+        best = min(reach.get(u, math.inf) + p1, reach.get(v, math.inf) + last - p1)
+        assert math.isfinite(best), f"walk edges are not adjacent: {edges}"
+        return best
+
+    def ride_edges(self, mode, edges, p0, p1, car_speed=None):
+        if len(edges) == 1:
+            pieces = [(edges[0], p1 - p0)]
+        else:
+            pieces = [(edges[0], self.length(edges[0]) - p0)]
+            pieces += [(e, self.length(e)) for e in edges[1:-1]] + [(edges[-1], p1)]
+        dist = sum(m for _, m in pieces)
+        t = sum(m / self.speed(mode, e, car_speed) for e, m in pieces)
+        return dist, t

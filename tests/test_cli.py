@@ -1,0 +1,64 @@
+"""``ehubsim route`` end to end on a shipped test net."""
+
+from __future__ import annotations
+
+import json
+
+import yaml
+
+from ehubsim.cli import main
+from ehubsim.preferences import Preferences
+
+from .conftest import NETS
+
+
+def test_route_cli_writes_one_line_per_od(tmp_path, grid_net, grid_oracle):
+    layout = tmp_path / "hubs.yaml"
+    layout.write_text(yaml.safe_dump({"hubs": [
+        {"id": "a", "edge": "x00", "pos": 20, "modes": {"ebike": {"vehicles": 2, "docks": 4}}},
+        {"id": "b", "edge": "-y43", "pos": 20, "modes": {"ebike": {"vehicles": 0, "docks": 4}}},
+    ]}))
+    od = tmp_path / "od.csv"
+    od.write_text("id,from_edge,to_edge,from_pos,to_pos\n"
+                  "t1,x00,-y43,10,10\n"
+                  "t2,nope,-y43,,\n"
+                  "t3,x11,x11,5,5\n"
+                  "t4,x11,x12,,\n")
+    out = tmp_path / "out.jsonl"
+    profile = tmp_path / "p.yaml"
+    profile.write_text(yaml.safe_dump({"alpha": {"walk": 2.0}, "max_transitions": 3}))
+    rc = main(["route", str(NETS / "grid.net.xml"), "--hubs", str(layout), "--od", str(od),
+               "--profile", str(profile), "--out", str(out)])
+    assert rc == 0
+    rows = [json.loads(line) for line in out.read_text().splitlines()]
+    assert [r["id"] for r in rows] == ["t1", "t2", "t3", "t4"]
+    assert [r["status"] for r in rows] == ["ok", "invalid", "invalid", "ok"]
+    assert "unknown from edge" in rows[1]["reason"]
+    assert "origin equals destination" in rows[2]["reason"]
+    t1 = rows[0]
+    assert t1["modes"] == ["walk", "ebike", "walk"] and t1["transitions"] == 2
+    assert {"id", "status", "cost", "travel_time_s", "transitions", "modes", "legs",
+            "solve_ms"} <= set(t1)
+    assert {"mode", "from_edge", "to_edge", "edges", "from_hub", "to_hub", "distance_m",
+            "time_s", "energy_wh"} <= set(t1["legs"][1])
+    # the CLI's answer is the brute-force optimum for the profile it read
+    from ehubsim.hubs import load_layout
+
+    from .conftest import HubState, stock_of
+    hubs = load_layout(layout, grid_net)
+    prefs = Preferences.build(alpha={"walk": 2.0}, max_transitions=3)
+    want = grid_oracle.optimum(hubs, stock_of(HubState(hubs, grid_net.params)),
+                               ("x00", 10.0), ("-y43", 10.0), prefs)
+    assert abs(t1["cost"] - want) < 1e-3
+
+
+def test_bad_layout_is_an_error_exit(tmp_path, capsys):
+    layout = tmp_path / "hubs.yaml"
+    layout.write_text("hubs:\n  - id: a\n    edge: nope\n"
+                      "    modes: {ebike: {vehicles: 1, docks: 1}}\n")
+    od = tmp_path / "od.csv"
+    od.write_text("id,from_edge,to_edge\nt1,x00,x11\n")
+    rc = main(["route", str(NETS / "grid.net.xml"), "--hubs", str(layout), "--od", str(od)])
+    assert rc == 2
+    err = capsys.readouterr().err
+    assert "unknown edge" in err and "hubs[a].edge" in err and "nope" in err

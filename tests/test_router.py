@@ -1,0 +1,200 @@
+"""The exact router on hand-built nets: known optima, brute force, and leg recomputation."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from ehubsim.journey import Place, Status
+from ehubsim.modes import Mode
+from ehubsim.preferences import Preferences
+
+from .conftest import build, stock_of
+
+BIKE = Mode.EBIKE
+
+
+def range_layout(soc, docks_b=2):
+    return [
+        {"id": "hA", "edge": "e0", "pos": 400, "modes": {"ebike": {"vehicles": 1, "docks": 2,
+                                                                    "soc": soc}}},
+        {"id": "hB", "edge": "e2", "pos": 100, "modes": {"ebike": {"vehicles": 0,
+                                                                    "docks": docks_b}}},
+    ]
+
+
+ORIG, DEST = Place("e0", 300.0), Place("e2", 200.0)
+
+
+def check(oracle, hubs, state, router, o, d, prefs):
+    j = router.route(o, d, prefs)
+    want = oracle.optimum(hubs, stock_of(state), (o.edge, o.pos_m), (d.edge, d.pos_m), prefs)
+    if math.isinf(want):
+        assert j.status is Status.NO_JOURNEY
+        return j
+    assert j.status is Status.OK
+    oracle.recompute(j, prefs, {h.id: h for h in hubs})
+    assert math.isclose(j.cost, want, rel_tol=1e-6), (j.cost, want)
+    return j
+
+
+def test_full_battery_takes_the_fast_detour(range_net, range_oracle):
+    hubs, state, router = build(range_net, range_layout(0.9))
+    j = check(range_oracle, hubs, state, router, ORIG, DEST, Preferences())
+    assert j.modes == (Mode.WALK, BIKE, Mode.WALK)
+    assert j.legs[1].edges == ("e0", "d1", "d2", "e2")
+
+
+def test_range_binds_and_the_slower_shorter_ride_is_found(range_net, range_oracle):
+    # 1500 m of range: the 2.2 km detour does not fit, the 1.2 km slow street does
+    soc = 0.05 + 1.5 * 9.29 / 450
+    hubs, state, router = build(range_net, range_layout(soc))
+    j = check(range_oracle, hubs, state, router, ORIG, DEST, Preferences())
+    ride = j.legs[1]
+    assert ride.mode is BIKE and ride.edges == ("e0", "e1", "e2")
+    budget = range_net.params[BIKE].range_m(soc)
+    assert ride.distance_m <= budget
+    assert ride.energy_wh <= (soc - 0.05) * 450 + 1e-9
+
+
+def test_no_range_left_means_walking(range_net, range_oracle):
+    hubs, state, router = build(range_net, range_layout(0.06))
+    j = check(range_oracle, hubs, state, router, ORIG, DEST, Preferences())
+    assert j.modes == (Mode.WALK,)
+
+
+def test_full_docks_at_the_destination_hub(range_net, range_oracle):
+    hubs, state, router = build(range_net, range_layout(0.9, docks_b=0))
+    j = check(range_oracle, hubs, state, router, ORIG, DEST, Preferences())
+    assert j.modes == (Mode.WALK,)
+
+
+def test_ban_and_alpha(range_net, range_oracle):
+    hubs, state, router = build(range_net, range_layout(0.9))
+    j = check(range_oracle, hubs, state, router, ORIG, DEST, Preferences(banned=frozenset({BIKE})))
+    assert j.modes == (Mode.WALK,)
+    j = check(range_oracle, hubs, state, router, ORIG, DEST, Preferences({BIKE: 1e5}))
+    assert j.modes == (Mode.WALK,)
+    j = check(range_oracle, hubs, state, router, ORIG, DEST, Preferences({Mode.WALK: 3.0}))
+    assert j.modes == (Mode.WALK, BIKE, Mode.WALK)
+
+
+def test_walk_only_best_for_a_short_trip(range_net, range_oracle):
+    hubs, state, router = build(range_net, range_layout(0.9))
+    j = check(range_oracle, hubs, state, router, Place("e0", 300), Place("e0", 350),
+              Preferences())
+    assert j.modes == (Mode.WALK,) and math.isclose(j.legs[0].distance_m, 50.0)
+
+
+def test_no_journey_to_an_island(range_net):
+    _, _, router = build(range_net, range_layout(0.9))
+    j = router.route(Place("e0", 10), Place("z", 50), Preferences())
+    assert j.status is Status.NO_JOURNEY and not j.legs and j.reason
+
+
+def chain_layout():
+    # a: e-bikes only; m: e-bikes and e-scooters; b: e-scooters only
+    return [
+        {"id": "a", "edge": "x00", "pos": 20, "modes": {"ebike": {"vehicles": 2, "docks": 4}}},
+        {"id": "m", "edge": "x20", "pos": 100,
+         "modes": {"ebike": {"vehicles": 0, "docks": 4}, "escooter": {"vehicles": 2, "docks": 4}}},
+        {"id": "b", "edge": "-y43", "pos": 20, "modes": {"escooter": {"vehicles": 0, "docks": 4}}},
+    ]
+
+
+def test_tmax_two_versus_four(grid_net, grid_oracle):
+    hubs, state, router = build(grid_net, chain_layout())
+    o, d = Place("x00", 10), Place("-y43", 10)
+    j4 = check(grid_oracle, hubs, state, router, o, d, Preferences(max_transitions=4))
+    j2 = check(grid_oracle, hubs, state, router, o, d, Preferences(max_transitions=2))
+    assert j4.cost < j2.cost
+    assert j4.modes == (Mode.WALK, BIKE, Mode.ESCOOTER, Mode.WALK)
+    assert j2.transitions <= 2
+
+
+def test_a_hub_lacking_the_second_mode_cannot_change(grid_net, grid_oracle):
+    layout = chain_layout()
+    layout[1]["modes"].pop("escooter")
+    layout[1]["edge"] = "x20"
+    layout.append({"id": "m2", "edge": "x20", "pos": 150,
+                   "modes": {"escooter": {"vehicles": 2, "docks": 4}}})
+    hubs, state, router = build(grid_net, layout)
+    o, d = Place("x00", 10), Place("-y43", 10)
+    j = check(grid_oracle, hubs, state, router, o, d, Preferences(max_transitions=4))
+    for a, b in zip(j.legs, j.legs[1:], strict=False):
+        if a.mode.is_vehicle and b.mode.is_vehicle:
+            pytest.fail("direct vehicle change at a hub that lacks the second mode")
+
+
+def test_stock_change_updates_only_what_changed(grid_net, grid_oracle):
+    hubs, state, router = build(grid_net, chain_layout())
+    o, d = Place("x00", 10), Place("-y43", 10)
+    prefs = Preferences()
+    before = check(grid_oracle, hubs, state, router, o, d, prefs)
+    # empty the e-bike hub: the journey must change, and match brute force again
+    for _ in range(2):
+        state.take(0, BIKE)
+    after = check(grid_oracle, hubs, state, router, o, d, prefs)
+    assert BIKE not in after.modes and after.cost >= before.cost
+    state.dock(0, BIKE, "x", 0.9)
+    again = check(grid_oracle, hubs, state, router, o, d, prefs)
+    assert math.isclose(again.cost, before.cost, rel_tol=1e-9)
+
+
+def test_live_car_speeds(grid_net, grid_oracle):
+    layout = [
+        {"id": "c1", "edge": "x00", "pos": 50, "modes": {"ecar": {"vehicles": 1, "docks": 2}}},
+        {"id": "c2", "edge": "x34", "pos": 100, "modes": {"ecar": {"vehicles": 0, "docks": 2}}},
+    ]
+    hubs, state, router = build(grid_net, layout)
+    o, d = Place("x00", 40), Place("x34", 110)
+    prefs = Preferences(banned=frozenset({BIKE, Mode.ESCOOTER}))
+    free = check(grid_oracle, hubs, state, router, o, d, prefs)
+    assert Mode.ECAR in free.modes
+    speeds = {e: 1.0 for e in grid_net.edge_ids}
+    grid_net.update_speeds(speeds)
+    try:
+        j = router.route(o, d, prefs)
+        want = grid_oracle.optimum(hubs, stock_of(state), (o.edge, o.pos_m), (d.edge, d.pos_m),
+                                   prefs, car_speed=speeds)
+        assert math.isclose(j.cost, want, rel_tol=1e-6)
+        grid_oracle.recompute(j, prefs, {h.id: h for h in hubs}, car_speed=speeds)
+        assert j.cost > free.cost
+    finally:
+        grid_net.update_speeds(grid_net.lane_speed_mps[Mode.ECAR])
+
+
+def random_layout(net, rng, k):
+    edges = [e for i, e in enumerate(net.edge_ids)
+             if all(net.main_component[m][i] for m in Mode)]
+    layout = []
+    for n in range(k):
+        modes = {}
+        for m in ("ebike", "escooter", "ecar"):
+            if rng.random() < 0.6:
+                docks = int(rng.integers(0, 4))
+                veh = int(rng.integers(0, docks + 1))
+                modes[m] = {"vehicles": veh, "docks": docks,
+                            "soc": [float(x) for x in rng.choice([0.06, 0.1, 0.3, 1.0], veh)]}
+        if not modes:
+            modes["ebike"] = {"vehicles": 1, "docks": 2, "soc": 0.5}
+        e = edges[int(rng.integers(len(edges)))]
+        pos = float(rng.uniform(0, net.length_m[net.edge_index[e]]))
+        layout.append({"id": f"h{n}", "edge": e, "pos": pos, "modes": modes})
+    return layout
+
+
+@pytest.mark.parametrize("seed", range(12))
+def test_random_instances_match_brute_force(grid_net, grid_oracle, seed):
+    rng = np.random.default_rng(seed)
+    hubs, state, router = build(grid_net, random_layout(grid_net, rng, int(rng.integers(2, 6))))
+    walk_edges = [e for i, e in enumerate(grid_net.edge_ids) if grid_net.allows[Mode.WALK][i]]
+    for _ in range(6):
+        o_e, d_e = rng.choice(walk_edges, 2, replace=False)
+        o = Place(str(o_e), float(rng.uniform(0, grid_net.length_m[grid_net.edge_index[o_e]])))
+        d = Place(str(d_e), float(rng.uniform(0, grid_net.length_m[grid_net.edge_index[d_e]])))
+        prefs = Preferences({Mode.WALK: float(rng.choice([1.0, 2.0, 4.0]))},
+                            max_transitions=int(rng.choice([2, 3, 4])))
+        check(grid_oracle, hubs, state, router, o, d, prefs)

@@ -43,6 +43,9 @@ def _parser() -> argparse.ArgumentParser:
                    help="preference factor per mode (1 = neutral, 1e5 = not preferred)")
     r.add_argument("--profile", help="YAML profile with alpha, ban, max_transitions")
     r.add_argument("--out", help="write JSON lines here instead of standard output")
+    b = sub.add_parser("build-net", help="convert an osmnx edge-list CSV into a SUMO network")
+    b.add_argument("csv", help="edge list (u, v, key, highway, lanes, maxspeed, geometry, ...)")
+    b.add_argument("out", help="output .net.xml or .net.xml.gz")
     return p
 
 
@@ -93,6 +96,11 @@ def main(argv: list[str] | None = None) -> int:
     try:
         if args.command == "route":
             return cmd_route(args)
+        if args.command == "build-net":
+            from .osm_edges import build_net
+
+            print(f"wrote {build_net(args.csv, args.out)}")
+            return 0
     except EhubsimError as exc:
         print(f"ehubsim: error: {exc}", file=sys.stderr)
         return 2

@@ -47,6 +47,7 @@ from ._legs import change_time_s
 
 INF = math.inf
 _EPS = 1e-9
+_CHUNK = 16
 
 
 def _csr_min(src, dst, w, n) -> sp.csr_matrix:
@@ -65,7 +66,7 @@ class _RideTable:
     mode: Mode
     rows: np.ndarray        # hub indices offering the mode
     src_of_hub: np.ndarray  # hub index -> row of tdist/tpred (-1 if not offered)
-    tdist: np.ndarray       # (n_src, E) time from the end of the source edge to the end of e
+    loops: dict             # hub -> (time, last edge) of the fastest return to its own edge
     tpred: np.ndarray       # (n_src, E) predecessor edge on the fastest tree
     T: np.ndarray           # (k, k) fastest hub -> hub ride time, inf where impossible
     R: np.ndarray           # (k, k) T with the range of each pickup hub's best vehicle applied
@@ -203,16 +204,24 @@ class ExactRouter:
     def _setup_ride(self, mode: Mode, rows: np.ndarray) -> _RideTable:
         net = self.net
         src_edges, inv = np.unique(self.h_edge[rows], return_inverse=True)
-        tdist, tpred = dijkstra(net.ride_graph(mode), directed=True, indices=src_edges,
-                                return_predecessors=True)
         src_of_hub = np.full(self.k, -1, dtype=np.int64)
         src_of_hub[rows] = inv
         cost = net.edge_time_s(mode)
+        graph = net.ride_graph(mode)
         T = np.full((self.k, self.k), INF)
-        for n, a in enumerate(rows):
-            T[a, rows] = self._pair_values(mode, a, rows, tdist[inv[n]], cost)
+        tpred = np.empty((len(src_edges), net.n_edges), dtype=np.int32)
+        loops = {}
+        # chunks of sources: scipy allocates (chunk x E) outputs; small chunks stay in cache
+        for lo in range(0, len(src_edges), _CHUNK):
+            dist, pred = dijkstra(graph, directed=True, indices=src_edges[lo:lo + _CHUNK],
+                                  return_predecessors=True)
+            tpred[lo:lo + _CHUNK] = pred
+            for n in np.flatnonzero((inv >= lo) & (inv < lo + _CHUNK)):
+                a = int(rows[n])
+                T[a, rows] = self._pair_values(mode, a, rows, dist[inv[n] - lo], cost)
+                loops[a] = self._loop_cost(mode, int(self.h_edge[a]), dist[inv[n] - lo], cost)
         T[rows, rows] = INF
-        table = _RideTable(mode, rows, src_of_hub, tdist, tpred, T, T.copy(),
+        table = _RideTable(mode, rows, src_of_hub, loops, tpred, T, T.copy(),
                            net.speed_version, float(net.params[mode].speed_mps))
         for a in rows:
             self._apply_range(table, int(a))
@@ -300,8 +309,7 @@ class ExactRouter:
         end = eb
         tail = []
         if ea == eb:  # ride around the block back to the same edge
-            _, end = self._loop_cost(table.mode, ea, table.tdist[s],
-                                     self.net.edge_time_s(table.mode))
+            end = table.loops[a][1]
             tail = [eb]
         path = [end]
         while path[-1] != ea:

@@ -5,6 +5,7 @@ from __future__ import annotations
 import argparse
 import json
 import logging
+import statistics
 import sys
 
 from .errors import EhubsimError, ProfileError
@@ -71,6 +72,8 @@ def cmd_route(args) -> int:
     router = make_router(net, state, algorithm=args.algorithm)
     out = open(args.out, "w") if args.out else sys.stdout  # noqa: SIM115
     counts = {s: 0 for s in Status}
+    sequences: dict[str, int] = {}
+    solve_ms, travel_s = [], []
     try:
         for pair in pairs:
             if not pair.valid:
@@ -79,13 +82,24 @@ def cmd_route(args) -> int:
             else:
                 journey = router.route(pair.origin, pair.destination, prefs)
             counts[journey.status] += 1
+            if journey.ok:
+                key = " > ".join(m.value for m in journey.modes)
+                sequences[key] = sequences.get(key, 0) + 1
+                solve_ms.append(journey.solve_ms)
+                travel_s.append(journey.travel_time_s)
             out.write(json.dumps(journey.as_dict(pair.id)) + "\n")
     finally:
         if args.out:
             out.close()
     if args.out:
         summary = ", ".join(f"{n} {s}" for s, n in counts.items() if n)
-        print(f"routed {len(pairs)} O-D pairs with {router.name}: {summary} -> {args.out}")
+        print(f"routed {len(pairs)} O-D pairs over {len(hubs)} hubs with {router.name}: "
+              f"{summary} -> {args.out}")
+        if solve_ms:
+            print(f"  median travel time {statistics.median(travel_s) / 60:.1f} min, "
+                  f"median solve {statistics.median(solve_ms):.3f} ms per query")
+            for key, n in sorted(sequences.items(), key=lambda kv: (-kv[1], kv[0]))[:8]:
+                print(f"  {n / len(solve_ms):6.1%}  {key}")
     return 0
 
 

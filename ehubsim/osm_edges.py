@@ -137,6 +137,6 @@ def build_net(csv_path: str | Path, out: str | Path) -> Path:
 
 
 def strip_header(text: str) -> str:
-    """Drop netconvert's 'generated on <date>' comment (and its temporary paths), so that the
+    """Drop SUMO tools' 'generated on <date>' comments (and the paths in them), so that the
     same input always gives the same bytes."""
-    return re.sub(r"<!-- generated on.*?-->\n\n?", "", text, count=1, flags=re.S)
+    return re.sub(r"<!-- generated on.*?-->\n\n?", "", text, flags=re.S)

@@ -62,3 +62,16 @@ def test_bad_layout_is_an_error_exit(tmp_path, capsys):
     assert rc == 2
     err = capsys.readouterr().err
     assert "unknown edge" in err and "hubs[a].edge" in err and "nope" in err
+
+
+def test_the_readme_example_runs(tmp_path):
+    from .conftest import ROOT
+
+    out = tmp_path / "grid.jsonl"
+    data = ROOT / "tests" / "data"
+    rc = main(["route", str(NETS / "grid.net.xml"), "--hubs", str(data / "grid_hubs.yaml"),
+               "--od", str(data / "grid_od.csv"), "--alpha", "walk=2", "--out", str(out)])
+    assert rc == 0
+    rows = {r["id"]: r for r in map(json.loads, out.read_text().splitlines())}
+    assert rows["long"]["status"] == "ok" and rows["long"]["transitions"] >= 2
+    assert rows["bad"]["status"] == "invalid"

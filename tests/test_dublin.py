@@ -18,7 +18,7 @@ from ehubsim.osm_edges import build_net
 from .conftest import ROOT
 
 DUBLIN = ROOT / "sumo_scenarios" / "dublin_cc"
-DATA = ROOT.parent / "shared" / "data" / "dublin"
+DATA = DUBLIN / "source"  # copied from shared/data/dublin with its licence
 LAYOUTS = sorted((ROOT / "hub_layouts").glob("dublin_bikes_*.yaml"))
 
 

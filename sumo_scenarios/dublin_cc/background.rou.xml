@@ -1,41 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-14 20:13:45.789499 by Eclipse SUMO randomTrips.py v1.28.0
-<configuration>
-    <net-file value="/work/main/sumo_scenarios/dublin_cc/dcc.net.xml.gz"/>
-    <output-trip-file value="/work/main/sumo_scenarios/dublin_cc/background.trips.xml"/>
-    <route-file value="/work/main/sumo_scenarios/dublin_cc/background.rou.xml"/>
-    <prefix value="bg"/>
-    <vehicle-class value="passenger"/>
-    <fringe-factor value="5"/>
-    <seed value="2024"/>
-    <min-distance value="800.0"/>
-    <period value="2.0"/>
-</configuration>
--->
-
-<!-- generated on 2026-12-14T20:13:41.083252+00:00 by Eclipse SUMO duarouter 1.28.0
-<duarouterConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/duarouterConfiguration.xsd">
-
-    <input>
-        <net-file value="/work/main/sumo_scenarios/dublin_cc/dcc.net.xml.gz"/>
-        <route-files value="/work/main/sumo_scenarios/dublin_cc/background.trips.xml"/>
-    </input>
-
-    <output>
-        <output-file value="/work/main/sumo_scenarios/dublin_cc/background.rou.xml"/>
-        <alternatives-output value="NUL"/>
-    </output>
-
-    <report>
-        <no-warnings value="true"/>
-        <ignore-errors value="true"/>
-        <no-step-log value="true"/>
-    </report>
-
-</duarouterConfiguration>
--->
-
 <routes xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/routes_file.xsd">
     <vType id="bg_passenger" vClass="passenger"/>
     <vehicle id="bg0" type="bg_passenger" depart="0.00">

@@ -1,6 +1,6 @@
 """Rebuild the Dublin City Centre scenario from ../shared/data (see README.md here).
 
-    python sumo_scenarios/dublin_cc/build_scenario.py [--data ../shared/data] [--seed 2024]
+    python sumo_scenarios/dublin_cc/build_scenario.py [--data DIR] [--seed 2024]
 
 Writes, in this folder: dcc.net.xml.gz, background.rou.xml, dcc.sumocfg, od_pairs.csv,
 demand.yaml; and hub_layouts/dublin_bikes_{10,20,50,100,200,300}.yaml at the project root.
@@ -24,7 +24,7 @@ import yaml
 
 from ehubsim.modes import Mode
 from ehubsim.network import Network
-from ehubsim.osm_edges import build_net
+from ehubsim.osm_edges import build_net, strip_header
 
 HERE = Path(__file__).resolve().parent
 ROOT = HERE.parent.parent
@@ -128,18 +128,19 @@ def od_pairs(net: Network, rng, n=500) -> list[tuple]:
 
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__)
-    ap.add_argument("--data", default=str(ROOT.parent / "shared" / "data"))
+    ap.add_argument("--data", default=str(HERE / "source"),
+                    help="folder with dcc_osm_edges.csv and dublinbikes_stations.json")
     ap.add_argument("--seed", type=int, default=2024)
     args = ap.parse_args(argv)
     data = Path(args.data)
     rng = np.random.default_rng(args.seed)
 
-    build_net(data / "dublin" / "dcc_osm_edges.csv", NET)
+    build_net(data / "dcc_osm_edges.csv", NET)
     net = Network(NET)
     for mode, share in net.component_shares().items():
         print(f"{mode}: {share:.2%} of edges in the largest strongly connected component")
 
-    stations = json.loads((data / "dublin" / "dublinbikes_stations.json").read_text())
+    stations = json.loads((data / "dublinbikes_stations.json").read_text())
     real = station_hubs(net, stations, rng)
     layouts = ROOT / "hub_layouts"
     layouts.mkdir(exist_ok=True)
@@ -169,6 +170,8 @@ def main(argv=None) -> int:
                     "-e", "3600", "-p", "2.0", "--seed", str(args.seed), "--fringe-factor", "5",
                     "--min-distance", "800", "--vehicle-class", "passenger",
                     "--prefix", "bg", "--validate"], check=True, capture_output=True)
+    routes = HERE / "background.rou.xml"
+    routes.write_text(strip_header(routes.read_text()))
     (HERE / "background.trips.xml").unlink()
     for f in HERE.glob("background.rou.alt.xml"):
         f.unlink()

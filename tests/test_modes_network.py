@@ -1,0 +1,87 @@
+"""Mode defaults against the measured data; network speeds; O-D files."""
+
+from __future__ import annotations
+
+import csv
+import statistics
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import ehubsim
+from ehubsim.demand import read_od
+from ehubsim.errors import InputError, ODError
+from ehubsim.modes import DEFAULT_PARAMS, Mode, mode_params
+
+DATA = Path(ehubsim.__file__).parent / "data" / "emobility"
+
+
+def column(name, field):
+    with (DATA / name).open(newline="") as fh:
+        return [float(r[field]) for r in csv.DictReader(fh) if (r.get(field) or "").strip()]
+
+
+def test_ebike_and_escooter_defaults_are_the_measured_medians():
+    bike_whkm = column("ebike_trip_summary.csv", "Wh/km")
+    bike_kmh = column("ebike_trip_summary.csv", "Avg Speed(Km/h)")
+    scoot_whkm = column("escooter_trip_summary.csv", "wh/km")
+    scoot_mps = column("escooter_trip_summary.csv", "average_speed (m/s)")
+    assert DEFAULT_PARAMS[Mode.EBIKE].energy_wh_per_km == pytest.approx(
+        statistics.median(bike_whkm), abs=0.01)
+    assert DEFAULT_PARAMS[Mode.EBIKE].speed_mps == pytest.approx(
+        statistics.median(bike_kmh) / 3.6, abs=0.01)
+    assert DEFAULT_PARAMS[Mode.ESCOOTER].energy_wh_per_km == pytest.approx(
+        statistics.median(scoot_whkm), abs=0.01)
+    assert DEFAULT_PARAMS[Mode.ESCOOTER].speed_mps == pytest.approx(
+        statistics.median(scoot_mps), abs=0.01)
+    assert min(scoot_mps) <= DEFAULT_PARAMS[Mode.ESCOOTER].speed_mps <= 20 / 3.6
+
+
+def test_mode_overrides_are_validated():
+    p = mode_params({"escooter": {"vclass": "bicycle", "speed_mps": 5}})
+    assert p[Mode.ESCOOTER].vclass == "bicycle" and p[Mode.ESCOOTER].speed_mps == 5.0
+    with pytest.raises(InputError, match=r"modes\.ebike\.wheels"):
+        mode_params({"ebike": {"wheels": 2}})
+    with pytest.raises(InputError, match=r"modes\.ebike\.speed_mps"):
+        mode_params({"ebike": {"speed_mps": -1}})
+
+
+def test_live_speeds_by_mapping_and_array(grid_net):
+    before = grid_net.edge_time_s(Mode.ECAR).copy()
+    version = grid_net.speed_version
+    try:
+        grid_net.update_speeds({"x00": 2.0, "unknown": 5.0, "x10": float("nan")})
+        i, j = grid_net.edge_index["x00"], grid_net.edge_index["x10"]
+        after = grid_net.edge_time_s(Mode.ECAR)
+        assert after[i] == pytest.approx(grid_net.length_m[i] / 2.0)
+        assert after[j] == before[j]
+        graph = grid_net.ride_graph(Mode.ECAR)
+        assert np.allclose(graph.data, after[graph.indices])  # updated in place, no rebuild
+        grid_net.update_speeds(np.zeros(grid_net.n_edges))  # jammed: floor, not closed
+        assert np.isfinite(grid_net.edge_time_s(Mode.ECAR)[grid_net.allows[Mode.ECAR]]).all()
+        assert grid_net.speed_version == version + 2
+        with pytest.raises(ValueError, match="shape"):
+            grid_net.update_speeds([1.0, 2.0])
+    finally:
+        grid_net.update_speeds(grid_net.lane_speed_mps[Mode.ECAR])
+
+
+def test_od_lonlat_rows_snap_and_bad_files_fail(tmp_path, grid_net, range_net):
+    geo = tmp_path / "geo.csv"
+    geo.write_text("id,from_lon,from_lat,to_lon,to_lat\n"
+                   "a,-6.2695,53.3405,-6.2620,53.3460\nb,-6.27,999,-6.26,53.34\n")
+    pairs = read_od(geo, grid_net)
+    assert pairs[0].valid and grid_net.allows[Mode.WALK][grid_net.edge_index[pairs[0].origin.edge]]
+    assert not pairs[1].valid and "out of range" in pairs[1].reason
+    with pytest.raises(ODError, match="projection"):
+        read_od(geo, range_net)
+    bad = tmp_path / "bad.csv"
+    bad.write_text("id,origin,destination\n1,a,b\n")
+    with pytest.raises(ODError, match="header") as err:
+        read_od(bad, grid_net)
+    assert err.value.file == str(bad)
+    island = tmp_path / "island.csv"
+    island.write_text("id,from_edge,to_edge,from_pos\n1,e0,z,\n2,e0,e2,9999\n")
+    rows = read_od(island, range_net)
+    assert "not connected" in rows[0].reason and "beyond" in rows[1].reason

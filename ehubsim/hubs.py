@@ -25,8 +25,8 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
-import yaml
 
+from ._yaml import read_yaml
 from .errors import LayoutError
 from .modes import VEHICLE_MODES, Mode, ModeParams
 from .network import Network
@@ -81,14 +81,7 @@ def load_layout(path: str | Path, network: Network) -> list[Hub]:
         naming the file, hub id, field and value of the first problem found.
     """
     path = Path(path)
-    if not path.is_file():
-        raise LayoutError("hub layout file not found", file=path)
-    try:
-        doc = yaml.safe_load(path.read_text())
-    except yaml.YAMLError as exc:
-        raise LayoutError(f"not valid YAML: {exc}", file=path) from exc
-    if doc is None:
-        raise LayoutError("hub layout file is empty", file=path)
+    doc = read_yaml(path, LayoutError, "hub layout")
     if not isinstance(doc, Mapping) or set(doc) - {"hubs"}:
         raise LayoutError("a layout is a mapping with the single key 'hubs'", file=path,
                           field="(top level)", value=sorted(doc) if isinstance(doc, Mapping)

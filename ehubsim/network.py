@@ -178,10 +178,6 @@ class Network:
         """The same edge graph weighted by the length (m) of the arc's target edge."""
         return self._edge_graph(mode, self.length_m)
 
-    def ride_arcs(self, mode: Mode) -> tuple[np.ndarray, np.ndarray]:
-        """(from edge, to edge) index arrays of a vehicle mode's connections."""
-        return self._arcs[mode]
-
     def walk_arcs(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Undirected junction arcs (u, v, length_m) of the walking graph."""
         return self._walk_u, self._walk_v, self._walk_len
@@ -189,11 +185,6 @@ class Network:
     def walk_edge_between(self, u: int, v: int) -> int:
         """Index of the shortest pedestrian edge joining junctions u and v."""
         return self.walk_pair_edge[(min(u, v), max(u, v))]
-
-    def time_proportional_to_length(self, mode: Mode) -> bool:
-        """True when every edge of the mode is ridden at the same speed (fastest = shortest)."""
-        speed = self.ride_speed_mps(mode)[self.allows[mode]]
-        return bool(speed.size == 0 or np.ptp(speed) <= 1e-9 * max(speed.max(), 1.0))
 
     # ------------------------------------------------------------ live speeds
     def update_speeds(self, speeds: Mapping[str, float] | Sequence[float] | np.ndarray) -> None:
@@ -250,9 +241,6 @@ class Network:
                 for m in Mode}
 
     # --------------------------------------------------------------- snapping
-    def edge_id(self, index: int) -> str:
-        return self.edge_ids[index]
-
     def index_of(self, edge_id: str) -> int | None:
         return self.edge_index.get(edge_id)
 
@@ -262,10 +250,6 @@ class Network:
                                file=file, field=field, value=(lon, lat))
         x, y = self._net.convertLonLat2XY(lon, lat)
         return float(x), float(y)
-
-    def xy_to_lonlat(self, x: float, y: float) -> tuple[float, float]:
-        lon, lat = self._net.convertXY2LonLat(x, y)
-        return float(lon), float(lat)
 
     def _segment_table(self):
         if self._segments is None:
@@ -307,16 +291,6 @@ class Network:
         """(E, 2) arrays of the from- and to-junction coordinates of every edge."""
         xy = np.array([self._net.getNode(n).getCoord()[:2] for n in self.node_ids], dtype=float)
         return xy[self.from_node], xy[self.to_node]
-
-    def min_length_ratio(self, mode: Mode = Mode.WALK) -> float:
-        """min over the mode's edges of length / straight-line distance of its junctions (<= 1
-        on ordinary nets); scales a straight-line lower bound so that it stays a lower bound."""
-        a, b = self.edge_endpoints_xy()
-        straight = np.hypot(*(b - a).T)
-        ok = self.allows[mode] & (straight > 0)
-        if not ok.any():
-            return 1.0
-        return float(min(1.0, np.min(self.length_m[ok] / straight[ok])))
 
     def __repr__(self) -> str:
         return f"Network({self.path.name!r}, edges={self.n_edges}, junctions={self.n_nodes})"

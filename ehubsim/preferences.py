@@ -7,8 +7,7 @@ from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
 
-import yaml
-
+from ._yaml import read_yaml
 from .errors import ProfileError
 from .modes import Mode
 
@@ -102,12 +101,4 @@ def profile_from_mapping(doc, *, file=None, where: str = "") -> Preferences:
 def load_profile(path: str | Path) -> Preferences:
     """Read a profile YAML file (keys ``alpha``, ``ban``, ``max_transitions``)."""
     path = Path(path)
-    if not path.is_file():
-        raise ProfileError("profile file not found", file=path)
-    try:
-        doc = yaml.safe_load(path.read_text())
-    except yaml.YAMLError as exc:
-        raise ProfileError(f"not valid YAML: {exc}", file=path) from exc
-    if doc is None:
-        raise ProfileError("profile file is empty", file=path)
-    return profile_from_mapping(doc, file=path)
+    return profile_from_mapping(read_yaml(path, ProfileError, "profile"), file=path)

@@ -270,7 +270,7 @@ class ExactRouter:
             return
         suspect = np.flatnonzero(np.isfinite(row) & (row * table.vmax > budget + _EPS))
         if suspect.size:
-            fast_len = self._fast_lengths(table, a, suspect)
+            fast_len = np.array([self._path_length(table, a, int(b)) for b in suspect])
             over = suspect[fast_len > budget + _EPS]
             if over.size:
                 min_len = self._min_lengths(mode, a)[over]
@@ -284,11 +284,8 @@ class ExactRouter:
                             self._special[(mode, a, int(b))] = found
         table.R[a] = row
 
-    def _fast_lengths(self, table: _RideTable, a: int, cols: np.ndarray) -> np.ndarray:
-        """Length (m) of the fastest ride path from hub a to each hub in ``cols``."""
-        return np.array([self._path_length(table, a, int(b)) for b in cols])
-
     def _path_length(self, table, a, b) -> float:
+        """Length (m) of the fastest ride path from hub a to hub b."""
         edges = self._fast_path(table, a, b)
         net = self.net
         if len(edges) == 1:

@@ -7,6 +7,7 @@ import json
 import logging
 import statistics
 import sys
+from pathlib import Path
 
 from .errors import EhubsimError, ProfileError
 from .hubs import HubState, load_layout
@@ -16,6 +17,8 @@ from .preferences import Preferences, load_profile
 from .routing import Algorithm, make_router
 
 log = logging.getLogger("ehubsim")
+DEFAULT_SCENARIO = Path(__file__).resolve().parent.parent / "sumo_scenarios" / "dublin_cc" / \
+    "scenario.yaml"
 
 
 def _alpha(text: str) -> tuple[str, float]:
@@ -44,6 +47,11 @@ def _parser() -> argparse.ArgumentParser:
                    help="preference factor per mode (1 = neutral, 1e5 = not preferred)")
     r.add_argument("--profile", help="YAML profile with alpha, ban, max_transitions")
     r.add_argument("--out", help="write JSON lines here instead of standard output")
+    run = sub.add_parser("run", help="run a closed-loop scenario in SUMO")
+    run.add_argument("scenario", nargs="?", default=str(DEFAULT_SCENARIO),
+                     help="scenario YAML (default: Dublin City Centre, one hour)")
+    run.add_argument("--gui", action="store_true", help="run sumo-gui, hubs shown with stock")
+    run.add_argument("--no-progress", action="store_true", help="no progress bar")
     b = sub.add_parser("build-net", help="convert an osmnx edge-list CSV into a SUMO network")
     b.add_argument("csv", help="edge list (u, v, key, highway, lanes, maxspeed, geometry, ...)")
     b.add_argument("out", help="output .net.xml or .net.xml.gz")
@@ -103,6 +111,29 @@ def cmd_route(args) -> int:
     return 0
 
 
+def cmd_run(args) -> int:
+    from .plugin import run
+    from .scenario import load_scenario
+
+    scenario = load_scenario(args.scenario)
+    summary = run(scenario, gui=args.gui or None, progress=not args.no_progress)
+    s = summary
+    print(f"{scenario.path.name}: {s['travellers']} travellers, {s['completed']} completed "
+          f"({(s['completion_rate'] or 0):.1%}), {s['failed']} failed, "
+          f"{s['teleported']} teleported; {s['replans']} replans, {s['stockouts']} stock-outs, "
+          f"{s['full_dock_events']} full docks")
+    p, r = s["planned_travel_time_s"]["median"], s["realised_travel_time_s"]["median"]
+    if p and r:
+        print(f"  median travel time planned {p / 60:.1f} min, realised {r / 60:.1f} min")
+    print("  mode shares (travellers using the mode): " + ", ".join(
+        f"{m} {v:.0%}" for m, v in s["mode_shares"].items()))
+    print(f"  router: {s['router_ms']['routings']} routings, median "
+          f"{s['router_ms']['median']} ms; SUMO stepping {s.get('sumo_step_s')} s, plugin "
+          f"{s.get('plugin_s')} s")
+    print(f"  ledger: {scenario.output}/trips.csv, hub_series.csv, summary.json")
+    return 0
+
+
 def main(argv: list[str] | None = None) -> int:
     args = _parser().parse_args(argv)
     logging.basicConfig(level=logging.INFO if args.verbose else logging.WARNING,
@@ -110,6 +141,8 @@ def main(argv: list[str] | None = None) -> int:
     try:
         if args.command == "route":
             return cmd_route(args)
+        if args.command == "run":
+            return cmd_run(args)
         if args.command == "build-net":
             from .osm_edges import build_net
 

@@ -128,3 +128,70 @@ def _geo_place(network: Network, row, side: str) -> Place:
     x, y = network.lonlat_to_xy(lon, lat)
     snap = network.snap(x, y, (Mode.WALK,))
     return Place(snap.edge, snap.pos_m)
+
+
+@dataclass(frozen=True)
+class TravellerSpec:
+    """A traveller due to enter the simulation."""
+
+    id: str
+    depart_s: float
+    origin: Place
+    destination: Place
+    profile: str
+
+
+def travellers(scenario, network: Network) -> list[TravellerSpec]:
+    """Every traveller of the run, in departure order, drawn from the scenario's seed.
+
+    Rates give a Poisson process per period; each arrival takes an O-D pair uniformly and a
+    profile by the profiles' shares. A trips file gives the travellers explicitly (a missing
+    ``profile`` is drawn). All draws happen here, before SUMO starts, from one generator.
+    """
+    import numpy as np
+
+    from .errors import ScenarioError
+
+    rng = np.random.default_rng(scenario.seed)
+    names = [p.name for p in scenario.profiles]
+    shares = np.array([p.share for p in scenario.profiles])
+    out: list[TravellerSpec] = []
+    if scenario.trips is not None:
+        with scenario.trips.open(newline="") as fh:
+            rows = list(csv.DictReader(fh))
+        for n, row in enumerate(rows, start=2):
+            try:
+                o = check_place(network, row["from_edge"], _opt(row.get("from_pos")), "from")
+                d = check_place(network, row["to_edge"], _opt(row.get("to_pos")), "to")
+            except ValueError as exc:
+                raise ScenarioError(str(exc), file=scenario.trips, field=f"line {n}",
+                                    value=row.get("id")) from None
+            prof = (row.get("profile") or "").strip() or names[rng.choice(len(names), p=shares)]
+            if prof not in names:
+                raise ScenarioError(f"unknown profile; expected one of {names}",
+                                    file=scenario.trips, field=f"line {n}: profile", value=prof)
+            out.append(TravellerSpec(row["id"], float(row["depart_s"]), o, d, prof))
+        return sorted(out, key=lambda t: (t.depart_s, t.id))
+    pairs = read_od(scenario.od, network)
+    for n, pair in enumerate(pairs):
+        if not pair.valid:
+            raise ScenarioError(f"invalid O-D pair: {pair.reason}", file=scenario.od,
+                                field=f"row {n + 1}", value=pair.id)
+    count = 0
+    for rate in scenario.rates:
+        t = rate.begin_s
+        while rate.per_hour > 0:
+            t += rng.exponential(3600.0 / rate.per_hour)
+            if t >= rate.end_s:
+                break
+            pair = pairs[int(rng.integers(len(pairs)))]
+            prof = names[int(rng.choice(len(names), p=shares))]
+            out.append(TravellerSpec(f"t{count:05d}", round(float(t), 3), pair.origin,
+                                     pair.destination, prof))
+            count += 1
+    return out
+
+
+def _opt(value):
+    value = (value or "").strip()
+    return float(value) if value else None

@@ -490,6 +490,22 @@ class ExactRouter:
         return Journey(Status.OK, tuple(legs), cost, travel, self.name, True,
                        (time.perf_counter() - t_start) * 1e3)
 
+    def nearest_dock(self, mode: Mode, hub: int, soc: float) -> Leg | None:
+        """The fastest ride from ``hub`` to another hub of ``mode`` with a free dock, within
+        the range of a vehicle at ``soc``; None if there is none."""
+        self.refresh()
+        table = self._ride.get(mode)
+        if table is None or table.src_of_hub[hub] < 0:
+            return None
+        budget = self.net.params[mode].range_m(soc)
+        times = np.where(self.state.free_docks[mode] > 0, table.T[hub], INF)
+        for b in np.argsort(times, kind="stable"):
+            if not math.isfinite(times[b]):
+                return None
+            if self._path_length(table, hub, int(b)) <= budget + _EPS:
+                return self._ride_leg(mode, hub, int(b))
+        return None
+
     # ------------------------------------------------------------ reconstruction
     def _legs(self, final, layers, origin: Place, destination: Place, eo: int, ed: int):
         _, t, hub, mode = final

@@ -1,0 +1,278 @@
+"""The scenario file of a closed-loop run: loading, validation, defaults.
+
+Paths are relative to the scenario file. Every field (defaults in brackets)::
+
+    sumo:
+      config: ../sumo_scenarios/dublin_cc/dcc.sumocfg   # required: the SUMO configuration
+      end_s: 3600               # [the config's end, else 3600] when the run stops
+      gui: false                # [false] run sumo-gui (through traci), hubs shown with stock
+      args: []                  # [] extra SUMO command-line arguments
+    hubs: ../hub_layouts/dublin_bikes_100.yaml          # required: a hub layout
+    demand:                     # required: rates over O-D pairs, or an explicit trips file
+      od: ../sumo_scenarios/dublin_cc/od_pairs.csv       # O-D pairs (see `ehubsim route`)
+      rates:                    # travellers per hour, piecewise constant, Poisson arrivals
+        - {begin_s: 0, end_s: 3600, per_hour: 2000}
+      # or  trips: trips.csv    # id,depart_s,from_edge,to_edge[,from_pos,to_pos][,profile]
+    profiles:                   # [one neutral profile] preference mix, shares sum to 1
+      - {name: neutral, share: 0.7}
+      - {name: walker, share: 0.3, alpha: {walk: 0.8}, ban: [ecar], max_transitions: 2}
+    router:
+      algorithm: exact          # [exact]
+      speed_interval_s: 60      # [60] how often live car speeds are read from SUMO
+    policies:
+      reservation: {ebike: none, escooter: none, ecar: hold}   # [none] hold | none, per mode
+      charge_interval_s: 60     # [60] how often docked vehicles recharge
+      series_interval_s: 60     # [60] how often the hub time series is written
+    modes: {}                   # [defaults] per-mode parameter overrides (see ehubsim.modes)
+    seed: 42                    # [0] drives every random draw of the run
+    output: ../out/run          # [out/<scenario name>] folder for the ledger
+
+Every problem is a :class:`ScenarioError` naming the file, field and value, raised before SUMO
+starts.
+"""
+
+from __future__ import annotations
+
+import csv
+import math
+import xml.etree.ElementTree as ET
+from collections.abc import Mapping
+from dataclasses import dataclass
+from pathlib import Path
+
+from ._yaml import read_yaml
+from .errors import InputError, ScenarioError
+from .modes import VEHICLE_MODES, Mode, ModeParams, mode_params
+from .preferences import Preferences, profile_from_mapping
+from .routing import Algorithm
+
+_TOP = {"sumo", "hubs", "demand", "profiles", "router", "policies", "modes", "seed", "output"}
+_SUMO = {"config", "end_s", "gui", "args"}
+_DEMAND = {"od", "rates", "trips"}
+_ROUTER = {"algorithm", "speed_interval_s"}
+_POLICIES = {"reservation", "charge_interval_s", "series_interval_s"}
+HOLD, NO_HOLD = "hold", "none"
+
+
+@dataclass(frozen=True)
+class Profile:
+    name: str
+    share: float
+    prefs: Preferences
+
+
+@dataclass(frozen=True)
+class Rate:
+    begin_s: float
+    end_s: float
+    per_hour: float
+
+
+@dataclass(frozen=True)
+class Scenario:
+    """A validated scenario; paths are absolute."""
+
+    path: Path
+    sumo_config: Path
+    net_file: Path
+    end_s: float
+    gui: bool
+    sumo_args: tuple[str, ...]
+    hubs: Path
+    od: Path | None
+    rates: tuple[Rate, ...]
+    trips: Path | None
+    profiles: tuple[Profile, ...]
+    algorithm: Algorithm
+    speed_interval_s: float
+    reservation: Mapping[Mode, str]
+    charge_interval_s: float
+    series_interval_s: float
+    params: Mapping[Mode, ModeParams]
+    seed: int
+    output: Path
+
+
+def _err(msg, path, fld, value=None):
+    return ScenarioError(msg, file=path, field=fld, value=value)
+
+
+def _keys(doc, allowed, path, where):
+    if not isinstance(doc, Mapping):
+        raise _err("must be a mapping", path, where, doc)
+    unknown = set(doc) - allowed
+    if unknown:
+        key = sorted(unknown)[0]
+        raise _err(f"unknown key; expected some of {sorted(allowed)}", path,
+                   f"{where}.{key}" if where else key, key)
+
+
+def _file(doc, key, base, path, where) -> Path:
+    value = doc.get(key)
+    if not isinstance(value, str) or not value:
+        raise _err("must be a file path", path, where, value)
+    p = (base / value).resolve()
+    if not p.is_file():
+        raise _err("file not found", path, where, value)
+    return p
+
+
+def _number(value, path, where, *, positive=False, minimum=0.0):
+    if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
+        raise _err("must be a finite number", path, where, value)
+    if value < minimum or (positive and value <= 0):
+        raise _err(f"must be {'>' if positive else '>='} {minimum}", path, where, value)
+    return float(value)
+
+
+def load_scenario(path: str | Path) -> Scenario:
+    """Read and validate a scenario file (see the module docstring for the format)."""
+    path = Path(path).resolve()
+    doc = read_yaml(path, ScenarioError, "scenario")
+    _keys(doc, _TOP, path, "")
+    base = path.parent
+    for req in ("sumo", "hubs", "demand"):
+        if req not in doc:
+            raise _err("missing", path, req)
+
+    sumo = doc["sumo"]
+    _keys(sumo, _SUMO, path, "sumo")
+    cfg = _file(sumo, "config", base, path, "sumo.config")
+    net_file, cfg_end = _read_sumocfg(cfg, path)
+    end_s = _number(sumo.get("end_s", cfg_end or 3600), path, "sumo.end_s", positive=True)
+    gui = sumo.get("gui", False)
+    if not isinstance(gui, bool):
+        raise _err("must be true or false", path, "sumo.gui", gui)
+    args = sumo.get("args", [])
+    if not isinstance(args, list) or not all(isinstance(a, str) for a in args):
+        raise _err("must be a list of strings", path, "sumo.args", args)
+
+    hubs = _file(doc, "hubs", base, path, "hubs")
+
+    demand = doc["demand"]
+    _keys(demand, _DEMAND, path, "demand")
+    if ("trips" in demand) == ("od" in demand or "rates" in demand):
+        raise _err("give either od + rates, or trips", path, "demand", sorted(demand))
+    od = trips = None
+    rates: list[Rate] = []
+    if "trips" in demand:
+        trips = _file(demand, "trips", base, path, "demand.trips")
+        _check_trips(trips, path)
+    else:
+        od = _file(demand, "od", base, path, "demand.od")
+        raw = demand.get("rates")
+        if not isinstance(raw, list) or not raw:
+            raise _err("must be a non-empty list of {begin_s, end_s, per_hour}", path,
+                       "demand.rates", raw)
+        for n, r in enumerate(raw):
+            where = f"demand.rates[{n}]"
+            _keys(r, {"begin_s", "end_s", "per_hour"}, path, where)
+            for key in ("begin_s", "end_s", "per_hour"):
+                if key not in r:
+                    raise _err("missing", path, f"{where}.{key}")
+            b = _number(r["begin_s"], path, f"{where}.begin_s")
+            e = _number(r["end_s"], path, f"{where}.end_s")
+            if e <= b:
+                raise _err("end_s must be after begin_s", path, f"{where}.end_s", r["end_s"])
+            rates.append(Rate(b, e, _number(r["per_hour"], path, f"{where}.per_hour")))
+
+    profiles_doc = doc.get("profiles", [{"name": "neutral", "share": 1.0}])
+    if not isinstance(profiles_doc, list) or not profiles_doc:
+        raise _err("must be a non-empty list", path, "profiles", profiles_doc)
+    profiles = []
+    for n, p in enumerate(profiles_doc):
+        where = f"profiles[{n}]"
+        _keys(p, {"name", "share", "alpha", "ban", "max_transitions"}, path, where)
+        name = p.get("name")
+        if not isinstance(name, str) or not name:
+            raise _err("must be a name", path, f"{where}.name", name)
+        share = _number(p.get("share"), path, f"{where}.share", positive=True)
+        body = {k: v for k, v in p.items() if k not in ("name", "share")}
+        try:
+            prefs = profile_from_mapping(body, file=path, where=where)
+        except InputError as exc:
+            raise ScenarioError(str(exc).split(" (file")[0], file=path, field=exc.field,
+                                value=exc.value) from None
+        profiles.append(Profile(name, share, prefs))
+    if len({p.name for p in profiles}) != len(profiles):
+        raise _err("profile names must be unique", path, "profiles",
+                   [p.name for p in profiles])
+    total = sum(p.share for p in profiles)
+    if not math.isclose(total, 1.0, abs_tol=1e-6):
+        raise _err("profile shares must sum to 1", path, "profiles", round(total, 6))
+
+    router = doc.get("router", {})
+    _keys(router, _ROUTER, path, "router")
+    try:
+        algorithm = Algorithm(router.get("algorithm", "exact"))
+    except ValueError:
+        raise _err(f"unknown algorithm; expected one of {[a.value for a in Algorithm]}", path,
+                   "router.algorithm", router.get("algorithm")) from None
+    speed_iv = _number(router.get("speed_interval_s", 60), path, "router.speed_interval_s",
+                       positive=True)
+
+    pol = doc.get("policies", {})
+    _keys(pol, _POLICIES, path, "policies")
+    res_doc = pol.get("reservation", {})
+    if isinstance(res_doc, str):
+        res_doc = dict.fromkeys((m.value for m in VEHICLE_MODES), res_doc)
+    _keys(res_doc, {m.value for m in VEHICLE_MODES}, path, "policies.reservation")
+    reservation = {}
+    for m in VEHICLE_MODES:
+        value = res_doc.get(m.value, NO_HOLD)
+        if value not in (HOLD, NO_HOLD):
+            raise _err(f"must be '{HOLD}' or '{NO_HOLD}'", path, f"policies.reservation.{m}",
+                       value)
+        reservation[m] = value
+    charge_iv = _number(pol.get("charge_interval_s", 60), path, "policies.charge_interval_s",
+                        positive=True)
+    series_iv = _number(pol.get("series_interval_s", 60), path, "policies.series_interval_s",
+                        positive=True)
+
+    try:
+        params = mode_params(doc.get("modes") or {}, file=path)
+    except InputError as exc:
+        raise ScenarioError(str(exc).split(" (file")[0], file=path, field=exc.field,
+                            value=exc.value) from None
+    seed = doc.get("seed", 0)
+    if isinstance(seed, bool) or not isinstance(seed, int) or seed < 0:
+        raise _err("must be a whole number >= 0", path, "seed", seed)
+    out = doc.get("output")
+    if out is not None and (not isinstance(out, str) or not out):
+        raise _err("must be a folder path", path, "output", out)
+    output = (base / out).resolve() if out else (Path.cwd() / "out" / path.stem)
+    return Scenario(path, cfg, net_file, end_s, gui, tuple(args), hubs, od, tuple(rates), trips,
+                    tuple(profiles), algorithm, speed_iv, reservation, charge_iv, series_iv,
+                    params, seed, output)
+
+
+def _read_sumocfg(cfg: Path, path: Path) -> tuple[Path, float | None]:
+    try:
+        root = ET.parse(cfg).getroot()
+    except ET.ParseError as exc:
+        raise _err(f"SUMO config is not valid XML: {exc}", path, "sumo.config", str(cfg)) from None
+    net = root.find(".//net-file")
+    if net is None or not net.get("value"):
+        raise _err("SUMO config names no net-file", path, "sumo.config", str(cfg))
+    net_file = (cfg.parent / net.get("value")).resolve()
+    if not net_file.is_file():
+        raise _err("the SUMO config's net-file does not exist", path, "sumo.config",
+                   str(net_file))
+    end = root.find(".//time/end")
+    return net_file, (float(end.get("value")) if end is not None else None)
+
+
+def _check_trips(trips: Path, path: Path) -> None:
+    with trips.open(newline="") as fh:
+        reader = csv.DictReader(fh)
+        cols = set(reader.fieldnames or [])
+        need = {"id", "depart_s", "from_edge", "to_edge"}
+        if not need <= cols:
+            raise _err(f"trips file needs columns {sorted(need)}", path, "demand.trips",
+                       sorted(cols))
+        for n, row in enumerate(reader, start=2):
+            try:
+                float(row["depart_s"])
+            except ValueError:
+                raise _err(f"depart_s is not a number on line {n}", path, "demand.trips",
+                           row["depart_s"]) from None

@@ -1,0 +1,152 @@
+"""Every call ehubsim makes into SUMO. The connection is passed in: the ``libsumo`` module, the
+``traci`` module, or a ``traci.Connection``; nothing here imports a connection globally.
+
+SUMO behaviours this module is built around (SUMO 1.28):
+* A person boards a ``depart="triggered"`` vehicle only if that vehicle exists when the person's
+  driving stage begins; one added while the person already waits is never boarded. So each hub
+  visit is a waiting stage (a decision point): the plugin adds the vehicle, appends the driving
+  stage, then ends the wait.
+* The driving stage's destination is the vehicle's last edge; the vehicle's ``arrivalPos`` sets
+  where the rider alights.
+* On a net without walking areas a walk over edges that do not touch only warns ("has a
+  disconnect") and the person jumps; legs are checked for adjacency before they get here.
+* A finished stage keeps SUMO's realised length and travel time (``getStage(pid, -1)``).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import traci.constants as tc
+
+from .modes import VEHICLE_MODES, Mode, ModeParams
+
+WAIT_S = 86400.0  #: a decision-point wait; the plugin always ends it the step it starts
+
+
+@dataclass
+class StepEvents:
+    """What SUMO reports after one step, read in a few list calls."""
+
+    time_s: float
+    arrived_persons: set[str] = field(default_factory=set)
+    arrived_vehicles: set[str] = field(default_factory=set)
+    teleporting: set[str] = field(default_factory=set)
+
+
+class SumoBridge:
+    """Reads and writes of one SUMO run through ``conn``."""
+
+    def __init__(self, conn, params: dict[Mode, ModeParams], *, prefix: str = "ehub"):
+        self.conn = conn
+        self.prefix = prefix
+        self.vtype = {m: f"{prefix}_{m.value}" for m in VEHICLE_MODES}
+        self._traci = not _is_libsumo(conn)
+        self._error = conn.exceptions.TraCIException if self._traci else conn.TraCIException
+        self._speed_edges: list[str] = []
+        for mode in VEHICLE_MODES:
+            p = params[mode]
+            base = "DEFAULT_VEHTYPE" if p.vclass in ("passenger", "taxi", "evehicle") \
+                else "DEFAULT_BIKETYPE"
+            conn.vehicletype.copy(base, self.vtype[mode])
+            conn.vehicletype.setVehicleClass(self.vtype[mode], p.vclass)
+            conn.vehicletype.setMaxSpeed(self.vtype[mode], p.speed_mps)
+            conn.vehicletype.setSpeedFactor(self.vtype[mode], 1.0)
+            conn.vehicletype.setSpeedDeviation(self.vtype[mode], 0.0)
+
+    # --------------------------------------------------------------- reading
+    def time(self) -> float:
+        return float(self.conn.simulation.getTime())
+
+    def events(self) -> StepEvents:
+        sim = self.conn.simulation
+        return StepEvents(float(sim.getTime()), set(sim.getArrivedPersonIDList()),
+                          set(sim.getArrivedIDList()), set(sim.getStartingTeleportIDList()))
+
+    def persons(self) -> set[str]:
+        return set(self.conn.person.getIDList())
+
+    def remaining_stages(self, pid: str) -> int | None:
+        """Stages the person has left (the current one included); None if it is gone."""
+        try:
+            return int(self.conn.person.getRemainingStages(pid))
+        except self._error:
+            return None
+
+    def road(self, pid: str) -> str:
+        return self.conn.person.getRoadID(pid)
+
+    def last_stage(self, pid: str) -> tuple[float, float]:
+        """(length m, travel time s) of the person's previous stage as SUMO carried it out."""
+        stage = self.conn.person.getStage(pid, -1)
+        return float(stage.length), float(stage.travelTime)
+
+    def watch_edge_speeds(self, edges: list[str]) -> None:
+        """Prepare :meth:`edge_speeds` for these edges."""
+        self._speed_edges = list(edges)
+        if self._traci and edges:
+            # over a socket, one context subscription brings every edge's speed in one message
+            self.conn.edge.subscribeContext(edges[0], tc.CMD_GET_EDGE_VARIABLE, 1e7,
+                                            [tc.LAST_STEP_MEAN_SPEED])
+
+    def edge_speeds(self) -> dict[str, float]:
+        """Last-step mean speed (m/s) of the watched edges; SUMO gives the limit when empty."""
+        if not self._traci:
+            # in-process libsumo: direct reads at the interval cost less than a per-step
+            # subscription that SUMO would evaluate on every step
+            get = self.conn.edge.getLastStepMeanSpeed
+            return {e: get(e) for e in self._speed_edges}
+        res = self.conn.edge.getContextSubscriptionResults(self._speed_edges[0]) or {}
+        return {e: v[tc.LAST_STEP_MEAN_SPEED] for e, v in res.items()}
+
+    # --------------------------------------------------------------- writing
+    def add_person(self, pid: str, edge: str, pos: float) -> None:
+        self.conn.person.add(pid, edge, pos, depart=-3)  # -3: "now"
+
+    def append_walk(self, pid: str, edges, arrival_pos: float) -> None:
+        self.conn.person.appendWalkingStage(pid, list(edges), float(arrival_pos))
+
+    def append_wait(self, pid: str, description: str, duration_s: float = WAIT_S) -> None:
+        self.conn.person.appendWaitingStage(pid, float(duration_s), description)
+
+    def append_ride(self, pid: str, to_edge: str, vehicle: str) -> None:
+        self.conn.person.appendDrivingStage(pid, to_edge, vehicle)
+
+    def end_stage(self, pid: str) -> None:
+        """End the person's current stage (its decision-point wait)."""
+        self.conn.person.removeStage(pid, 0)
+
+    def add_vehicle(self, vid: str, mode: Mode, edges, depart_pos: float,
+                    arrival_pos: float) -> None:
+        route = f"{vid}_route"
+        self.conn.route.add(route, list(edges))
+        self.conn.vehicle.add(vid, route, typeID=self.vtype[mode], depart="triggered",
+                              departPos=f"{depart_pos:.3f}", arrivalPos=f"{arrival_pos:.3f}")
+
+    def remove_person(self, pid: str) -> None:
+        if pid in self.conn.person.getIDList():
+            self.conn.person.remove(pid)
+
+    # ------------------------------------------------------------------- gui
+    def show_hubs(self, hubs, xy) -> None:
+        """A point of interest per hub, labelled with its stock (seen in sumo-gui)."""
+        for hub, (x, y) in zip(hubs, xy, strict=True):
+            self.conn.poi.add(f"{self.prefix}_hub_{hub.id}", float(x), float(y),
+                              (0, 160, 220, 255), poiType=hub.id, layer=100, width=12,
+                              height=12)
+
+    def label_hub(self, hub_id: str, label: str) -> None:
+        self.conn.poi.setType(f"{self.prefix}_hub_{hub_id}", label)
+
+
+def _is_libsumo(conn) -> bool:
+    return getattr(conn, "__name__", "").startswith("libsumo")
+
+
+def lane_xy(conn, edge: str, pos: float) -> tuple[float, float]:
+    """Network coordinates of a point on an edge's first lane."""
+    x, y = conn.simulation.convert2D(edge, pos, 0)
+    return float(x), float(y)
+
+
+__all__ = ["StepEvents", "SumoBridge", "lane_xy"]

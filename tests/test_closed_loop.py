@@ -1,0 +1,260 @@
+"""The closed loop in real SUMO: ledger invariants, the hard cases, regression, determinism."""
+
+from __future__ import annotations
+
+import csv
+import shutil
+import subprocess
+from pathlib import Path
+
+import libsumo
+import pytest
+import traci
+import yaml
+
+from ehubsim.errors import ScenarioError
+from ehubsim.plugin import EhubPlugin, run
+from ehubsim.scenario import load_scenario
+
+from .conftest import ROOT
+
+SCEN = ROOT / "tests" / "scenarios"
+EXPECTED = SCEN / "expected"
+BIKES_ONLY = {"name": "biker", "share": 1.0, "ban": ["ecar", "escooter"]}
+
+
+def scenario(tmp_path, *, hubs=None, trips=None, **over):
+    """A grid scenario in tmp_path; ``hubs`` and ``trips`` replace the shipped ones."""
+    tmp_path.mkdir(parents=True, exist_ok=True)
+    doc = yaml.safe_load((SCEN / "grid.yaml").read_text())
+    doc["sumo"]["config"] = str(SCEN / "grid.sumocfg")
+    doc["hubs"] = str(ROOT / "tests" / "data" / "grid_hubs.yaml")
+    doc["demand"]["trips"] = str(SCEN / "grid_trips.csv")
+    doc["output"] = str(tmp_path / "out")
+    if hubs is not None:
+        (tmp_path / "hubs.yaml").write_text(yaml.safe_dump({"hubs": hubs}))
+        doc["hubs"] = str(tmp_path / "hubs.yaml")
+    if trips is not None:
+        with (tmp_path / "trips.csv").open("w", newline="") as fh:
+            w = csv.writer(fh)
+            w.writerow(["id", "depart_s", "from_edge", "to_edge", "from_pos", "to_pos"])
+            w.writerows(trips)
+        doc["demand"]["trips"] = str(tmp_path / "trips.csv")
+    for key, value in over.items():
+        doc[key] = value
+    path = tmp_path / "scenario.yaml"
+    path.write_text(yaml.safe_dump(doc))
+    return load_scenario(path)
+
+
+def checked(plugin, conn):
+    plugin.check_invariants()
+
+
+def ledger(sc):
+    with (sc.output / "trips.csv").open(newline="") as fh:
+        return {r["traveller"]: r for r in csv.DictReader(fh)}
+
+
+def expected_ids(sc):
+    with sc.trips.open(newline="") as fh:
+        return {r["id"] for r in csv.DictReader(fh)}
+
+
+def test_every_traveller_ends_in_one_record_and_stock_balances(tmp_path):
+    sc = scenario(tmp_path)
+    summary = run(sc, on_step=checked)
+    rows = ledger(sc)
+    assert set(rows) == expected_ids(sc) and summary["travellers"] == len(rows) == 4
+    assert summary["completed"] == 4
+    assert summary["stockouts"] == 1 and summary["replans"] == 1  # no holds: c finds no bike
+    assert summary["pickups"] == summary["dropoffs"]
+    for r in rows.values():
+        assert float(r["realised_travel_time_s"]) > 0
+        assert r["realised_modes"].split()[0] == r["realised_modes"].split()[-1] == "walk"
+
+
+def test_a_fixed_seed_reproduces_the_committed_ledger(tmp_path):
+    sc = scenario(tmp_path)
+    run(sc)
+    for name in ("trips.csv", "hub_series.csv"):
+        assert (sc.output / name).read_text() == (EXPECTED / name).read_text(), name
+
+
+def test_libsumo_and_traci_give_the_same_ledger(tmp_path):
+    a = scenario(tmp_path / "a")
+    b = scenario(tmp_path / "b")
+    run(a, conn=libsumo)
+    run(b, conn=traci)
+    for name in ("trips.csv", "hub_series.csv"):
+        assert (a.output / name).read_text() == (b.output / name).read_text(), name
+
+
+def test_holds_prevent_the_stock_out(tmp_path):
+    sc = scenario(tmp_path, policies={"reservation": "hold"})
+    summary = run(sc, on_step=checked)
+    assert summary["stockouts"] == 0 and summary["replans"] == 0
+    assert summary["completed"] == 4
+
+
+HUB_A = {"id": "A", "edge": "x00", "pos": 60,
+         "modes": {"ebike": {"vehicles": 2, "docks": 2, "soc": [0.9, 0.9]}}}
+HUB_B = {"id": "B", "edge": "x30", "pos": 100, "modes": {"ebike": {"vehicles": 0, "docks": 1}}}
+HUB_C = {"id": "C", "edge": "x31", "pos": 100, "modes": {"ebike": {"vehicles": 0, "docks": 3}}}
+TWO_RIDERS = [("r1", 1, "x00", "x30", 55, 120), ("r2", 2, "x00", "x30", 56, 120)]
+
+
+def test_a_rider_at_a_full_dock_goes_on_to_the_nearest_free_one(tmp_path):
+    sc = scenario(tmp_path, hubs=[HUB_A, HUB_B, HUB_C], trips=TWO_RIDERS, profiles=[BIKES_ONLY])
+    summary = run(sc, on_step=checked)
+    rows = ledger(sc)
+    assert summary["full_dock_events"] == 1 and summary["completed"] == 2
+    late = max(rows.values(), key=lambda r: float(r["end_s"]))
+    assert late["realised_modes"] == "walk ebike ebike walk" and int(late["replans"]) >= 1
+
+
+def test_charge_too_low_for_the_planned_leg_replans(tmp_path):
+    a = dict(HUB_A, modes={"ebike": {"vehicles": 2, "docks": 2, "soc": [0.9, 0.055]}})
+    b = dict(HUB_B, modes={"ebike": {"vehicles": 0, "docks": 3}})
+    sc = scenario(tmp_path, hubs=[a, b], trips=TWO_RIDERS, profiles=[BIKES_ONLY])
+    summary = run(sc, on_step=checked)
+    assert summary["low_soc_replans"] == 1 and summary["completed"] == 2
+    # the second rider finds only the flat bike, replans at the hub and walks on
+    assert sorted(r["realised_modes"] for r in ledger(sc).values()) == ["walk ebike walk",
+                                                                        "walk walk"]
+
+
+def test_a_vehicle_removed_mid_ride_fails_its_rider_and_is_lost(tmp_path):
+    sc = scenario(tmp_path, hubs=[HUB_A, HUB_B], trips=TWO_RIDERS[:1], profiles=[BIKES_ONLY])
+    removed = []
+
+    def remove_rental(plugin, conn):
+        plugin.check_invariants()
+        for vid in conn.vehicle.getIDList():
+            if vid in plugin.rentals and not removed:
+                conn.vehicle.remove(vid)
+                removed.append(vid)
+
+    summary = run(sc, on_step=remove_rental)
+    row = ledger(sc)["r1"]
+    assert removed and row["status"] == "failed" and "mid-ride" in row["reason"]
+    assert summary["vehicles_lost"] == {"ebike": 1}
+
+
+def test_the_run_ending_early_fails_every_open_traveller(tmp_path):
+    sc = scenario(tmp_path, sumo={"config": str(SCEN / "grid.sumocfg"), "end_s": 60})
+    summary = run(sc, on_step=checked)
+    rows = ledger(sc)
+    assert set(rows) == expected_ids(sc)
+    assert summary["failed"] == 4
+    assert {r["reason"] for r in rows.values()} == {"simulation ended before arrival"}
+
+
+def test_sumo_dying_mid_run_closes_the_ledger(tmp_path):
+    sc = scenario(tmp_path)
+
+    def kill_sumo(plugin, conn):
+        if conn.simulation.getTime() == 100:  # the SUMO process dies under traci
+            wrapper = conn.getConnection()._process  # eclipse-sumo's `sumo` wraps the binary
+            subprocess.run(["pkill", "-9", "-P", str(wrapper.pid)], check=False)
+            wrapper.kill()
+
+    summary = run(sc, conn=traci, on_step=kill_sumo)
+    rows = ledger(sc)
+    assert set(rows) == expected_ids(sc)  # every traveller that entered has its record
+    failed = [r for r in rows.values() if r["status"] == "failed"]
+    assert len(failed) == summary["failed"] == 4
+    assert all(r["reason"].startswith("SUMO stopped") for r in failed)
+    assert (sc.output / "summary.json").is_file()
+
+
+def test_the_plugin_is_a_step_listener_in_two_lines(tmp_path):
+    sc = scenario(tmp_path)
+    libsumo.start(["sumo", "-c", str(sc.sumo_config), "--seed", str(sc.seed)])
+    try:
+        plugin = EhubPlugin.from_scenario(sc.path, libsumo)
+        libsumo.addStepListener(plugin)
+        while plugin.active or plugin.pending:
+            libsumo.simulationStep()
+        summary = plugin.close()
+    finally:
+        libsumo.close()
+    assert summary["completed"] == 4
+
+
+BAD = [
+    ("unknown key", lambda d: d.update(colour="red"), "colour"),
+    ("missing hubs", lambda d: d.pop("hubs"), "hubs"),
+    ("hubs file missing", lambda d: d.update(hubs="nope.yaml"), "hubs"),
+    ("shares", lambda d: d.update(profiles=[{"name": "a", "share": 0.5}]), "profiles"),
+    ("reservation", lambda d: d.update(policies={"reservation": {"ebike": "maybe"}}),
+     "policies.reservation.ebike"),
+    ("algorithm", lambda d: d.update(router={"algorithm": "guess"}), "router.algorithm"),
+    ("negative rate", lambda d: d.update(demand={"od": "od.csv", "rates": [
+        {"begin_s": 0, "end_s": 10, "per_hour": -1}]}), "demand.rates[0].per_hour"),
+    ("alpha", lambda d: d.update(profiles=[{"name": "a", "share": 1, "alpha": {"walk": 0}}]),
+     "profiles[0].alpha.walk"),
+    ("seed", lambda d: d.update(seed=-3), "seed"),
+    ("mode override", lambda d: d.update(modes={"ebike": {"speed_mps": "fast"}}),
+     "modes.ebike.speed_mps"),
+]
+
+
+@pytest.mark.parametrize(("what", "change", "field"), BAD, ids=[b[0] for b in BAD])
+def test_bad_scenarios_fail_before_sumo_starts(tmp_path, what, change, field):
+    shutil.copy(SCEN / "grid_trips.csv", tmp_path / "trips.csv")
+    (tmp_path / "od.csv").write_text("id,from_edge,to_edge\n1,x00,x33\n")
+    doc = yaml.safe_load((SCEN / "grid.yaml").read_text())
+    doc["sumo"]["config"] = str(SCEN / "grid.sumocfg")
+    doc["hubs"] = str(ROOT / "tests" / "data" / "grid_hubs.yaml")
+    doc["demand"]["trips"] = "trips.csv"
+    change(doc)
+    path = tmp_path / "bad.yaml"
+    path.write_text(yaml.safe_dump(doc))
+    with pytest.raises(ScenarioError) as err:
+        run(load_scenario(path), conn=_NoSumo)
+    assert err.value.file == str(path.resolve()) and err.value.field == field
+
+
+def test_a_bad_trip_row_fails_before_sumo_starts(tmp_path):
+    trips = [("ok", 1, "x00", "x33", 1, 1), ("bad", 2, "x00", "nowhere", 1, 1)]
+    sc = scenario(tmp_path, trips=trips)
+    with pytest.raises(ScenarioError, match="nowhere") as err:
+        run(sc, conn=_NoSumo)
+    assert err.value.field == "line 3"
+
+
+class _NoSumo:
+    @staticmethod
+    def start(cmd):
+        raise AssertionError("SUMO started before the input was validated")
+
+
+def test_dublin_short_run_keeps_the_invariants(tmp_path):
+    doc = yaml.safe_load((ROOT / "sumo_scenarios/dublin_cc/scenario.yaml").read_text())
+    base = ROOT / "sumo_scenarios" / "dublin_cc"
+    doc["sumo"] = {"config": str(base / "dcc.sumocfg"), "end_s": 3000}
+    doc["hubs"] = str(ROOT / "hub_layouts" / "dublin_bikes_100.yaml")
+    doc["demand"] = {"od": str(base / "od_pairs.csv"),
+                     "rates": [{"begin_s": 0, "end_s": 300, "per_hour": 2400}]}
+    doc["output"] = str(tmp_path / "dublin")
+    path = tmp_path / "dublin.yaml"
+    path.write_text(yaml.safe_dump(doc))
+    sc = load_scenario(path)
+    steps = []
+
+    def every_ten(plugin, conn):
+        steps.append(1)
+        if len(steps) % 10 == 0:
+            plugin.check_invariants()
+
+    summary = run(sc, on_step=every_ten)
+    rows = ledger(sc)
+    assert len(rows) == summary["travellers"] == summary["spawned"] >= 150
+    assert summary["completion_rate"] > 0.9
+    assert summary["pickups"] > 50
+
+
+def test_expected_ledger_is_committed():
+    assert (EXPECTED / "trips.csv").is_file() and (EXPECTED / "hub_series.csv").is_file()
+    assert Path(EXPECTED / "README.md").is_file()

@@ -11,18 +11,24 @@ import enum
 from ..hubs import HubState
 from ..network import Network
 from .exact import ExactRouter
+from .milp import MilpRouter
+from .reduction import PaperRouter, ReducedMilpRouter
 
 
 class Algorithm(str, enum.Enum):
     """Routing algorithms. ``exact`` is the default; the others are the study's solvers."""
 
     EXACT = "exact"
+    MILP = "milp"
+    MILP_REDUCED = "milp-reduced"
+    PAPER = "paper"
 
     def __str__(self) -> str:
         return self.value
 
 
-_ROUTERS = {Algorithm.EXACT: ExactRouter}
+_ROUTERS = {Algorithm.EXACT: ExactRouter, Algorithm.MILP: MilpRouter,
+            Algorithm.MILP_REDUCED: ReducedMilpRouter, Algorithm.PAPER: PaperRouter}
 
 
 def make_router(network: Network, state: HubState, *, algorithm: Algorithm | str = "exact"):
@@ -30,4 +36,5 @@ def make_router(network: Network, state: HubState, *, algorithm: Algorithm | str
     return _ROUTERS[Algorithm(algorithm)](network, state)
 
 
-__all__ = ["Algorithm", "ExactRouter", "make_router"]
+__all__ = ["Algorithm", "ExactRouter", "MilpRouter", "PaperRouter", "ReducedMilpRouter",
+           "make_router"]

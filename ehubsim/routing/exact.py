@@ -284,18 +284,20 @@ class ExactRouter:
                             self._special[(mode, a, int(b))] = found
         table.R[a] = row
 
-    def _path_length(self, table, a, b) -> float:
-        """Length (m) of the fastest ride path from hub a to hub b."""
-        edges = self._fast_path(table, a, b)
+    def _path_length(self, table, a, b, *, fastest: bool = False) -> float:
+        """Length (m) of the ride path from hub a to hub b: the range-constrained one where
+        the fastest does not fit, or (``fastest``) always the fastest."""
+        edges = self._fast_path(table, a, b, fastest=fastest)
         net = self.net
         if len(edges) == 1:
             return float(self.h_pos[b] - self.h_pos[a])
         mid = net.length_m[edges[1:-1]].sum() if len(edges) > 2 else 0.0
         return float(net.length_m[edges[0]] - self.h_pos[a] + mid + self.h_pos[b])
 
-    def _fast_path(self, table: _RideTable, a: int, b: int) -> list[int]:
-        """Edge indices of the fastest ride from hub a to hub b (the tree of a's edge)."""
-        special = self._special.get((table.mode, a, b))
+    def _fast_path(self, table: _RideTable, a: int, b: int, *, fastest: bool = False):
+        """Edge indices of the ride from hub a to hub b: the fastest (the tree of a's edge),
+        unless the range binds and ``fastest`` is not set."""
+        special = None if fastest else self._special.get((table.mode, a, b))
         if special is not None:
             return list(special[2])
         s = table.src_of_hub[a]

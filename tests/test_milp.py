@@ -1,0 +1,125 @@
+"""The MILP proves the exact router exact; the study's heuristics never beat it."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+from ehubsim.hubs import HubState, load_layout
+from ehubsim.journey import Place, Status
+from ehubsim.modes import Mode
+from ehubsim.network import Network
+from ehubsim.preferences import Preferences
+from ehubsim.routing import MilpRouter, PaperRouter, ReducedMilpRouter, make_router
+
+from .conftest import ROOT, build
+from .test_properties import instances
+from .test_router import DEST, ORIG, random_layout, range_layout
+
+REL = 1e-6
+
+
+def cross_check(net, hubs, state, exact, o, d, prefs, oracle=None):
+    milp = MilpRouter(net, state)
+    want = milp.route(o, d, prefs)
+    got = exact.route(o, d, prefs)
+    assert got.status is want.status
+    if not want.ok:
+        return want, []
+    assert math.isclose(got.cost, want.cost, rel_tol=REL), (got.cost, want.cost)
+    if oracle is not None:
+        oracle.recompute(want, prefs, {h.id: h for h in hubs})
+    heuristics = []
+    for cls in (PaperRouter, ReducedMilpRouter):
+        j = cls(net, state, router=exact).route(o, d, prefs)
+        assert not j.exact
+        if j.ok:
+            assert j.cost >= want.cost * (1 - REL), (cls.name, j.cost, want.cost)
+            if oracle is not None:
+                oracle.recompute(j, prefs, {h.id: h for h in hubs})
+        heuristics.append(j)
+    return want, heuristics
+
+
+def random_place(net, rng):
+    walk = [e for i, e in enumerate(net.edge_ids) if net.main_component[Mode.WALK][i]]
+    e = str(rng.choice(walk))
+    return Place(e, float(rng.uniform(0, net.length_m[net.edge_index[e]])))
+
+
+@pytest.mark.parametrize("seed", range(30))
+def test_grid_instances_exact_equals_milp(grid_net, grid_oracle, seed):
+    rng = np.random.default_rng(100 + seed)
+    hubs, state, exact = build(grid_net, random_layout(grid_net, rng, int(rng.integers(2, 7))))
+    for _ in range(5):  # 150 instances; low charges, 0-3 docks and T_max 2-4 make them bind
+        prefs = Preferences({Mode.WALK: float(rng.choice([1.0, 2.0, 4.0]))},
+                            max_transitions=int(rng.choice([2, 3, 4])))
+        cross_check(grid_net, hubs, state, exact, random_place(grid_net, rng),
+                    random_place(grid_net, rng), prefs, grid_oracle)
+
+
+@pytest.mark.parametrize("soc", [0.9, 0.07, 0.075, 0.081, 0.09, 0.1, 0.2, 0.5, 0.06, 0.3])
+def test_range_net_where_the_heuristic_reduction_fails(range_net, range_oracle, soc):
+    hubs, state, exact = build(range_net, range_layout(soc))
+    want, (paper, reduced) = cross_check(range_net, hubs, state, exact, ORIG, DEST,
+                                         Preferences(), range_oracle)
+    budget = range_net.params[Mode.EBIKE].range_m(soc)
+    if 1173 <= budget < 2155:  # only the slow direct street fits the battery
+        assert Mode.EBIKE in want.modes
+        assert reduced.cost > want.cost * (1 + REL)  # it only knows the fastest ride
+        assert paper.cost > want.cost * (1 + REL)
+
+
+@pytest.fixture(scope="module")
+def dublin():
+    net = Network(ROOT / "sumo_scenarios" / "dublin_cc" / "dcc.net.xml.gz")
+    hubs = load_layout(ROOT / "hub_layouts" / "dublin_bikes_020.yaml", net)
+    return net, hubs
+
+
+@pytest.mark.parametrize("seed", range(10))
+def test_dublin_instances_exact_equals_milp(dublin, seed):
+    net, hubs = dublin
+    rng = np.random.default_rng(seed)
+    state = HubState(hubs, net.params)
+    for i, mode in state.slots():  # make stock and docks bind: empty some hubs, fill others
+        roll = rng.random()
+        if roll < 0.25:
+            while state.take(i, mode) is not None:
+                pass
+        elif roll < 0.5:
+            n = 0
+            while state.can_dock(i, mode):
+                state.dock(i, mode, f"extra{i}{mode}{n}", float(rng.uniform(0.05, 1.0)))
+                n += 1
+    exact = make_router(net, state)
+    for _ in range(5):  # 50 instances
+        prefs = Preferences({Mode.WALK: float(rng.choice([1.0, 3.0]))},
+                            max_transitions=int(rng.choice([2, 4])))
+        cross_check(net, hubs, state, exact, random_place(net, rng), random_place(net, rng),
+                    prefs)
+
+
+@settings(max_examples=40, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(data=st.data())
+def test_property_exact_equals_milp(grid_net, grid_oracle, data):
+    layout, o, d, prefs = data.draw(instances(grid_net))
+    hubs, state, exact = build(grid_net, layout)
+    cross_check(grid_net, hubs, state, exact, o, d, prefs, grid_oracle)
+
+
+def test_statuses_map_to_the_projects_own(range_net, dublin):
+    _, state, _ = build(range_net, range_layout(0.9))
+    j = MilpRouter(range_net, state).route(Place("e0", 10), Place("z", 50), Preferences())
+    assert j.status is Status.NO_JOURNEY and not j.legs
+    net, hubs = dublin
+    state = HubState(hubs, net.params)
+    slow = MilpRouter(net, state, time_limit_s=1e-9)
+    o, d = Place(net.edge_ids[10], 1.0), Place(net.edge_ids[9000], 1.0)
+    j = slow.route(o, d, Preferences())
+    assert j.status in (Status.TIME_LIMIT, Status.OK)  # HiGHS may finish in presolve
+    assert j.ok or not j.legs

@@ -123,3 +123,15 @@ def test_statuses_map_to_the_projects_own(range_net, dublin):
     j = slow.route(o, d, Preferences())
     assert j.status in (Status.TIME_LIMIT, Status.OK)  # HiGHS may finish in presolve
     assert j.ok or not j.legs
+
+
+def test_walking_on_through_a_hub_at_an_edge_end_is_one_valid_walk(grid_net, grid_oracle):
+    # found by hypothesis: joining walk pieces through a hub at pos 0 listed its edge although
+    # the walk only touches its end
+    layout = [{"id": f"h{n}", "edge": e, "pos": 0.0,
+               "modes": {"ebike": {"vehicles": 0, "docks": 0, "soc": []}}}
+              for n, e in enumerate(["-x00", "-x01"])]
+    hubs, state, exact = build(grid_net, layout)
+    prefs = Preferences(max_transitions=0)
+    cross_check(grid_net, hubs, state, exact, Place("-x00", 0.0), Place("-x02", 0.0), prefs,
+                grid_oracle)

@@ -104,6 +104,8 @@ class ReducedGraph:
         r = self.r
         if u == "O" and v == "D":
             return list(self.direct_path), float(self.direct_m)
+        if u != "O" and v != "D" and u == v:
+            return [int(r.h_edge[u])], 0.0
         if u == "O":
             return r._hub_walk_path(v, self.eo, self.o.pos_m, toward_hub=True), float(self.wo[v])
         if v == "D":
@@ -121,6 +123,10 @@ class ReducedGraph:
         for mode, group in itertools.groupby(pieces, key=lambda p: p[2]):
             group = list(group)
             edges, metres, secs = [], 0.0, 0.0
+            if mode is Mode.WALK and len(group) > 1:
+                # walking on through a hub is one walk: its own shortest path, because joining
+                # the pieces would list a hub's edge that the walk only touches at its end
+                group = [(group[0][0], group[-1][1], mode)]
             for u, v, _ in group:
                 if mode is Mode.WALK:
                     path, m = self.walk_piece(u, v)

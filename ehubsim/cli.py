@@ -116,8 +116,7 @@ def cmd_run(args) -> int:
     from .scenario import load_scenario
 
     scenario = load_scenario(args.scenario)
-    summary = run(scenario, gui=args.gui or None, progress=not args.no_progress)
-    s = summary
+    s = run(scenario, gui=args.gui or None, progress=not args.no_progress)
     print(f"{scenario.path.name}: {s['travellers']} travellers, {s['completed']} completed "
           f"({(s['completion_rate'] or 0):.1%}), {s['failed']} failed, "
           f"{s['teleported']} teleported; {s['replans']} replans, {s['stockouts']} stock-outs, "

@@ -31,6 +31,7 @@ from .journey import Leg, Place
 from .ledger import Ledger, RealisedLeg, TripRecord, summarise
 from .modes import VEHICLE_MODES, Mode
 from .network import Network
+from .preferences import Preferences
 from .routing import make_router
 from .scenario import HOLD, Scenario, load_scenario
 from .sumo_bridge import SumoBridge, lane_xy
@@ -62,7 +63,7 @@ class Rental:
 @dataclass
 class Traveller:
     spec: TravellerSpec
-    prefs: object
+    prefs: Preferences
     record: TripRecord
     legs: list[Leg] = field(default_factory=list)
     hold_vehicle: list[str | None] = field(default_factory=list)

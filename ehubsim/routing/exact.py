@@ -485,7 +485,7 @@ class ExactRouter:
         if final is None:
             return Journey(Status.NO_JOURNEY, algorithm=self.name, solve_ms=solve_ms,
                            reason="no walk or hub journey connects origin and destination")
-        legs = self._legs(final, layers, origin, destination, eo, ed)
+        legs = self._legs(final, layers, origin, destination, eo, ed, wo, wd)
         cost = final[0]
         travel = sum(leg.time_s for leg in legs) + sum(
             change_time_s(net, a.mode, b.mode) for a, b in itertools.pairwise(legs))
@@ -509,7 +509,8 @@ class ExactRouter:
         return None
 
     # ------------------------------------------------------------ reconstruction
-    def _legs(self, final, layers, origin: Place, destination: Place, eo: int, ed: int):
+    def _legs(self, final, layers, origin: Place, destination: Place, eo: int, ed: int,
+              wo: np.ndarray, wd: np.ndarray):
         _, t, hub, mode = final
         steps = [(hub, mode)]  # (hub, arrival mode), from last to first
         layer = t
@@ -522,8 +523,7 @@ class ExactRouter:
         legs: list[Leg] = []
         first_hub = steps[0][0]
         path = self._hub_walk_path(first_hub, eo, origin.pos_m, toward_hub=True)
-        metres = float(self._walk_to_places(np.array([eo]), np.array([origin.pos_m]))[0,
-                                                                                     first_hub])
+        metres = float(wo[first_hub])
         legs.append(self._walk_leg(path, origin.pos_m, self.h_pos[first_hub], metres,
                                    None, self.hub_ids[first_hub]))
         for (h1, _), (h2, m2) in itertools.pairwise(steps):
@@ -537,8 +537,7 @@ class ExactRouter:
                 legs.append(self._ride_leg(m2, h1, h2))
         last = steps[-1][0]
         path = self._hub_walk_path(last, ed, destination.pos_m, toward_hub=False)
-        metres = float(self._walk_to_places(np.array([ed]),
-                                            np.array([destination.pos_m]))[0, last])
+        metres = float(wd[last])
         legs.append(self._walk_leg(path, self.h_pos[last], destination.pos_m, metres,
                                    self.hub_ids[last], None))
         return legs

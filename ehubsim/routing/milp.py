@@ -95,14 +95,6 @@ class LayerGraph:
         return sp.csr_matrix((w[keep] + 1e-12, (a[keep], b[keep])), shape=(self.n, self.n))
 
 
-def arc_copy_all(copy_of):
-    return np.concatenate(copy_of) if copy_of else np.zeros(0, dtype=np.int64)
-
-
-def arc_local_all(arc_of):
-    return np.concatenate(arc_of) if arc_of else np.zeros(0, dtype=np.int64)
-
-
 def _fits(pred, sink, src, dst, cost, n_arc, arc_copy, arc_local, live, walk, t_kind) -> bool:
     """Whether the relaxed shortest path (energy rows dropped) keeps every rental's budget."""
     nodes = [sink]
@@ -232,8 +224,10 @@ def solve_layered(walk: LayerGraph, rides: dict[Mode, LayerGraph], net: Network,
     d_to = dijkstra(g.T.tocsr(), indices=sink)
     walk_only = d_from[offsets[(0, id(walk))] + walk.dest]
     ub = min(upper_bound, float(walk_only))
-    if np.isfinite(d_from[sink]) and _fits(pred, sink, src, dst, cost, n_arc, arc_copy_all(
-            copy_of), arc_local_all(arc_of), live, walk, t_kind):
+    arc_copy = np.concatenate(copy_of) if copy_of else np.zeros(0, dtype=np.int64)
+    arc_local = np.concatenate(arc_of) if arc_of else np.zeros(0, dtype=np.int64)
+    if np.isfinite(d_from[sink]) and _fits(pred, sink, src, dst, cost, n_arc, arc_copy,
+                                           arc_local, live, walk, t_kind):
         # the relaxation's own optimum keeps every battery budget: it is an optimal journey,
         # so its cost bounds the MILP from above as tightly as from below
         ub = min(ub, float(d_from[sink]))
@@ -245,8 +239,6 @@ def solve_layered(walk: LayerGraph, rides: dict[Mode, LayerGraph], net: Network,
     new_index[cols] = np.arange(cols.size)
     src, dst, cost = src[cols], dst[cols], cost[cols]
     n_cols = cols.size
-    arc_copy = np.concatenate(copy_of) if copy_of else np.zeros(0, dtype=np.int64)
-    arc_local = np.concatenate(arc_of) if arc_of else np.zeros(0, dtype=np.int64)
 
     # ---------------------------------------------------------- rows
     rows_i, rows_j, rows_v = [dst, src], [np.arange(n_cols)] * 2, [np.ones(n_cols),

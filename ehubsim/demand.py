@@ -139,6 +139,8 @@ class TravellerSpec:
     origin: Place
     destination: Place
     profile: str
+    #: the traveller's walking speed as a multiple of the walk mode's (SUMO's speedFactor)
+    walk_speed_factor: float = 1.0
 
 
 def travellers(scenario, network: Network) -> list[TravellerSpec]:
@@ -146,13 +148,17 @@ def travellers(scenario, network: Network) -> list[TravellerSpec]:
 
     Rates give a Poisson process per period; each arrival takes an O-D pair uniformly and a
     profile by the profiles' shares. A trips file gives the travellers explicitly (a missing
-    ``profile`` is drawn). All draws happen here, before SUMO starts, from one generator.
+    ``profile`` is drawn). Each traveller's walking speed factor is drawn like SUMO's default
+    pedestrian speedFactor, normc(1, 0.1, 0.2, 2), from a second stream of the same seed, so
+    SUMO's own generator (which background traffic consumes) decides nothing about travellers.
+    All draws happen here, before SUMO starts.
     """
     import numpy as np
 
     from .errors import ScenarioError
 
     rng = np.random.default_rng(scenario.seed)
+    walk_rng = np.random.default_rng([scenario.seed, 1])
     names = [p.name for p in scenario.profiles]
     shares = np.array([p.share for p in scenario.profiles])
     out: list[TravellerSpec] = []
@@ -170,7 +176,8 @@ def travellers(scenario, network: Network) -> list[TravellerSpec]:
             if prof not in names:
                 raise ScenarioError(f"unknown profile; expected one of {names}",
                                     file=scenario.trips, field=f"line {n}: profile", value=prof)
-            out.append(TravellerSpec(row["id"], float(row["depart_s"]), o, d, prof))
+            out.append(TravellerSpec(row["id"], float(row["depart_s"]), o, d, prof,
+                                     _speed_factor(walk_rng)))
         return sorted(out, key=lambda t: (t.depart_s, t.id))
     pairs = read_od(scenario.od, network)
     for n, pair in enumerate(pairs):
@@ -187,9 +194,17 @@ def travellers(scenario, network: Network) -> list[TravellerSpec]:
             pair = pairs[int(rng.integers(len(pairs)))]
             prof = names[int(rng.choice(len(names), p=shares))]
             out.append(TravellerSpec(f"t{count:05d}", round(float(t), 3), pair.origin,
-                                     pair.destination, prof))
+                                     pair.destination, prof, _speed_factor(walk_rng)))
             count += 1
     return out
+
+
+def _speed_factor(rng) -> float:
+    """One draw of normc(1, 0.1, 0.2, 2): SUMO redraws values outside the bounds."""
+    while True:
+        f = float(rng.normal(1.0, 0.1))
+        if 0.2 <= f <= 2.0:
+            return round(f, 4)
 
 
 def _opt(value):

@@ -39,7 +39,8 @@ from .sumo_bridge import SumoBridge, lane_xy
 log = logging.getLogger(__name__)
 _MAX_REPLANS_PER_STEP = 4
 _PRESENCE_CHECK_S = 10.0  #: how often persons removed by SUMO are looked for
-_RECHECK_S = 2.0  #: how often a traveller whose stage may have ended is looked at
+_RECHECK_S = 1.0  #: how often a walker past its earliest arrival is looked at
+_RIDE_RECHECK_S = 30.0  #: a rider is looked at on its vehicle's arrival, else this often
 
 
 class Phase(enum.Enum):
@@ -119,6 +120,9 @@ class EhubPlugin(traci.step.StepListener):
         self._due: list[tuple[float, str, int]] = []  # (time, person, token) heap
         car_edges = [e for i, e in enumerate(self.net.edge_ids) if self.net.allows[Mode.ECAR][i]]
         self.bridge.watch_edge_speeds(car_edges)
+        # SUMO's nonInteracting model ends each edge's walk one step after its exact time
+        # (MSPModel_NonInteracting::PState::computeDuration), so no walk ends sooner than that
+        self._edge_step_s = 1.0 if self.bridge.pedestrian_model() == "nonInteracting" else 0.0
         xy = [lane_xy(conn, h.edge, h.pos_m) for h in hubs]
         self.bridge.show_hubs(hubs, xy)
 
@@ -162,6 +166,7 @@ class EhubPlugin(traci.step.StepListener):
             rider = self.rentals.get(vid)
             if rider is not None:
                 rider.rental.arrived = True
+                self._later(rider, ev.time_s)  # the rider now waits at the drop-off hub
 
     def _persons(self, ev, now: float) -> None:
         for pid in sorted(ev.arrived_persons & self.active.keys()):
@@ -192,8 +197,9 @@ class EhubPlugin(traci.step.StepListener):
                 continue  # finished, or its stage changed since this entry was made
             remaining = self.bridge.remaining_stages(pid)
             at_hub = remaining == 1 and tr.phase in (Phase.TO_PICKUP, Phase.RIDING)
-            if not at_hub:  # the stage goes on: look again soon (a rider may wait 1 s more)
-                self._later(tr, now + _RECHECK_S)
+            if not at_hub:  # the stage goes on: look again soon
+                riding = tr.phase is Phase.RIDING and not tr.rental.arrived
+                self._later(tr, now + (_RIDE_RECHECK_S if riding else _RECHECK_S))
                 continue
             tr.inserted = True
             tr.replans_now = 0
@@ -228,7 +234,7 @@ class EhubPlugin(traci.step.StepListener):
         self._adopt(tr, journey.legs)
         pid = self._pid(spec.id)
         self.active[pid] = tr
-        self.bridge.add_person(pid, spec.origin.edge, spec.origin.pos_m)
+        self.bridge.add_person(pid, spec.origin.edge, spec.origin.pos_m, spec.walk_speed_factor)
         self._next_leg(tr, now, initial=True)
 
     def _pid(self, traveller_id: str) -> str:
@@ -281,11 +287,11 @@ class EhubPlugin(traci.step.StepListener):
         else:
             tr.phase = Phase.FINAL_WALK
         tr.current = RealisedLeg(Mode.WALK, now, from_hub=leg.from_hub, to_hub=leg.to_hub)
-        if tr.phase is Phase.TO_PICKUP:
-            # SUMO's pedestrian speedFactor is normc(1, 0.1): 1.3 is three deviations above it
-            tr.token += 1
-            self._later(tr, now + wait_s + leg.distance_m
-                        / (1.3 * self.net.params[Mode.WALK].speed_mps))
+        tr.token += 1  # earlier looks are void; a final walk ends in SUMO's arrivals
+        if tr.phase is Phase.TO_PICKUP:  # look when the walk can first have ended
+            speed = self.net.params[Mode.WALK].speed_mps * tr.spec.walk_speed_factor
+            self._later(tr, now + wait_s + leg.distance_m / speed
+                        + self._edge_step_s * (len(leg.edges) - 1))
         if not initial:
             self.bridge.end_stage(pid)
 

@@ -81,27 +81,39 @@ class SumoBridge:
         stage = self.conn.person.getStage(pid, -1)
         return float(stage.length), float(stage.travelTime)
 
+    def pedestrian_model(self) -> str:
+        return str(self.conn.simulation.getOption("pedestrian.model"))
+
     def watch_edge_speeds(self, edges: list[str]) -> None:
         """Prepare :meth:`edge_speeds` for these edges."""
         self._speed_edges = list(edges)
+        self._watched = set(edges)
+        self._occupied: set[str] = set()
         if self._traci and edges:
             # over a socket, one context subscription brings every edge's speed in one message
             self.conn.edge.subscribeContext(edges[0], tc.CMD_GET_EDGE_VARIABLE, 1e7,
                                             [tc.LAST_STEP_MEAN_SPEED])
 
     def edge_speeds(self) -> dict[str, float]:
-        """Last-step mean speed (m/s) of the watched edges; SUMO gives the limit when empty."""
+        """Last-step mean speed (m/s) of the watched edges that changed since the last call
+        (SUMO gives an empty edge's speed limit, so an edge left empty twice is unchanged)."""
         if not self._traci:
             # in-process libsumo: direct reads at the interval cost less than a per-step
-            # subscription that SUMO would evaluate on every step
+            # subscription that SUMO would evaluate on every step; only edges a vehicle is on
+            # now, or was on at the last read, can differ from their limit
+            road = self.conn.vehicle.getRoadID
+            now = {road(v) for v in self.conn.vehicle.getIDList()} & self._watched
             get = self.conn.edge.getLastStepMeanSpeed
-            return {e: get(e) for e in self._speed_edges}
+            out = {e: get(e) for e in sorted(now | self._occupied)}
+            self._occupied = now
+            return out
         res = self.conn.edge.getContextSubscriptionResults(self._speed_edges[0]) or {}
         return {e: v[tc.LAST_STEP_MEAN_SPEED] for e, v in res.items()}
 
     # --------------------------------------------------------------- writing
-    def add_person(self, pid: str, edge: str, pos: float) -> None:
+    def add_person(self, pid: str, edge: str, pos: float, speed_factor: float) -> None:
         self.conn.person.add(pid, edge, pos, depart=-3)  # -3: "now"
+        self.conn.person.setSpeedFactor(pid, float(speed_factor))
 
     def append_walk(self, pid: str, edges, arrival_pos: float) -> None:
         self.conn.person.appendWalkingStage(pid, list(edges), float(arrival_pos))

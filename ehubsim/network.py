@@ -4,14 +4,18 @@ Two kinds of graph, chosen so that every planned leg is one SUMO accepts:
 
 * Vehicle modes ride on an *edge graph*: nodes are SUMO edges, arcs are SUMO connections whose
   from-lane and to-lane both allow the mode's vClass. The weight of an arc e -> e' is the time to
+  cross the junction on the connection's internal lanes (the shortest such connection) and then
   traverse e'. A shortest path from e_a to e_b therefore gives the time from the end of e_a to the
-  end of e_b, and the edge list is a route SUMO accepts for that vClass.
+  end of e_b, and the edge list is a route SUMO accepts for that vClass. SUMO vehicles drive the
+  internal lanes at their own speed limits (netconvert lowers them for turns); with them, a ride's
+  planned length is the distance SUMO reports driven.
 * Walking uses the *junction graph*: nodes are junctions, undirected arcs are edges with a lane
   that allows pedestrians. SUMO pedestrians walk an edge in either direction and, on a network
   without walking areas, may move between any two pedestrian edges that meet at a junction
   (SUMO docs, Simulation/Pedestrians), so junction paths are exactly the walks SUMO accepts.
 
-Internal (junction) lanes are not counted in lengths; they add a few metres per junction.
+Walks have no internal lengths: SUMO's nonInteracting pedestrians cross a junction without
+walking it (MSPModel_NonInteracting::PState::computeDuration).
 """
 
 from __future__ import annotations
@@ -59,7 +63,7 @@ class Network:
             raise NetworkError("network file not found", file=self.path)
         self.params = dict(params or mode_params())
         try:
-            net = sumolib.net.readNet(str(self.path), withConnections=True,
+            net = sumolib.net.readNet(str(self.path), withConnections=True, withInternal=True,
                                       withPedestrianConnections=False)
         except Exception as exc:  # sumolib raises bare Exceptions and SAX errors
             raise NetworkError(f"cannot read SUMO network: {exc}", file=self.path) from exc
@@ -92,11 +96,14 @@ class Network:
             self.allows[mode] = allow
             self.lane_speed_mps[mode] = speed
 
-        # vehicle edge graphs: unique (from edge, to edge) pairs per mode, CSR in row order
+        # vehicle edge graphs: unique (from edge, to edge) pairs per mode, CSR in row order,
+        # each with the length and time of its shortest connection's internal lanes
         self._arcs: dict[Mode, tuple[np.ndarray, np.ndarray]] = {}
+        self._via_m: dict[Mode, np.ndarray] = {}
+        self._via_s: dict[Mode, np.ndarray] = {}
         for mode in VEHICLE_MODES:
-            vclass = vclasses[mode]
-            pairs = set()
+            vclass, cap = vclasses[mode], self.params[mode].speed_mps
+            pairs: dict[tuple[int, int], tuple[float, float]] = {}
             for i, e in enumerate(edges):
                 if not self.allows[mode][i]:
                     continue
@@ -104,11 +111,17 @@ class Network:
                     j = self.edge_index.get(to_edge.getID())
                     if j is None or not self.allows[mode][j]:
                         continue
-                    if any(c.getFromLane().allows(vclass) and c.getToLane().allows(vclass)
-                           for c in conns):
-                        pairs.add((i, j))
-            arr = np.array(sorted(pairs), dtype=np.int64).reshape(-1, 2)
+                    vias = [_via(net, c, cap) for c in conns
+                            if c.getFromLane().allows(vclass) and c.getToLane().allows(vclass)]
+                    if vias:
+                        pairs[(i, j)] = min(vias)
+            keys = sorted(pairs)
+            arr = np.array(keys, dtype=np.int64).reshape(-1, 2)
             self._arcs[mode] = (arr[:, 0], arr[:, 1])
+            self._via_m[mode] = np.array([pairs[k][0] for k in keys], dtype=float)
+            self._via_s[mode] = np.array([pairs[k][1] for k in keys], dtype=float)
+        self._arc_keys: dict[Mode, np.ndarray] = {}
+        self._in_arcs: dict[Mode, tuple[np.ndarray, np.ndarray, np.ndarray]] = {}
 
         # walking junction graph, undirected, the shortest pedestrian edge per junction pair
         walk = np.flatnonzero(self.allows[Mode.WALK])
@@ -128,9 +141,8 @@ class Network:
 
         self._live_speed = self.lane_speed_mps[Mode.ECAR].copy()
         self.speed_version = 0
-        self._graphs: dict[Mode, sp.csr_matrix] = {}
-        for mode in VEHICLE_MODES:
-            self._graphs[mode] = self._edge_graph(mode)
+        self._graphs = {m: self._edge_graph(m) for m in VEHICLE_MODES}
+        self._length_graphs = {m: self._edge_graph(m, length=True) for m in VEHICLE_MODES}
         self.main_component = self._components()
         self._segments = None
 
@@ -161,22 +173,57 @@ class Network:
         with np.errstate(divide="ignore"):
             return np.where(speed > 0, self.length_m / np.where(speed > 0, speed, 1.0), np.inf)
 
-    def _edge_graph(self, mode: Mode, weight: np.ndarray | None = None) -> sp.csr_matrix:
+    def _edge_graph(self, mode: Mode, *, length: bool = False) -> sp.csr_matrix:
         src, dst = self._arcs[mode]
-        w = self.edge_time_s(mode) if weight is None else weight
+        w = self.length_m[dst] + self._via_m[mode] if length \
+            else self.edge_time_s(mode)[dst] + self._via_s[mode]
         indptr = np.zeros(self.n_edges + 1, dtype=np.int64)
         np.add.at(indptr, src + 1, 1)
         indptr = np.cumsum(indptr)
-        return sp.csr_matrix((w[dst].astype(float), dst, indptr),
-                             shape=(self.n_edges, self.n_edges))
+        return sp.csr_matrix((w, dst, indptr), shape=(self.n_edges, self.n_edges))
 
     def ride_graph(self, mode: Mode) -> sp.csr_matrix:
-        """Edge graph of a vehicle mode weighted by travel time (s) of the arc's target edge."""
+        """Edge graph of a vehicle mode; an arc weighs the time (s) across the junction and
+        along its target edge. Its data are in arc order (:meth:`arc_positions`)."""
         return self._graphs[mode]
 
     def ride_length_graph(self, mode: Mode) -> sp.csr_matrix:
-        """The same edge graph weighted by the length (m) of the arc's target edge."""
-        return self._edge_graph(mode, self.length_m)
+        """The same edge graph weighted by length (m): internal lanes and the target edge."""
+        return self._length_graphs[mode]
+
+    def via(self, mode: Mode) -> tuple[np.ndarray, np.ndarray]:
+        """(metres, seconds) across the junction of each arc, in arc order."""
+        return self._via_m[mode], self._via_s[mode]
+
+    def in_arcs(self, mode: Mode) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Arcs by target edge: (indptr, source edge, arc position); the arcs into edge f are
+        ``indptr[f]:indptr[f + 1]``."""
+        if mode not in self._in_arcs:
+            src, dst = self._arcs[mode]
+            order = np.argsort(dst, kind="stable")
+            indptr = np.concatenate([[0], np.cumsum(np.bincount(dst, minlength=self.n_edges))])
+            self._in_arcs[mode] = (indptr, src[order], order)
+        return self._in_arcs[mode]
+
+    def arc_positions(self, mode: Mode, edges: Sequence[int]) -> np.ndarray:
+        """Positions, in the data of both ride graphs of ``mode``, of the arcs between
+        consecutive ``edges`` (arcs are sorted by (from, to), so their keys are too)."""
+        keys = self._arc_keys.get(mode)
+        if keys is None:
+            src, dst = self._arcs[mode]
+            keys = self._arc_keys[mode] = src * self.n_edges + dst
+        e = np.asarray(edges, dtype=np.int64)
+        return np.searchsorted(keys, e[:-1] * self.n_edges + e[1:])
+
+    def ride_length(self, mode: Mode, edges: Sequence[int], from_pos: float,
+                    to_pos: float) -> float:
+        """Metres of a ride over edge indices ``edges`` from ``from_pos`` on the first to
+        ``to_pos`` on the last, junctions included."""
+        if len(edges) == 1:
+            return float(to_pos - from_pos)
+        arcs = self._length_graphs[mode].data[self.arc_positions(mode, edges)].sum()
+        return float(self.length_m[edges[0]] - from_pos + arcs
+                     - (self.length_m[edges[-1]] - to_pos))
 
     def walk_arcs(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Undirected junction arcs (u, v, length_m) of the walking graph."""
@@ -208,7 +255,7 @@ class Network:
         ok = np.isfinite(val) & (val >= 0)
         self._live_speed[idx[ok]] = val[ok]
         graph = self._graphs[Mode.ECAR]
-        graph.data[:] = self.edge_time_s(Mode.ECAR)[graph.indices]
+        graph.data[:] = self.edge_time_s(Mode.ECAR)[graph.indices] + self._via_s[Mode.ECAR]
         self.speed_version += 1
 
     # -------------------------------------------------------------- components
@@ -294,4 +341,18 @@ class Network:
 
     def __repr__(self) -> str:
         return f"Network({self.path.name!r}, edges={self.n_edges}, junctions={self.n_nodes})"
+
+
+def _via(net, conn, cap_mps: float) -> tuple[float, float]:
+    """(metres, seconds) along a connection's internal lanes, each driven at its speed limit
+    or the mode's top speed (an internal junction splits them into a chain)."""
+    metres = secs = 0.0
+    via = conn.getViaLaneID()
+    while via:
+        lane = net.getLane(via)
+        metres += lane.getLength()
+        secs += lane.getLength() / min(lane.getSpeed(), cap_mps)
+        nxt = lane.getOutgoing()
+        via = nxt[0].getViaLaneID() if nxt else ""
+    return metres, secs
 

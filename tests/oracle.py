@@ -20,7 +20,7 @@ TOL = 1e-6
 class Oracle:
     def __init__(self, net_file, params):
         self.params = params
-        self.net = sumolib.net.readNet(str(net_file), withConnections=True)
+        self.net = sumolib.net.readNet(str(net_file), withConnections=True, withInternal=True)
         self.edges = {e.getID(): e for e in self.net.getEdges() if e.getFunction() == ""}
         self.walk = nx.Graph()
         for e in self.edges.values():
@@ -50,6 +50,25 @@ class Oracle:
         vc = self.params[mode].vclass
         conns = self.edges[a].getOutgoing().get(self.edges[b], [])
         return any(c.getFromLane().allows(vc) and c.getToLane().allows(vc) for c in conns)
+
+    def junction(self, mode: Mode, a: str, b: str) -> tuple[float, float]:
+        """(metres, seconds) across the junction from a to b: the shortest allowed connection's
+        internal lanes, each at min(its speed limit, the mode's top speed)."""
+        vc, cap = self.params[mode].vclass, self.params[mode].speed_mps
+        best = (math.inf, math.inf)
+        for c in self.edges[a].getOutgoing().get(self.edges[b], []):
+            if not (c.getFromLane().allows(vc) and c.getToLane().allows(vc)):
+                continue
+            metres = secs = 0.0
+            lane_id = c.getViaLaneID()
+            while lane_id:  # an internal junction splits the internal lane in two
+                lane = self.net.getLane(lane_id)
+                metres += lane.getLength()
+                secs += lane.getLength() / min(lane.getSpeed(), cap)
+                out = lane.getOutgoing()
+                lane_id = out[0].getViaLaneID() if out else ""
+            best = min(best, (metres, secs))
+        return best
 
     def walk_dist(self, a: tuple[str, float], b: tuple[str, float]) -> float:
         key = (a, b)
@@ -83,10 +102,11 @@ class Oracle:
             for f in self.edges[e].getOutgoing():
                 f = f.getID()
                 if f in self.edges and self.allows(mode, f) and self.connected(mode, e, f):
-                    src = "START" if e == ea else e
-                    g.add_edge(src, f, t=self.length(f) / sp(f), d=self.length(f))
+                    jm, js = self.junction(mode, e, f)
+                    arc = {"t": js + self.length(f) / sp(f), "d": jm + self.length(f)}
+                    g.add_edge("START" if e == ea else e, f, **arc)
                     if e == ea and e != eb:
-                        g.add_edge(e, f, t=self.length(f) / sp(f), d=self.length(f))
+                        g.add_edge(e, f, **arc)
         g.add_edge(eb, "END", t=0.0, d=0.0)
         la, lb = self.length(ea), self.length(eb)
         t0, d0 = (la - pa) / sp(ea), la - pa
@@ -237,6 +257,8 @@ class Oracle:
         else:
             pieces = [(edges[0], self.length(edges[0]) - p0)]
             pieces += [(e, self.length(e)) for e in edges[1:-1]] + [(edges[-1], p1)]
-        dist = sum(m for _, m in pieces)
-        t = sum(m / self.speed(mode, e, car_speed) for e, m in pieces)
+        crossings = [self.junction(mode, e, f) for e, f in itertools.pairwise(edges)]
+        dist = sum(m for _, m in pieces) + sum(m for m, _ in crossings)
+        t = sum(m / self.speed(mode, e, car_speed) for e, m in pieces) + sum(
+            s for _, s in crossings)
         return dist, t

@@ -57,7 +57,8 @@ def test_live_speeds_by_mapping_and_array(grid_net):
         assert after[i] == pytest.approx(grid_net.length_m[i] / 2.0)
         assert after[j] == before[j]
         graph = grid_net.ride_graph(Mode.ECAR)
-        assert np.allclose(graph.data, after[graph.indices])  # updated in place, no rebuild
+        via_s = grid_net.via(Mode.ECAR)[1]  # junction crossings: not live
+        assert np.allclose(graph.data, after[graph.indices] + via_s)  # in place, no rebuild
         grid_net.update_speeds(np.zeros(grid_net.n_edges))  # jammed: floor, not closed
         assert np.isfinite(grid_net.edge_time_s(Mode.ECAR)[grid_net.allows[Mode.ECAR]]).all()
         assert grid_net.speed_version == version + 2

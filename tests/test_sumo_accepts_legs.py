@@ -1,6 +1,9 @@
-"""Planned legs are routes SUMO accepts: ride legs are driven, walk legs walked, to the end."""
+"""Planned legs are routes SUMO accepts: ride legs are driven, walk legs walked, to the end, and
+a ride's planned length is the length SUMO drives (junctions included)."""
 
 from __future__ import annotations
+
+import xml.etree.ElementTree as ET
 
 import numpy as np
 import pytest
@@ -29,12 +32,13 @@ def journeys(net, seeds):
     return out
 
 
-def test_sumo_drives_every_ride_leg_and_walks_every_walk_leg(grid_net):
+def test_sumo_drives_every_ride_leg_and_walks_every_walk_leg(grid_net, tmp_path):
     legs = [leg for j in journeys(grid_net, range(6)) for leg in j.legs]
     rides = [leg for leg in legs if leg.mode.is_vehicle]
     assert len({leg.mode for leg in rides}) == 3, "want rides of every vehicle mode"
     libsumo.start(["sumo", "-n", str(NETS / "grid.net.xml"), "--no-step-log", "true",
-                   "--no-warnings", "true", "--begin", "0", "--ignore-route-errors", "false"])
+                   "--no-warnings", "true", "--begin", "0", "--ignore-route-errors", "false",
+                   "--tripinfo-output", str(tmp_path / "tripinfo.xml")])
     try:
         for mode in (Mode.EBIKE, Mode.ESCOOTER, Mode.ECAR):
             libsumo.vehicletype.copy("DEFAULT_VEHTYPE", f"t_{mode}")
@@ -60,3 +64,7 @@ def test_sumo_drives_every_ride_leg_and_walks_every_walk_leg(grid_net):
         assert libsumo.person.getIDCount() == 0
     finally:
         libsumo.close()
+    driven = {t.get("id"): float(t.get("routeLength"))
+              for t in ET.parse(tmp_path / "tripinfo.xml").getroot().iter("tripinfo")}
+    for n, leg in enumerate(rides):
+        assert driven[f"v{n}"] == pytest.approx(leg.distance_m, abs=0.01), leg

@@ -98,7 +98,6 @@ class ExactRouter:
         self._ride: dict[Mode, _RideTable] = {}
         self._special: dict[tuple[Mode, int, int], tuple[float, float, tuple[int, ...]]] = {}
         self._min_len_rows: dict[tuple[Mode, int], np.ndarray] = {}
-        self._in_arcs = {m: sp.csc_matrix(network.ride_graph(m)) for m in VEHICLE_MODES}
         for mode in VEHICLE_MODES:
             rows = np.array([i for i in range(self.k) if state.offers(i, mode)], dtype=np.int64)
             if rows.size:
@@ -218,8 +217,9 @@ class ExactRouter:
             tpred[lo:lo + _CHUNK] = pred
             for n in np.flatnonzero((inv >= lo) & (inv < lo + _CHUNK)):
                 a = int(rows[n])
-                T[a, rows] = self._pair_values(mode, a, rows, dist[inv[n] - lo], cost)
-                loops[a] = self._loop_cost(mode, int(self.h_edge[a]), dist[inv[n] - lo], cost)
+                d = dist[inv[n] - lo]
+                T[a, rows] = self._pair_values(mode, a, rows, d, cost, graph.data)
+                loops[a] = self._loop_cost(mode, int(self.h_edge[a]), d, graph.data)
         T[rows, rows] = INF
         table = _RideTable(mode, rows, src_of_hub, loops, tpred, T, T.copy(),
                            net.speed_version, float(net.params[mode].speed_mps))
@@ -227,9 +227,10 @@ class ExactRouter:
             self._apply_range(table, int(a))
         return table
 
-    def _pair_values(self, mode, a, cols, dist_e, cost_e) -> np.ndarray:
-        """Hub a -> hubs ``cols`` values of a per-edge cost (time or length), given the costs
-        ``dist_e`` from the end of a's edge to the end of every edge."""
+    def _pair_values(self, mode, a, cols, dist_e, cost_e, arc_w) -> np.ndarray:
+        """Hub a -> hubs ``cols`` values of a cost (time or length: ``cost_e`` per edge,
+        ``arc_w`` per arc), given the costs ``dist_e`` from the end of a's edge to the end of
+        every edge."""
         net = self.net
         ea, pa = int(self.h_edge[a]), self.h_pos[a]
         eb, pb = self.h_edge[cols], self.h_pos[cols]
@@ -239,19 +240,19 @@ class ExactRouter:
         val = start + dist_e[eb] - end
         back = (eb == ea) & (pb < pa - _EPS)
         if back.any():
-            loop = self._loop_cost(mode, ea, dist_e, cost_e)[0]
+            loop = self._loop_cost(mode, ea, dist_e, arc_w)[0]
             val = np.where(back, start + loop - end, val)
         return val
 
-    def _loop_cost(self, mode, ea, dist_e, cost_e):
+    def _loop_cost(self, mode, ea, dist_e, arc_w):
         """Cheapest return to the end of edge ea after leaving it: (cost, predecessor edge)."""
-        col = self._in_arcs[mode]
-        preds = col.indices[col.indptr[ea]:col.indptr[ea + 1]]
+        indptr, src, arc = self.net.in_arcs(mode)
+        preds, arcs = src[indptr[ea]:indptr[ea + 1]], arc[indptr[ea]:indptr[ea + 1]]
         if preds.size == 0:
             return INF, -1
-        c = dist_e[preds]
+        c = dist_e[preds] + arc_w[arcs]
         j = int(np.argmin(c))
-        return float(c[j] + cost_e[ea]), int(preds[j])
+        return float(c[j]), int(preds[j])
 
     def _apply_range(self, table: _RideTable, a: int) -> None:
         """Row a of R: T where the fastest path fits the best vehicle's range, else the exact
@@ -288,11 +289,7 @@ class ExactRouter:
         """Length (m) of the ride path from hub a to hub b: the range-constrained one where
         the fastest does not fit, or (``fastest``) always the fastest."""
         edges = self._fast_path(table, a, b, fastest=fastest)
-        net = self.net
-        if len(edges) == 1:
-            return float(self.h_pos[b] - self.h_pos[a])
-        mid = net.length_m[edges[1:-1]].sum() if len(edges) > 2 else 0.0
-        return float(net.length_m[edges[0]] - self.h_pos[a] + mid + self.h_pos[b])
+        return self.net.ride_length(table.mode, edges, self.h_pos[a], self.h_pos[b])
 
     def _fast_path(self, table: _RideTable, a: int, b: int, *, fastest: bool = False):
         """Edge indices of the ride from hub a to hub b: the fastest (the tree of a's edge),
@@ -324,7 +321,7 @@ class ExactRouter:
             graph = net.ride_length_graph(mode)
             dist = dijkstra(graph, directed=True, indices=int(self.h_edge[a]))
             cols = np.arange(self.k)
-            vals = self._pair_values(mode, a, cols, dist, net.length_m)
+            vals = self._pair_values(mode, a, cols, dist, net.length_m, graph.data)
             vals[~np.array([self.state.offers(i, mode) for i in cols])] = INF
             self._min_len_rows[key] = vals
         return self._min_len_rows[key]
@@ -341,7 +338,8 @@ class ExactRouter:
         pa, pb = self.h_pos[a], self.h_pos[b]
         la, lb = net.length_m[ea], net.length_m[eb]
         h_t = dijkstra(graph.T.tocsr(), directed=True, indices=eb)
-        h_l = dijkstra(net.ride_length_graph(mode).T.tocsr(), directed=True, indices=eb)
+        lgraph = net.ride_length_graph(mode)
+        h_l = dijkstra(lgraph.T.tocsr(), directed=True, indices=eb)
         end_t, end_l = time_e[eb] * (lb - pb) / lb, lb - pb
         must_move = ea == eb and pb < pa - _EPS
         t0, l0 = time_e[ea] * (la - pa) / la, la - pa
@@ -359,9 +357,10 @@ class ExactRouter:
                     node = node[1]
                 return (float(t - end_t), float(length - end_l), tuple(reversed(path)))
             lo, hi = graph.indptr[e], graph.indptr[e + 1]
-            for nxt, w in zip(graph.indices[lo:hi], graph.data[lo:hi], strict=True):
+            for nxt, w, lw in zip(graph.indices[lo:hi], graph.data[lo:hi], lgraph.data[lo:hi],
+                                  strict=True):
                 nxt = int(nxt)
-                nt, nl = t + w, length + net.length_m[nxt]
+                nt, nl = t + w, length + lw
                 if nl + h_l[nxt] - end_l > budget_m + _EPS or not math.isfinite(h_t[nxt]):
                     continue
                 front = labels.setdefault(nxt, [])

@@ -8,8 +8,9 @@ Formulation (one unit of flow from the origin to the destination through a layer
 * Walking copy: junctions, one node per hub, the origin O and the destination D; both
   directions of every pedestrian edge; a hub joins the two ends of its edge at its position.
 * Riding copy of mode s: one node per SUMO edge (meaning "at its end"); connections e -> e'
-  cost the time of e'; DEP_a -> e_a starts a ride at hub a's position, e' -> ARR_b ends one on
-  hub b's edge at its position, DEP_a -> ARR_b rides along one edge. DEP_a exists where a free
+  cost the time across the junction and along e'; DEP_a -> e_a starts a ride at hub a's
+  position, e' -> ARR_b ends one (across the junction) on hub b's edge at its position,
+  DEP_a -> ARR_b rides along one edge. DEP_a exists where a free
   vehicle of s is docked, ARR_b where a dock of s is free.
 * Binary x on every arc; mode-change arcs join copy l to copy l+1 at a hub (walk -> DEP,
   ARR -> walk, ARR_b -> DEP_b of another mode), each costing D(h, s -> s').
@@ -413,29 +414,30 @@ class MilpRouter:
         if not offered.any():
             return None
         E = net.n_edges
-        graph = net.ride_graph(mode)
-        coo = graph.tocoo()
+        graph, lgraph = net.ride_graph(mode), net.ride_length_graph(mode)
+        coo = graph.tocoo()  # row-major: the data stay in arc order
         speed = net.ride_speed_mps(mode)
-        t_e = net.edge_time_s(mode)
+        via_m, via_s = net.via(mode)
+        indptr, pred, arc = net.in_arcs(mode)
         budget = np.array([net.params[mode].range_m(s) if s >= 0 else 0.0
                            for s in state.best_soc[mode]])
         pick = offered & (state.best_soc[mode] >= 0) & (budget > 0)
         drop = offered & (state.free_docks[mode] > 0)
         dep = np.where(pick, E + np.arange(k), -1)
         arr = np.where(drop, E + k + np.arange(k), -1)
-        src, dst, tim, lens, edges = [coo.row], [coo.col], [t_e[coo.col]], \
-            [net.length_m[coo.col]], [coo.col]
+        src, dst, tim, lens, edges = [coo.row], [coo.col], [coo.data], [lgraph.data], \
+            [coo.col]
         he, hp = self.h_edge, self.h_pos
         extra = []
-        csc = graph.tocsc()
         for a in np.flatnonzero(pick):
             ea = int(he[a])
             rest = net.length_m[ea] - hp[a]
             extra.append((dep[a], ea, rest / speed[ea], rest, ea))
-        for b in np.flatnonzero(drop):
+        for b in np.flatnonzero(drop):  # across the junction and on to the hub's position
             eb = int(he[b])
-            for e in csc.indices[csc.indptr[eb]:csc.indptr[eb + 1]]:
-                extra.append((int(e), arr[b], hp[b] / speed[eb], hp[b], eb))
+            for n in range(indptr[eb], indptr[eb + 1]):
+                extra.append((int(pred[n]), arr[b], via_s[arc[n]] + hp[b] / speed[eb],
+                              via_m[arc[n]] + hp[b], eb))
         for a in np.flatnonzero(pick):
             for b in np.flatnonzero(drop):
                 if a != b and he[a] == he[b] and hp[b] >= hp[a]:

@@ -2,8 +2,8 @@
 
     python sumo_scenarios/dublin_cc/build_scenario.py [--data DIR] [--seed 2024]
 
-Writes, in this folder: dcc.net.xml.gz, background.rou.xml, dcc.sumocfg, od_pairs.csv,
-demand.yaml; and hub_layouts/dublin_bikes_{10,20,50,100,200,300}.yaml at the project root.
+Writes, in this folder: dcc.net.xml.gz, background.rou.xml and od_pairs.csv; and
+hub_layouts/dublin_bikes_{10,20,50,100,200,300}.yaml at the project root.
 Everything random draws from one numpy Generator seeded with --seed (SUMO's randomTrips from
 the same seed), so the same seed rebuilds the same files.
 """

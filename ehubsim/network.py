@@ -4,10 +4,11 @@ Two kinds of graph, chosen so that every planned leg is one SUMO accepts:
 
 * Vehicle modes ride on an *edge graph*: nodes are SUMO edges, arcs are SUMO connections whose
   from-lane and to-lane both allow the mode's vClass. The weight of an arc e -> e' is the time to
-  cross the junction on the connection's internal lanes (the shortest such connection) and then
-  traverse e'. A shortest path from e_a to e_b therefore gives the time from the end of e_a to the
-  end of e_b, and the edge list is a route SUMO accepts for that vClass. SUMO vehicles drive the
-  internal lanes at their own speed limits (netconvert lowers them for turns); with them, a ride's
+  cross the junction on the connection's internal lanes (the shortest such connection, with
+  SUMO's own routing penalties for turnarounds and minor links) and then traverse e'. A
+  shortest path from e_a to e_b therefore gives the time from the end of e_a to the end of e_b,
+  and the edge list is a route SUMO accepts for that vClass. SUMO vehicles drive the internal
+  lanes at their own speed limits (netconvert lowers them for turns); with them, a ride's
   planned length is the distance SUMO reports driven.
 * Walking uses the *junction graph*: nodes are junctions, undirected arcs are edges with a lane
   that allows pedestrians. SUMO pedestrians walk an edge in either direction and, on a network
@@ -37,6 +38,8 @@ log = logging.getLogger(__name__)
 
 #: Live speeds below this floor (m/s) are raised to it, so a jammed edge is slow, not closed.
 MIN_LIVE_SPEED_MPS = 0.5
+TURNAROUND_PENALTY_S = 5.0  #: sumo --weights.turnaround-penalty default
+MINOR_LINK_PENALTY_S = 1.5  #: sumo --weights.minor-penalty default
 
 
 @dataclass(frozen=True)
@@ -234,11 +237,10 @@ class Network:
         return self.walk_pair_edge[(min(u, v), max(u, v))]
 
     # ------------------------------------------------------------ live speeds
-    def update_speeds(self, speeds: Mapping[str, float] | Sequence[float] | np.ndarray) -> None:
-        """Set the live car speeds (m/s) and update car travel times in place, no rebuild.
-
-        ``speeds`` maps edge id -> m/s, or is an array aligned with :attr:`edge_ids`.
-        Edges not named keep their speed. NaN and negative values are ignored.
+    def with_speeds(self, speeds: Mapping[str, float] | Sequence[float] | np.ndarray) -> np.ndarray:
+        """The live car speeds (m/s per edge) that :meth:`update_speeds` would set; nothing
+        changes here. ``speeds`` maps edge id -> m/s, or is an array aligned with
+        :attr:`edge_ids`. Edges not named keep their speed; NaN and negative values are ignored.
         """
         if isinstance(speeds, Mapping):
             idx = np.fromiter((self.edge_index.get(k, -1) for k in speeds), dtype=np.int64,
@@ -253,9 +255,23 @@ class Network:
                                  f"got {val.shape}")
             idx = np.arange(self.n_edges)
         ok = np.isfinite(val) & (val >= 0)
-        self._live_speed[idx[ok]] = val[ok]
-        graph = self._graphs[Mode.ECAR]
-        graph.data[:] = self.edge_time_s(Mode.ECAR)[graph.indices] + self._via_s[Mode.ECAR]
+        live = self._live_speed.copy()
+        live[idx[ok]] = val[ok]
+        return live
+
+    def ecar_arc_times(self, live: np.ndarray | None = None) -> np.ndarray:
+        """The e-car ride graph's arc times (s, in its data order) under the live speeds
+        ``live`` (default: the current ones)."""
+        live = self._live_speed if live is None else live
+        speed = np.maximum(np.minimum(live, self.params[Mode.ECAR].speed_mps), MIN_LIVE_SPEED_MPS)
+        return self.length_m[self._arcs[Mode.ECAR][1]] / speed[self._arcs[Mode.ECAR][1]] \
+            + self._via_s[Mode.ECAR]
+
+    def update_speeds(self, speeds: Mapping[str, float] | Sequence[float] | np.ndarray) -> None:
+        """Set the live car speeds (see :meth:`with_speeds`) and update car travel times in
+        place, no rebuild."""
+        self._live_speed = self.with_speeds(speeds)
+        self._graphs[Mode.ECAR].data[:] = self.ecar_arc_times()
         self.speed_version += 1
 
     # -------------------------------------------------------------- components
@@ -343,10 +359,21 @@ class Network:
         return f"Network({self.path.name!r}, edges={self.n_edges}, junctions={self.n_nodes})"
 
 
+def turn_penalty_s(direction: str, state: str, signalised: bool) -> float:
+    """SUMO's routing penalty (s) for a connection: direction 't' is a turnaround; an upper-case
+    link state has priority."""
+    if direction == "t":
+        return TURNAROUND_PENALTY_S
+    return 0.0 if signalised or state.isupper() else MINOR_LINK_PENALTY_S
+
+
 def _via(net, conn, cap_mps: float) -> tuple[float, float]:
     """(metres, seconds) along a connection's internal lanes, each driven at its speed limit
-    or the mode's top speed (an internal junction splits them into a chain)."""
-    metres = secs = 0.0
+    or the mode's top speed (an internal junction splits them into a chain), plus SUMO's own
+    routing penalties: 5 s for a turnaround, 1.5 s for a minor link without a traffic light
+    (sumo's --weights.turnaround-penalty and --weights.minor-penalty defaults)."""
+    metres = 0.0
+    secs = turn_penalty_s(conn.getDirection(), conn.getState(), bool(conn.getTLSID()))
     via = conn.getViaLaneID()
     while via:
         lane = net.getLane(via)

@@ -41,6 +41,9 @@ _MAX_REPLANS_PER_STEP = 4
 _PRESENCE_CHECK_S = 10.0  #: how often persons removed by SUMO are looked for
 _RECHECK_S = 1.0  #: how often a walker past its earliest arrival is looked at
 _RIDE_RECHECK_S = 30.0  #: a rider is looked at on its vehicle's arrival, else this often
+#: speeds read at t reach the router at t + this: the e-car tables grow meanwhile on the other
+#: core, and a fixed lag keeps runs deterministic
+SPEED_LAG_S = 10.0
 
 
 class Phase(enum.Enum):
@@ -114,6 +117,7 @@ class EhubPlugin(traci.step.StepListener):
         self.closed = False
         now = self.bridge.time()
         self._next_speed = now
+        self._speeds_due: tuple[float, np.ndarray] | None = None
         self._next_charge = now + scenario.charge_interval_s
         self._next_series = now
         self._next_presence = now
@@ -142,8 +146,15 @@ class EhubPlugin(traci.step.StepListener):
             self._vehicles(ev)
             self._persons(ev, now)
             if now >= self._next_speed:
-                self.net.update_speeds(self.bridge.edge_speeds())
+                live = self.net.with_speeds(self.bridge.edge_speeds())
+                self._speeds_due = (now + SPEED_LAG_S, live)
+                prefetch = getattr(self.router, "prefetch_car_times", None)
+                if prefetch is not None:
+                    prefetch(self.net.ecar_arc_times(live))
                 self._next_speed = now + self.sc.speed_interval_s
+            if self._speeds_due is not None and now >= self._speeds_due[0]:
+                self.net.update_speeds(self._speeds_due[1])
+                self._speeds_due = None
             if now >= self._next_charge:
                 self.state.charge(self.sc.charge_interval_s)
                 self._next_charge = now + self.sc.charge_interval_s
@@ -447,6 +458,9 @@ class EhubPlugin(traci.step.StepListener):
         """Fail every open traveller with ``reason``, write the summary, return it."""
         if self.closed:
             return {}
+        stop = getattr(self.router, "close", None)
+        if stop is not None:
+            stop()
         try:
             now = self.bridge.time()
         except Exception:  # SUMO is gone

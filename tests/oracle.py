@@ -59,7 +59,13 @@ class Oracle:
         for c in self.edges[a].getOutgoing().get(self.edges[b], []):
             if not (c.getFromLane().allows(vc) and c.getToLane().allows(vc)):
                 continue
-            metres = secs = 0.0
+            metres = 0.0
+            if c.getDirection() == "t":  # sumo's turnaround and minor-link routing penalties
+                secs = 5.0
+            elif c.getTLSID() or c.getState().isupper():  # upper case: the link has priority
+                secs = 0.0
+            else:
+                secs = 1.5
             lane_id = c.getViaLaneID()
             while lane_id:  # an internal junction splits the internal lane in two
                 lane = self.net.getLane(lane_id)

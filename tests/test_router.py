@@ -198,3 +198,35 @@ def test_random_instances_match_brute_force(grid_net, grid_oracle, seed):
         prefs = Preferences({Mode.WALK: float(rng.choice([1.0, 2.0, 4.0]))},
                             max_transitions=int(rng.choice([2, 3, 4])))
         check(grid_oracle, hubs, state, router, o, d, prefs)
+
+
+def test_car_tables_grown_in_the_worker_equal_the_ones_grown_here(grid_net, monkeypatch):
+    import ehubsim.routing.exact as exact
+
+    calls = []
+    real = exact.dijkstra
+    monkeypatch.setattr(exact, "dijkstra", lambda *a, **k: calls.append(1) or real(*a, **k))
+    rng = np.random.default_rng(3)
+    layout = random_layout(grid_net, rng, 6)
+    for n, hub in enumerate(layout):
+        hub["modes"]["ecar"] = {"vehicles": 1, "docks": 2, "soc": 0.9} if n % 2 else \
+            {"vehicles": 0, "docks": 2}
+    _, _, here = build(grid_net, layout)
+    _, _, there = build(grid_net, layout)
+    slow = grid_net.with_speeds({e: float(rng.uniform(1, 12)) for e in grid_net.edge_ids})
+    other = grid_net.with_speeds({e: 3.0 for e in grid_net.edge_ids})
+    try:
+        for prefetched, applied in ((slow, slow), (other, slow), (slow, other)):
+            there.prefetch_car_times(grid_net.ecar_arc_times(prefetched))
+            grid_net.update_speeds(applied)
+            here.refresh()
+            calls.clear()
+            there.refresh()
+            assert there._prefetched is None  # consumed, used only if the times match
+            assert bool(calls) == (prefetched is not applied)
+            assert np.array_equal(there._ride[Mode.ECAR].T, here._ride[Mode.ECAR].T)
+            o, d = Place("x00", 10.0), Place("-y43", 20.0)
+            assert there.route(o, d, Preferences()).legs == here.route(o, d, Preferences()).legs
+    finally:
+        there.close()
+        grid_net.update_speeds(grid_net.lane_speed_mps[Mode.ECAR])

@@ -31,6 +31,7 @@ from __future__ import annotations
 import heapq
 import itertools
 import math
+import multiprocessing
 import time
 from dataclasses import dataclass
 
@@ -65,9 +66,10 @@ class _RideTable:
 
     mode: Mode
     rows: np.ndarray        # hub indices offering the mode
-    src_of_hub: np.ndarray  # hub index -> row of tdist/tpred (-1 if not offered)
+    src_edges: np.ndarray   # the distinct edges of those hubs: the roots of the trees
+    src_of_hub: np.ndarray  # hub index -> index into src_edges (-1 if not offered)
     loops: dict             # hub -> (time, last edge) of the fastest return to its own edge
-    tpred: np.ndarray       # (n_src, E) predecessor edge on the fastest tree
+    tpred: dict             # root index -> predecessor edges of its fastest tree
     T: np.ndarray           # (k, k) fastest hub -> hub ride time, inf where impossible
     R: np.ndarray           # (k, k) T with the range of each pickup hub's best vehicle applied
     speed_version: int
@@ -98,6 +100,8 @@ class ExactRouter:
         self._ride: dict[Mode, _RideTable] = {}
         self._special: dict[tuple[Mode, int, int], tuple[float, float, tuple[int, ...]]] = {}
         self._min_len_rows: dict[tuple[Mode, int], np.ndarray] = {}
+        self._pool = None
+        self._prefetched = None
         for mode in VEHICLE_MODES:
             rows = np.array([i for i in range(self.k) if state.offers(i, mode)], dtype=np.int64)
             if rows.size:
@@ -208,20 +212,29 @@ class ExactRouter:
         cost = net.edge_time_s(mode)
         graph = net.ride_graph(mode)
         T = np.full((self.k, self.k), INF)
-        tpred = np.empty((len(src_edges), net.n_edges), dtype=np.int32)
         loops = {}
-        # chunks of sources: scipy allocates (chunk x E) outputs; small chunks stay in cache
+        # chunks of sources: scipy allocates (chunk x E) outputs; small chunks stay in cache.
+        # The e-car table is rebuilt at every speed reading: its trees (a third of the cost)
+        # are only grown for the rides asked for; the other modes keep theirs from the start.
+        tpred = {}
+        keep_trees = mode is not Mode.ECAR
+        grown = self._take_prefetched(graph, src_edges) if mode is Mode.ECAR else None
         for lo in range(0, len(src_edges), _CHUNK):
-            dist, pred = dijkstra(graph, directed=True, indices=src_edges[lo:lo + _CHUNK],
-                                  return_predecessors=True)
-            tpred[lo:lo + _CHUNK] = pred
+            if grown is not None:
+                dist = grown[lo:lo + _CHUNK]
+            elif keep_trees:
+                dist, pred = dijkstra(graph, directed=True, indices=src_edges[lo:lo + _CHUNK],
+                                      return_predecessors=True)
+                tpred.update({lo + i: pred[i] for i in range(len(pred))})
+            else:
+                dist = dijkstra(graph, directed=True, indices=src_edges[lo:lo + _CHUNK])
             for n in np.flatnonzero((inv >= lo) & (inv < lo + _CHUNK)):
                 a = int(rows[n])
                 d = dist[inv[n] - lo]
                 T[a, rows] = self._pair_values(mode, a, rows, d, cost, graph.data)
                 loops[a] = self._loop_cost(mode, int(self.h_edge[a]), d, graph.data)
         T[rows, rows] = INF
-        table = _RideTable(mode, rows, src_of_hub, loops, tpred, T, T.copy(),
+        table = _RideTable(mode, rows, src_edges, src_of_hub, loops, tpred, T, T.copy(),
                            net.speed_version, float(net.params[mode].speed_mps))
         for a in rows:
             self._apply_range(table, int(a))
@@ -299,7 +312,11 @@ class ExactRouter:
             return list(special[2])
         s = table.src_of_hub[a]
         ea, eb = int(self.h_edge[a]), int(self.h_edge[b])
-        pred = table.tpred[s]
+        pred = table.tpred.get(s)
+        if pred is None:  # the same graph as the table's: refresh() rebuilds on new speeds
+            pred = table.tpred[s] = dijkstra(self.net.ride_graph(table.mode), directed=True,
+                                             indices=int(table.src_edges[s]),
+                                             return_predecessors=True)[1]
         if ea == eb and self.h_pos[b] >= self.h_pos[a] - _EPS:
             return [ea]
         end = eb
@@ -370,6 +387,34 @@ class ExactRouter:
                 front.append((nt, nl))
                 heapq.heappush(heap, (nt + h_t[nxt], next(counter), nt, nl, nxt, node, True))
         return None
+
+    def prefetch_car_times(self, arc_times: np.ndarray) -> None:
+        """Start growing the e-car distances for arc times the network will be given later
+        (:meth:`Network.ecar_arc_times`), in a second process, so that the rebuild after the
+        speed update costs nothing here. Used only if the times are exactly the applied ones."""
+        table = self._ride.get(Mode.ECAR)
+        if table is None:
+            return
+        if self._pool is None:
+            # fork: the worker only runs scipy on the arrays it is sent (never SUMO)
+            self._pool = multiprocessing.get_context("fork").Pool(1)
+        graph = self.net.ride_graph(Mode.ECAR)
+        job = self._pool.apply_async(_distances, (graph.indptr, graph.indices, arc_times,
+                                                  table.src_edges))
+        self._prefetched = (np.array(arc_times, dtype=float), table.src_edges, job)
+
+    def _take_prefetched(self, graph, src_edges):
+        pre, self._prefetched = self._prefetched, None
+        if pre is None or not np.array_equal(pre[0], graph.data) \
+                or not np.array_equal(pre[1], src_edges):
+            return None
+        return pre[2].get()
+
+    def close(self) -> None:
+        """Stop the prefetch worker, if one was started."""
+        if self._pool is not None:
+            self._pool.terminate()
+            self._pool = None
 
     # ---------------------------------------------------------------- freshness
     def refresh(self) -> None:
@@ -558,6 +603,13 @@ class ExactRouter:
         return Leg(mode, tuple(net.edge_ids[e] for e in path), float(self.h_pos[a]),
                    float(self.h_pos[b]), metres, float(time_s),
                    net.params[mode].energy_wh(metres), self.hub_ids[a], self.hub_ids[b])
+
+
+def _distances(indptr, indices, data, sources) -> np.ndarray:
+    """Dijkstra distances from ``sources`` over a CSR graph (run in the prefetch worker)."""
+    n = len(indptr) - 1
+    return dijkstra(sp.csr_matrix((data, indices, indptr), shape=(n, n)), directed=True,
+                    indices=sources)
 
 
 _MODES = (Mode.WALK, *VEHICLE_MODES)

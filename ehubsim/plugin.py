@@ -21,6 +21,7 @@ import math
 import time
 from collections import Counter
 from dataclasses import dataclass, field
+from pathlib import Path
 
 import numpy as np
 import traci.step
@@ -37,6 +38,7 @@ from .scenario import HOLD, Scenario, load_scenario
 from .sumo_bridge import SumoBridge, lane_xy
 
 log = logging.getLogger(__name__)
+GUI_SETTINGS = Path(__file__).parent / "data" / "gui" / "hubs.xml"  #: hubs labelled with stock
 _MAX_REPLANS_PER_STEP = 4
 _PRESENCE_CHECK_S = 10.0  #: how often persons removed by SUMO are looked for
 _RECHECK_S = 1.0  #: how often a walker past its earliest arrival is looked at
@@ -520,9 +522,12 @@ def run(scenario: Scenario, *, gui: bool | None = None, progress: bool = False,
             import traci as conn
         else:
             import libsumo as conn
-    binary = "sumo-gui" if gui else "sumo"
-    cmd = [binary, "-c", str(scenario.sumo_config), "--end", str(scenario.end_s),
+    cmd = ["sumo", "-c", str(scenario.sumo_config), "--end", str(scenario.end_s),
            "--seed", str(scenario.seed), *scenario.sumo_args]
+    if gui:  # sumo-gui answers TraCI only once its play button is pressed: --start does it
+        cmd = ["sumo-gui", *cmd[1:], "--start", "--quit-on-end"]
+        if "--gui-settings-file" not in cmd:
+            cmd += ["--gui-settings-file", str(GUI_SETTINGS)]
     conn.start(cmd)
     sumo_s = 0.0
     wall = time.perf_counter()

@@ -168,6 +168,29 @@ def test_sumo_dying_mid_run_closes_the_ledger(tmp_path):
     assert (sc.output / "summary.json").is_file()
 
 
+def test_gui_runs_start_sumo_gui_playing_with_hubs_labelled(tmp_path):
+    """sumo-gui answers TraCI only once playing; the view settings label the hub POIs."""
+    from ehubsim.plugin import GUI_SETTINGS
+
+    class Started(Exception):
+        pass
+
+    class Conn:
+        def start(self, cmd):
+            self.cmd = cmd
+            raise Started
+
+        def close(self):
+            pass
+
+    conn = Conn()
+    with pytest.raises(Started):
+        run(scenario(tmp_path), gui=True, conn=conn)
+    assert conn.cmd[0] == "sumo-gui" and "--start" in conn.cmd
+    settings = conn.cmd[conn.cmd.index("--gui-settings-file") + 1]
+    assert settings == str(GUI_SETTINGS) and 'poiType_show="1"' in GUI_SETTINGS.read_text()
+
+
 def test_the_plugin_is_a_step_listener_in_two_lines(tmp_path):
     sc = scenario(tmp_path)
     libsumo.start(["sumo", "-c", str(sc.sumo_config), "--seed", str(sc.seed)])

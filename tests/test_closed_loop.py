@@ -168,6 +168,28 @@ def test_sumo_dying_mid_run_closes_the_ledger(tmp_path):
     assert (sc.output / "summary.json").is_file()
 
 
+def test_a_fatal_sumo_error_in_libsumo_ends_the_run_and_closes_the_ledger(tmp_path):
+    """libsumo reports a bad walk only at the next step, and would go on stepping after it."""
+    class FailingLibsumo:
+        __name__ = "libsumo"  # the bridge tells libsumo from traci by the module's name
+
+        def __getattr__(self, name):
+            return getattr(libsumo, name)
+
+        def simulationStep(self, *args):
+            if libsumo.simulation.getTime() >= 100:
+                raise libsumo.TraCIException("Person 'x' has no sidewalk on edge 'e'")
+            libsumo.simulationStep(*args)
+
+    sc = scenario(tmp_path)
+    summary = run(sc, conn=FailingLibsumo(), on_step=checked)
+    rows = ledger(sc)
+    assert set(rows) == expected_ids(sc) and summary["failed"] == 4
+    assert all(r["reason"] == "SUMO stopped: Person 'x' has no sidewalk on edge 'e'"
+               for r in rows.values())
+    assert summary["steps"] == 100 and (sc.output / "summary.json").is_file()
+
+
 def test_gui_runs_start_sumo_gui_playing_with_hubs_labelled(tmp_path):
     """sumo-gui answers TraCI only once playing; the view settings label the hub POIs."""
     from ehubsim.plugin import GUI_SETTINGS

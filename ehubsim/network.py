@@ -160,12 +160,14 @@ class Network:
 
     def ride_speed_mps(self, mode: Mode) -> np.ndarray:
         """Planning speed per edge for a vehicle mode (0 where the mode may not go)."""
-        cap = self.params[mode].speed_mps
         if mode is Mode.ECAR:
-            speed = np.maximum(np.minimum(self._live_speed, cap), MIN_LIVE_SPEED_MPS)
+            speed = self._car_speed(self._live_speed)
         else:
-            speed = np.minimum(self.lane_speed_mps[mode], cap)
+            speed = np.minimum(self.lane_speed_mps[mode], self.params[mode].speed_mps)
         return np.where(self.allows[mode], speed, 0.0)
+
+    def _car_speed(self, live: np.ndarray) -> np.ndarray:
+        return np.maximum(np.minimum(live, self.params[Mode.ECAR].speed_mps), MIN_LIVE_SPEED_MPS)
 
     def edge_time_s(self, mode: Mode) -> np.ndarray:
         """Time to traverse each edge by ``mode`` (inf where not allowed)."""
@@ -262,10 +264,9 @@ class Network:
     def ecar_arc_times(self, live: np.ndarray | None = None) -> np.ndarray:
         """The e-car ride graph's arc times (s, in its data order) under the live speeds
         ``live`` (default: the current ones)."""
-        live = self._live_speed if live is None else live
-        speed = np.maximum(np.minimum(live, self.params[Mode.ECAR].speed_mps), MIN_LIVE_SPEED_MPS)
-        return self.length_m[self._arcs[Mode.ECAR][1]] / speed[self._arcs[Mode.ECAR][1]] \
-            + self._via_s[Mode.ECAR]
+        dst = self._arcs[Mode.ECAR][1]  # car arcs only lead to car edges: speeds are > 0
+        speed = self._car_speed(self._live_speed if live is None else live)
+        return self.length_m[dst] / speed[dst] + self._via_s[Mode.ECAR]
 
     def update_speeds(self, speeds: Mapping[str, float] | Sequence[float] | np.ndarray) -> None:
         """Set the live car speeds (see :meth:`with_speeds`) and update car travel times in
@@ -359,7 +360,7 @@ class Network:
         return f"Network({self.path.name!r}, edges={self.n_edges}, junctions={self.n_nodes})"
 
 
-def turn_penalty_s(direction: str, state: str, signalised: bool) -> float:
+def _turn_penalty_s(direction: str, state: str, signalised: bool) -> float:
     """SUMO's routing penalty (s) for a connection: direction 't' is a turnaround; an upper-case
     link state has priority."""
     if direction == "t":
@@ -373,7 +374,7 @@ def _via(net, conn, cap_mps: float) -> tuple[float, float]:
     routing penalties: 5 s for a turnaround, 1.5 s for a minor link without a traffic light
     (sumo's --weights.turnaround-penalty and --weights.minor-penalty defaults)."""
     metres = 0.0
-    secs = turn_penalty_s(conn.getDirection(), conn.getState(), bool(conn.getTLSID()))
+    secs = _turn_penalty_s(conn.getDirection(), conn.getState(), bool(conn.getTLSID()))
     via = conn.getViaLaneID()
     while via:
         lane = net.getLane(via)

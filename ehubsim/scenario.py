@@ -18,7 +18,8 @@ Paths are relative to the scenario file. Every field (defaults in brackets)::
       - {name: walker, share: 0.3, alpha: {walk: 0.8}, ban: [ecar], max_transitions: 2}
     router:
       algorithm: exact          # [exact]
-      speed_interval_s: 60      # [60] how often live car speeds are read from SUMO
+      speed_interval_s: 60      # [60] how often live car speeds are read from SUMO (each
+                                #   reading reaches the router 10 s later, plugin.SPEED_LAG_S)
     policies:
       reservation: {ebike: none, escooter: none, ecar: hold}   # [none] hold | none, per mode
       charge_interval_s: 60     # [60] how often docked vehicles recharge

@@ -126,8 +126,9 @@ class EhubPlugin(traci.step.StepListener):
         self._due: list[tuple[float, str, int]] = []  # (time, person, token) heap
         car_edges = [e for i, e in enumerate(self.net.edge_ids) if self.net.allows[Mode.ECAR][i]]
         self.bridge.watch_edge_speeds(car_edges)
-        # SUMO's nonInteracting model ends each edge's walk one step after its exact time
-        # (MSPModel_NonInteracting::PState::computeDuration), so no walk ends sooner than that
+        # SUMO's nonInteracting model adds a step to each edge's walk unless it takes a whole
+        # number of steps (MSPModel_NonInteracting::PState::computeDuration): n - 1 extra steps
+        # for n edges is then a lower bound but for that rare case, where the look is 1 s late
         self._edge_step_s = 1.0 if self.bridge.pedestrian_model() == "nonInteracting" else 0.0
         xy = [lane_xy(conn, h.edge, h.pos_m) for h in hubs]
         self.bridge.show_hubs(hubs, xy)

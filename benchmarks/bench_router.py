@@ -67,8 +67,8 @@ def compare(net, od, sizes, prefs) -> None:
                          net.params)
         exact = make_router(net, state)
         routers = {"exact": exact, "milp": MilpRouter(net, state),
-                   "milp-reduced": ReducedMilpRouter(net, state, router=exact),
-                   "paper": PaperRouter(net, state, router=exact)}
+                   "milp-reduced": ReducedMilpRouter(net, state, tables=exact),
+                   "paper": PaperRouter(net, state, tables=exact)}
         ms = {n: [] for n in routers}
         cost = {n: [] for n in routers}
         for o, d in od:

@@ -35,7 +35,7 @@ def cross_check(net, hubs, state, exact, o, d, prefs, oracle=None):
         oracle.recompute(want, prefs, {h.id: h for h in hubs})
     heuristics = []
     for cls in (PaperRouter, ReducedMilpRouter):
-        j = cls(net, state, router=exact).route(o, d, prefs)
+        j = cls(net, state, tables=exact).route(o, d, prefs)
         assert not j.exact
         if j.ok:
             assert j.cost >= want.cost * (1 - REL), (cls.name, j.cost, want.cost)

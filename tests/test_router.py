@@ -201,7 +201,7 @@ def test_random_instances_match_brute_force(grid_net, grid_oracle, seed):
 
 
 def test_car_tables_grown_in_the_worker_equal_the_ones_grown_here(grid_net, monkeypatch):
-    import ehubsim.routing.exact as exact
+    import ehubsim.routing.tables as exact
 
     calls = []
     real = exact.dijkstra
@@ -224,7 +224,7 @@ def test_car_tables_grown_in_the_worker_equal_the_ones_grown_here(grid_net, monk
             there.refresh()
             assert there._prefetched is None  # consumed, used only if the times match
             assert bool(calls) == (prefetched is not applied)
-            assert np.array_equal(there._ride[Mode.ECAR].T, here._ride[Mode.ECAR].T)
+            assert np.array_equal(there.ride[Mode.ECAR].T, here.ride[Mode.ECAR].T)
             o, d = Place("x00", 10.0), Place("-y43", 20.0)
             assert there.route(o, d, Preferences()).legs == here.route(o, d, Preferences()).legs
     finally:

@@ -1,7 +1,10 @@
 """Routers: one file per algorithm, one entry point :func:`make_router`.
 
-Every router has ``route(origin, destination, prefs) -> Journey`` and reads the live hub state
-and network speeds it was built with; all return the same :class:`~ehubsim.journey.Journey`.
+Every router implements :class:`~.base.Router` (``route``, and ``nearest_dock``,
+``prefetch_car_times``, ``close`` for the closed loop), reads the live hub state and network
+speeds it was built with, and returns the same :class:`~ehubsim.journey.Journey`. The
+:mod:`.tables` (hub-rooted walking and riding tables) serve the exact router and the study's
+heuristics; :mod:`.layered` (the layered MILP) serves ``milp`` and ``milp-reduced``.
 """
 
 from __future__ import annotations
@@ -10,6 +13,7 @@ import enum
 
 from ..hubs import HubState
 from ..network import Network
+from .base import Router
 from .exact import ExactRouter
 from .milp import MilpRouter
 from .reduction import PaperRouter, ReducedMilpRouter
@@ -27,14 +31,28 @@ class Algorithm(str, enum.Enum):
         return self.value
 
 
-_ROUTERS = {Algorithm.EXACT: ExactRouter, Algorithm.MILP: MilpRouter,
-            Algorithm.MILP_REDUCED: ReducedMilpRouter, Algorithm.PAPER: PaperRouter}
+def make_router(network: Network, state: HubState, *,
+                algorithm: Algorithm | str = "exact") -> Router:
+    """A router of the given algorithm over ``network`` and the live ``state``.
 
+    ``milp`` is given the study's reduced MILP as its incumbent (a feasible journey's cost,
+    used only as an upper bound; HiGHS proves the optimum); build :class:`MilpRouter` directly
+    for a MILP that uses nothing else."""
+    algorithm = Algorithm(algorithm)
+    if algorithm is Algorithm.EXACT:
+        return ExactRouter(network, state)
+    if algorithm is Algorithm.MILP:
+        reduced = ReducedMilpRouter(network, state)
 
-def make_router(network: Network, state: HubState, *, algorithm: Algorithm | str = "exact"):
-    """A router of the given algorithm over ``network`` and the live ``state``."""
-    return _ROUTERS[Algorithm(algorithm)](network, state)
+        def incumbent(o, d, prefs) -> float:
+            journey = reduced.route(o, d, prefs)
+            return journey.cost if journey.ok else float("inf")
+
+        return MilpRouter(network, state, incumbent=incumbent, tables=reduced.tables)
+    if algorithm is Algorithm.MILP_REDUCED:
+        return ReducedMilpRouter(network, state)
+    return PaperRouter(network, state)
 
 
 __all__ = ["Algorithm", "ExactRouter", "MilpRouter", "PaperRouter", "ReducedMilpRouter",
-           "make_router"]
+           "Router", "make_router"]

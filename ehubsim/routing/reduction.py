@@ -33,8 +33,9 @@ from ..modes import VEHICLE_MODES, Mode
 from ..network import Network
 from ..preferences import Preferences
 from ._legs import change_time_s
-from .exact import ExactRouter
-from .milp import LayerGraph, solve_layered
+from .base import invalid_query
+from .layered import LayerGraph, solve_layered
+from .tables import HubTables
 
 INF = math.inf
 
@@ -42,23 +43,23 @@ INF = math.inf
 class ReducedGraph:
     """The k + 2 node graph of one query, from an exact router's precomputed tables."""
 
-    def __init__(self, router: ExactRouter, o: Place, d: Place, lengths: dict):
+    def __init__(self, router: HubTables, o: Place, d: Place, lengths: dict):
         self.r = router
         net = router.net
         router.refresh()
         self.o, self.d = o, d
         self.eo, self.ed = net.edge_index[o.edge], net.edge_index[d.edge]
-        places = router._walk_to_places(np.array([self.eo, self.ed]),
+        places = router.walk_to_places(np.array([self.eo, self.ed]),
                                         np.array([o.pos_m, d.pos_m]))
         self.wo, self.wd = places[0], places[1]
-        self.direct_m, self.direct_path = router._direct_walk((self.eo, o.pos_m),
+        self.direct_m, self.direct_path = router.direct_walk((self.eo, o.pos_m),
                                                               (self.ed, d.pos_m), INF)
         self._lengths = lengths
 
     def ride_length(self, mode: Mode, a: int, b: int) -> float:
         key = (mode, a, b, self.r.net.speed_version if mode is Mode.ECAR else 0)
         if key not in self._lengths:
-            self._lengths[key] = self.r._path_length(self.r._ride[mode], a, b, fastest=True)
+            self._lengths[key] = self.r.path_length(self.r.ride[mode], a, b, fastest=True)
         return self._lengths[key]
 
     def ride_ok(self, mode: Mode):
@@ -82,7 +83,7 @@ class ReducedGraph:
                           hub=hub, origin=orig, dest=dest)
 
     def ride_layer(self, mode: Mode) -> LayerGraph | None:
-        table = self.r._ride.get(mode)
+        table = self.r.ride.get(mode)
         if table is None:
             return None
         k = self.r.k
@@ -107,10 +108,10 @@ class ReducedGraph:
         if u != "O" and v != "D" and u == v:
             return [int(r.h_edge[u])], 0.0
         if u == "O":
-            return r._hub_walk_path(v, self.eo, self.o.pos_m, toward_hub=True), float(self.wo[v])
+            return r.hub_walk_path(v, self.eo, self.o.pos_m, toward_hub=True), float(self.wo[v])
         if v == "D":
-            return r._hub_walk_path(u, self.ed, self.d.pos_m, toward_hub=False), float(self.wd[u])
-        return (r._hub_walk_path(v, int(r.h_edge[u]), r.h_pos[u], toward_hub=True),
+            return r.hub_walk_path(u, self.ed, self.d.pos_m, toward_hub=False), float(self.wd[u])
+        return (r.hub_walk_path(v, int(r.h_edge[u]), r.h_pos[u], toward_hub=True),
                 float(r.W[u, v]))
 
     def legs(self, pieces) -> list[Leg]:
@@ -132,8 +133,8 @@ class ReducedGraph:
                     path, m = self.walk_piece(u, v)
                     s = m / r.walk_speed
                 else:
-                    path = r._fast_path(r._ride[mode], u, v, fastest=True)
-                    m, s = self.ride_length(mode, u, v), float(r._ride[mode].T[u, v])
+                    path = r.fast_path(r.ride[mode], u, v, fastest=True)
+                    m, s = self.ride_length(mode, u, v), float(r.ride[mode].T[u, v])
                 edges += path if not edges else path[1:] if path[0] == edges[-1] else path
                 metres += m
                 secs += s
@@ -157,22 +158,46 @@ def _journey(name, legs, net, prefs, t0) -> Journey:
                    reason="heuristic: may miss the optimum")
 
 
-class ReducedMilpRouter:
+class _OnTables:
+    """A heuristic over the hub tables; the closed loop's calls go to the tables."""
+
+    name = ""
+    exact = False
+
+    def __init__(self, network: Network, state: HubState, *, tables: HubTables | None = None):
+        self.net = network
+        self.state = state
+        self.tables = tables or HubTables(network, state)
+        self._lengths: dict = {}  # fastest ride lengths between hubs, kept across queries
+
+    def _invalid(self, origin: Place, destination: Place) -> Journey | None:
+        return invalid_query(self.net, origin, destination, self.name, self.exact)
+
+    def nearest_dock(self, mode: Mode, hub: int, soc: float) -> Leg | None:
+        return self.tables.nearest_dock(mode, hub, soc)
+
+    def prefetch_car_times(self, arc_times: np.ndarray) -> None:
+        self.tables.prefetch_car_times(arc_times)
+
+    def close(self) -> None:
+        self.tables.close()
+
+
+class ReducedMilpRouter(_OnTables):
     """The MILP on the study's reduced graph (k + 2 nodes). A heuristic: see the module."""
 
     name = "milp-reduced"
-    exact = False
 
-    def __init__(self, network: Network, state: HubState, *, router: ExactRouter | None = None,
+    def __init__(self, network: Network, state: HubState, *, tables: HubTables | None = None,
                  time_limit_s: float = 60.0):
-        self.net = network
-        self.router = router or ExactRouter(network, state)
+        super().__init__(network, state, tables=tables)
         self.time_limit_s = time_limit_s
-        self._lengths: dict = {}  # fastest ride lengths between hubs, kept across queries
 
     def route(self, origin: Place, destination: Place, prefs: Preferences) -> Journey:
         t0 = time.perf_counter()
-        g = ReducedGraph(self.router, origin, destination, self._lengths)
+        if (bad := self._invalid(origin, destination)) is not None:
+            return bad
+        g = ReducedGraph(self.tables, origin, destination, self._lengths)
         walk = g.walk_layer()
         rides = {m: lay for m in VEHICLE_MODES if prefs.allows(m)
                  and (lay := g.ride_layer(m)) is not None}
@@ -182,7 +207,7 @@ class ReducedMilpRouter:
             return Journey(status, algorithm=self.name, exact=False,
                            solve_ms=(time.perf_counter() - t0) * 1e3,
                            reason="no journey on the reduced graph")
-        k = self.router.k
+        k = self.tables.k
         pieces = []
         for graph, arcs in legs:
             for arc in arcs:
@@ -194,26 +219,21 @@ class ReducedMilpRouter:
         return _journey(self.name, g.legs(pieces), self.net, prefs, t0)
 
 
-class PaperRouter:
+class PaperRouter(_OnTables):
     """The study's modified Dijkstra on its reduced graph. A heuristic: see the module."""
 
     name = "paper"
-    exact = False
-
-    def __init__(self, network: Network, state: HubState, *, router: ExactRouter | None = None):
-        self.net = network
-        self.state = state
-        self.router = router or ExactRouter(network, state)
-        self._lengths: dict = {}  # fastest ride lengths between hubs, kept across queries
 
     def route(self, origin: Place, destination: Place, prefs: Preferences) -> Journey:
         t0 = time.perf_counter()
-        g = ReducedGraph(self.router, origin, destination, self._lengths)
-        r, net, state = self.router, self.net, self.state
+        if (bad := self._invalid(origin, destination)) is not None:
+            return bad
+        g = ReducedGraph(self.tables, origin, destination, self._lengths)
+        r, net, state = self.tables, self.net, self.state
         k = r.k
         ws = r.walk_speed
         aw = prefs.factor(Mode.WALK)
-        modes = [m for m in VEHICLE_MODES if m in r._ride and prefs.allows(m)]
+        modes = [m for m in VEHICLE_MODES if m in r.ride and prefs.allows(m)]
         counter = itertools.count()
         heap = [(0.0, next(counter), "O", Mode.WALK, 0, (), ())]
         visited = set()
@@ -253,7 +273,7 @@ class PaperRouter:
                     else:
                         if not state.offers(nxt, m):
                             continue
-                        t = float(r._ride[m].T[node, nxt])
+                        t = float(r.ride[m].T[node, nxt])
                         if not math.isfinite(t):
                             continue
                         budget = net.params[m].range_m(state.best_soc[m][node]) if change \

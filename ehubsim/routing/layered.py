@@ -1,0 +1,334 @@
+"""The layered MILP that the full-network MILP and the study's reduced MILP both solve.
+
+A journey is one unit of flow through copies of leg graphs (:class:`LayerGraph`): walking
+copies and one riding copy per allowed vehicle mode and leg, joined at hubs by mode-change arcs.
+:func:`solve_layered` builds the model from the graphs it is given (the full network for
+``milp``, the k + 2 node graph for ``milp-reduced``), prunes arcs by exact lower bounds and
+solves it with HiGHS; the formulation is in :mod:`.milp`.
+"""
+
+from __future__ import annotations
+
+import itertools
+import logging
+import math
+import os
+import sys
+from dataclasses import dataclass
+
+import highspy
+import numpy as np
+import scipy.sparse as sp
+from scipy.sparse.csgraph import dijkstra
+
+from ..errors import SolverError
+from ..journey import Status
+from ..modes import VEHICLE_MODES, Mode
+from ..network import Network
+from ..preferences import Preferences
+from ._legs import change_time_s
+
+log = logging.getLogger("ehubsim")
+
+INF = math.inf
+
+_STATUS = {
+    highspy.HighsModelStatus.kOptimal: Status.OK,
+    highspy.HighsModelStatus.kInfeasible: Status.NO_JOURNEY,
+    highspy.HighsModelStatus.kTimeLimit: Status.TIME_LIMIT,
+    highspy.HighsModelStatus.kIterationLimit: Status.TIME_LIMIT,
+    highspy.HighsModelStatus.kInterrupt: Status.TIME_LIMIT,
+}
+
+
+@dataclass
+class LayerGraph:
+    """One leg's graph: arcs with times and lengths, and where hubs, O and D sit in it.
+
+    ``edge`` names the SUMO edge each arc travels on (for rebuilding legs); walking graphs set
+    ``hub``, ``origin`` and ``dest``; riding graphs set ``dep``, ``arr`` and ``budget_m``.
+    Node arrays hold -1 where a hub has no such node.
+    """
+
+    mode: Mode
+    n: int
+    src: np.ndarray
+    dst: np.ndarray
+    time_s: np.ndarray
+    length_m: np.ndarray
+    edge: np.ndarray
+    hub: np.ndarray | None = None
+    origin: int = -1
+    dest: int = -1
+    dep: np.ndarray | None = None
+    arr: np.ndarray | None = None
+    budget_m: np.ndarray | None = None
+
+    def csr(self, weight, reverse=False) -> sp.csr_matrix:
+        a, b = (self.dst, self.src) if reverse else (self.src, self.dst)
+        order = np.lexsort((weight, b, a))
+        a, b, w = a[order], b[order], weight[order]
+        keep = np.ones(len(a), dtype=bool)
+        keep[1:] = (a[1:] != a[:-1]) | (b[1:] != b[:-1])
+        return sp.csr_matrix((w[keep] + 1e-12, (a[keep], b[keep])), shape=(self.n, self.n))
+
+
+def _fits(pred, sink, src, dst, cost, n_arc, arc_copy, arc_local, live, walk, t_kind) -> bool:
+    """Whether the relaxed shortest path (energy rows dropped) keeps every rental's budget."""
+    nodes = [sink]
+    while pred[nodes[-1]] >= 0:
+        nodes.append(int(pred[nodes[-1]]))
+    nodes.reverse()
+    on_path = np.isin(src, nodes) & np.isin(dst, nodes)
+    best: dict[tuple[int, int], int] = {}
+    for c in np.flatnonzero(on_path):
+        key = (int(src[c]), int(dst[c]))
+        if key not in best or cost[c] < cost[best[key]]:
+            best[key] = c
+    used: dict[int, float] = {}
+    budget: dict[int, float] = {}
+    for u, v in itertools.pairwise(nodes):
+        c = best[(u, v)]
+        if c < n_arc:
+            ci = int(arc_copy[c])
+            graph = live[ci][1]
+            if graph is not walk:
+                used[ci] = used.get(ci, 0.0) + float(graph.length_m[arc_local[c]])
+        else:
+            enters = t_kind[c - n_arc][0]
+            if enters is not None:
+                ci, h = enters
+                budget[ci] = float(live[ci][1].budget_m[h])
+    return all(used[ci] <= budget.get(ci, 0.0) + 1e-9 for ci in used)
+
+
+def _flow_path(used, src, dst, origin: int, sink: int) -> list[int]:
+    """The origin -> sink path of a unit flow, each used arc followed at most once; zero-cost
+    cycles the optimum may carry (hubs at one spot) are cut out, which keeps cost and budgets."""
+    out: dict[int, list[int]] = {}
+    for c in used:
+        out.setdefault(int(src[c]), []).append(int(c))
+    node, path, seen = origin, [], {origin: 0}
+    while node != sink:
+        if not out.get(node):
+            raise SolverError("HiGHS returned a flow that does not reach the destination")
+        c = out[node].pop()
+        node = int(dst[c])
+        if node in seen:  # a cycle back to a node of the path: drop it
+            del path[seen[node]:]
+            seen = {n: i for n, i in seen.items() if i <= seen[node]}
+        else:
+            path.append(c)
+            seen[node] = len(path)
+    return path
+
+
+def solve_layered(walk: LayerGraph, rides: dict[Mode, LayerGraph], net: Network,
+                  prefs: Preferences, *, upper_bound: float = INF, time_limit_s: float = 60.0,
+                  incumbent=None):
+    """Solve the layered MILP; returns (status, cost, legs as arc paths, solve info).
+
+    ``legs`` is a list of (LayerGraph, [arc indices in travel order]) in journey order.
+    ``incumbent()``, called only when the relaxation's optimum breaks a battery budget, gives
+    the cost of some feasible journey: a tighter upper bound than walking."""
+    L = prefs.max_transitions + 1
+    modes = [m for m in VEHICLE_MODES if m in rides and prefs.allows(m)]
+    copies: list[tuple[int, LayerGraph]] = []
+    for layer in range(L):
+        if layer == 0 or layer >= 2:
+            copies.append((layer, walk))
+        if 1 <= layer <= L - 2:
+            copies.extend((layer, rides[m]) for m in modes)
+
+    # ---------------------------------------------------------- columns
+    live = [(layer, g) for layer, g in copies if g is walk or
+            ((g.dep >= 0).any() and (g.arr >= 0).any())]
+    offsets, n_nodes = {}, 0
+    for layer, graph in live:
+        offsets[(layer, id(graph))] = n_nodes
+        n_nodes += graph.n
+    sink = n_nodes
+    n_nodes += 1
+    src, dst, cost, copy_of, arc_of = [], [], [], [], []
+    for copy_idx, (layer, graph) in enumerate(live):
+        off = offsets[(layer, id(graph))]
+        src.append(graph.src + off)
+        dst.append(graph.dst + off)
+        cost.append(prefs.factor(graph.mode) * graph.time_s)
+        copy_of.append(np.full(graph.src.size, copy_idx))
+        arc_of.append(np.arange(graph.src.size))
+    n_arc = sum(x.size for x in src)
+    t_src, t_dst, t_cost, t_kind = [], [], [], []  # kind: (entered copy, hub) / (left copy, hub)
+    keys = {(layer, id(g)): i for i, (layer, g) in enumerate(live)}
+
+    def add(a, b, c, enters=None, leaves=None):
+        t_src.append(a)
+        t_dst.append(b)
+        t_cost.append(c)
+        t_kind.append((enters, leaves))
+
+    for ci, (layer, graph) in enumerate(live):
+        off = offsets[(layer, id(graph))]
+        if graph is walk:
+            add(off + walk.dest, sink, 0.0)
+            for m in modes:
+                nxt = keys.get((layer + 1, id(rides[m])))
+                if nxt is None:
+                    continue
+                for h in np.flatnonzero(rides[m].dep >= 0):
+                    add(off + walk.hub[h], offsets[(layer + 1, id(rides[m]))] + rides[m].dep[h],
+                        change_time_s(net, Mode.WALK, m), enters=(nxt, h))
+            continue
+        nxt_walk = (layer + 1, id(walk))
+        for h in np.flatnonzero(graph.arr >= 0):
+            a = off + graph.arr[h]
+            if nxt_walk in offsets:
+                add(a, offsets[nxt_walk] + walk.hub[h],
+                    change_time_s(net, graph.mode, Mode.WALK), leaves=(ci, h))
+            for m in modes:
+                nxt = keys.get((layer + 1, id(rides[m])))
+                if m is graph.mode or nxt is None or rides[m].dep[h] < 0:
+                    continue
+                add(a, offsets[(layer + 1, id(rides[m]))] + rides[m].dep[h],
+                    change_time_s(net, graph.mode, m), enters=(nxt, h), leaves=(ci, h))
+    src = np.concatenate([*src, np.array(t_src, dtype=np.int64)])
+    dst = np.concatenate([*dst, np.array(t_dst, dtype=np.int64)])
+    cost = np.concatenate([*cost, np.array(t_cost, dtype=float)])
+    origin_row = offsets[(0, id(walk))] + walk.origin
+
+    # ------------------------------------- exact preprocessing by bounds (see module doc)
+    g = sp.csr_matrix((cost + 1e-12, (src, dst)), shape=(n_nodes, n_nodes))
+    d_from, pred = dijkstra(g, indices=origin_row, return_predecessors=True)
+    d_to = dijkstra(g.T.tocsr(), indices=sink)
+    walk_only = d_from[offsets[(0, id(walk))] + walk.dest]
+    ub = min(upper_bound, float(walk_only))
+    arc_copy = np.concatenate(copy_of) if copy_of else np.zeros(0, dtype=np.int64)
+    arc_local = np.concatenate(arc_of) if arc_of else np.zeros(0, dtype=np.int64)
+    if np.isfinite(d_from[sink]) and _fits(pred, sink, src, dst, cost, n_arc, arc_copy,
+                                           arc_local, live, walk, t_kind):
+        # the relaxation's own optimum keeps every battery budget: it is an optimal journey,
+        # so its cost bounds the MILP from above as tightly as from below
+        ub = min(ub, float(d_from[sink]))
+    elif incumbent is not None and np.isfinite(d_from[sink]):
+        ub = min(ub, float(incumbent()))
+    keep = d_from[src] + cost + d_to[dst] <= ub * (1 + 1e-9) + 1e-6
+    cols = np.flatnonzero(keep)
+    new_index = np.full(src.size, -1)
+    new_index[cols] = np.arange(cols.size)
+    src, dst, cost = src[cols], dst[cols], cost[cols]
+    n_cols = cols.size
+
+    # ---------------------------------------------------------- rows
+    rows_i, rows_j, rows_v = [dst, src], [np.arange(n_cols)] * 2, [np.ones(n_cols),
+                                                                  -np.ones(n_cols)]
+    lower = np.zeros(n_nodes)
+    upper = np.zeros(n_nodes)
+    lower[origin_row] = upper[origin_row] = -1.0
+    lower[sink] = upper[sink] = 1.0
+    extra_lo, extra_hi = [], []
+    r = n_nodes
+    enter: dict[int, dict[int, list[int]]] = {}
+    leave: dict[int, dict[int, list[int]]] = {}
+    for t, (enters, leaves) in enumerate(t_kind):
+        col = new_index[n_arc + t]
+        if col < 0:
+            continue
+        if enters is not None:
+            enter.setdefault(enters[0], {}).setdefault(enters[1], []).append(col)
+        if leaves is not None:
+            leave.setdefault(leaves[0], {}).setdefault(leaves[1], []).append(col)
+    kept_arcs = cols[cols < n_arc]
+    for ci, (_, graph) in enumerate(live):
+        if graph is walk:
+            continue
+        mine = kept_arcs[arc_copy[kept_arcs] == ci]
+        ent = enter.get(ci, {})
+        idx = [new_index[mine]]
+        val = [graph.length_m[arc_local[mine]]]
+        for h, cs in ent.items():
+            idx.append(np.array(cs))
+            val.append(np.full(len(cs), -graph.budget_m[h]))
+        idx = np.concatenate(idx)
+        if idx.size:
+            rows_i.append(np.full(idx.size, r))
+            rows_j.append(idx)
+            rows_v.append(np.concatenate(val))
+            extra_lo.append(-INF)
+            extra_hi.append(0.0)
+            r += 1
+        for h, cs in ent.items():
+            out = leave.get(ci, {}).get(h)
+            if out:
+                both = np.array(cs + out)
+                rows_i.append(np.full(both.size, r))
+                rows_j.append(both)
+                rows_v.append(np.ones(both.size))
+                extra_lo.append(-INF)
+                extra_hi.append(1.0)
+                r += 1
+    A = sp.csc_matrix((np.concatenate(rows_v), (np.concatenate(rows_i),
+                                                np.concatenate(rows_j))), shape=(r, n_cols))
+    lp = highspy.HighsLp()
+    lp.num_col_, lp.num_row_ = n_cols, r
+    lp.col_cost_ = cost
+    lp.col_lower_ = np.zeros(n_cols)
+    lp.col_upper_ = np.ones(n_cols)
+    lp.row_lower_ = np.concatenate([lower, extra_lo])
+    lp.row_upper_ = np.concatenate([upper, extra_hi])
+    lp.a_matrix_.format_ = highspy.MatrixFormat.kColwise
+    lp.a_matrix_.start_ = A.indptr
+    lp.a_matrix_.index_ = A.indices
+    lp.a_matrix_.value_ = A.data
+    lp.integrality_ = [highspy.HighsVarType.kInteger] * n_cols
+    h = new_highs()
+    h.setOptionValue("time_limit", float(time_limit_s))
+    h.setOptionValue("mip_rel_gap", 1e-9)
+    h.setOptionValue("random_seed", 0)
+    h.setOptionValue("threads", 1)
+    if h.passModel(lp) != highspy.HighsStatus.kOk:
+        raise SolverError("HiGHS rejected the model")
+    h.run()
+    model_status = h.getModelStatus()
+    status = _STATUS.get(model_status)
+    info = {"columns": n_cols, "columns_before_bounds": int(keep.size), "rows": r,
+            "upper_bound": ub, "relaxed_lower_bound": float(d_from[sink])}
+    if status is None:
+        raise SolverError(f"HiGHS: {h.modelStatusToString(model_status)}")
+    if status is not Status.OK:
+        return status, INF, [], info
+    x = np.asarray(h.getSolution().col_value) > 0.5
+    objective = float(h.getInfo().objective_function_value)
+    path = _flow_path(np.flatnonzero(x), src, dst, origin_row, sink)
+    legs, current = [], None
+    for c in path:
+        orig = cols[c]
+        if orig >= n_arc:
+            current = None
+            continue
+        copy_idx, arc = int(arc_copy[orig]), int(arc_local[orig])
+        graph = live[copy_idx][1]
+        if current is None or current[0] != copy_idx:
+            current = (copy_idx, graph, [])
+            legs.append(current)
+        current[2].append(arc)
+    return status, objective, [(g, arcs) for _, g, arcs in legs], info
+
+
+def new_highs() -> highspy.Highs:
+    """A HiGHS instance that prints nothing unless ehubsim logs at INFO (``-v``): its
+    constructor writes a banner to file descriptor 1, so that is pointed at /dev/null."""
+    verbose = log.isEnabledFor(logging.INFO)
+    if verbose:
+        h = highspy.Highs()
+    else:
+        sys.stdout.flush()
+        saved, null = os.dup(1), os.open(os.devnull, os.O_WRONLY)
+        try:
+            os.dup2(null, 1)
+            h = highspy.Highs()
+        finally:
+            os.dup2(saved, 1)
+            os.close(saved)
+            os.close(null)
+    h.setOptionValue("output_flag", verbose)
+    return h

@@ -1,0 +1,454 @@
+"""Hub tables: what every hub-based router reads (the exact router and the study's heuristics).
+
+Per layout, one multi-source Dijkstra from every hub over the walking junction graph gives hub ->
+junction distances (so origin/destination -> hub is a gather per query) and the hub x hub
+walking matrix W; per vehicle mode s, one multi-source Dijkstra by time from every hub's edge
+over the mode's edge graph gives the fastest hub x hub times T_s. The range of a pickup hub a
+(budget B_a = range of its best-charged free vehicle) is applied per row in R_s: a pair whose
+fastest path fits keeps T_s; one whose shortest path (by length) does not fit is cut; the few in
+between get an exact resource-constrained shortest path (A* labelling with Pareto dominance on
+(time, distance), pruned by reverse lower bounds). Rows are recomputed when the hub's stock or
+charge changes; e-car tables when live speeds change. Legs are rebuilt from the trees.
+"""
+
+from __future__ import annotations
+
+import heapq
+import itertools
+import math
+import multiprocessing
+from dataclasses import dataclass
+
+import numpy as np
+import scipy.sparse as sp
+from scipy.sparse.csgraph import dijkstra
+
+from ..hubs import HubState
+from ..journey import Leg
+from ..modes import VEHICLE_MODES, Mode
+from ..network import Network
+
+INF = math.inf
+_EPS = 1e-9
+_CHUNK = 16
+
+
+def _csr_min(src, dst, w, n) -> sp.csr_matrix:
+    """CSR matrix keeping the smallest weight of duplicate arcs."""
+    order = np.lexsort((w, dst, src))
+    src, dst, w = src[order], dst[order], w[order]
+    keep = np.ones(len(src), dtype=bool)
+    keep[1:] = (src[1:] != src[:-1]) | (dst[1:] != dst[:-1])
+    return sp.csr_matrix((w[keep], (src[keep], dst[keep])), shape=(n, n))
+
+
+@dataclass
+class _RideTable:
+    """Precomputed riding data of one vehicle mode."""
+
+    mode: Mode
+    rows: np.ndarray        # hub indices offering the mode
+    src_edges: np.ndarray   # the distinct edges of those hubs: the roots of the trees
+    src_of_hub: np.ndarray  # hub index -> index into src_edges (-1 if not offered)
+    loops: dict             # hub -> (time, last edge) of the fastest return to its own edge
+    tpred: dict             # root index -> predecessor edges of its fastest tree
+    T: np.ndarray           # (k, k) fastest hub -> hub ride time, inf where impossible
+    R: np.ndarray           # (k, k) T with the range of each pickup hub's best vehicle applied
+    speed_version: int
+    vmax: float
+
+
+class HubTables:
+    """Hub-rooted walking and riding tables of one layout, kept fresh with the hub state.
+
+    Parameters
+    ----------
+    network : the network, with live car speeds (see :meth:`Network.update_speeds`).
+    state : live hub state; stock, charge and holds are read from it at every refresh.
+    """
+
+    def __init__(self, network: Network, state: HubState):
+        self.net = network
+        self.state = state
+        self.k = len(state.hubs)
+        self.hub_ids = [h.id for h in state.hubs]
+        self.h_edge = np.array([network.edge_index[h.edge] for h in state.hubs], dtype=np.int64)
+        self.h_pos = np.array([h.pos_m for h in state.hubs], dtype=float)
+        self.walk_speed = network.params[Mode.WALK].speed_mps
+        self._setup_walk()
+        self.ride: dict[Mode, _RideTable] = {}
+        self._special: dict[tuple[Mode, int, int], tuple[float, float, tuple[int, ...]]] = {}
+        self._min_len_rows: dict[tuple[Mode, int], np.ndarray] = {}
+        self._pool = None
+        self._prefetched = None
+        for mode in VEHICLE_MODES:
+            rows = np.array([i for i in range(self.k) if state.offers(i, mode)], dtype=np.int64)
+            if rows.size:
+                self.ride[mode] = self._setup_ride(mode, rows)
+        self._seen = {m: state.version[m].copy() for m in VEHICLE_MODES}
+
+    # ------------------------------------------------------------------ walking
+    def _setup_walk(self) -> None:
+        net, k = self.net, self.k
+        J = net.n_nodes
+        u, v, length = net.walk_arcs()
+        self._walk_graph = _csr_min(np.concatenate([u, v]), np.concatenate([v, u]),
+                                    np.concatenate([length, length]), J)
+        hub_nodes = J + np.arange(k)
+        hl = net.length_m[self.h_edge]
+        src = np.concatenate([u, v, hub_nodes, hub_nodes])
+        dst = np.concatenate([v, u, net.from_node[self.h_edge], net.to_node[self.h_edge]])
+        w = np.concatenate([length, length, self.h_pos, hl - self.h_pos])
+        graph = _csr_min(src, dst, w, J + k)
+        if k:
+            dist, pred = dijkstra(graph, directed=True, indices=hub_nodes,
+                                  return_predecessors=True)
+        else:
+            dist, pred = np.zeros((0, J + k)), np.zeros((0, J + k), dtype=np.int32)
+        self._hub_walk = dist[:, :J]  # metres from hub i to junction j
+        self._hub_walk_pred = pred
+        self.W = self.walk_to_places(self.h_edge, self.h_pos).T.copy()  # W[i, j] metres
+        np.fill_diagonal(self.W, 0.0)
+        self._W_s = self.W / self.walk_speed
+
+    def walk_to_places(self, edges: np.ndarray, pos: np.ndarray) -> np.ndarray:
+        """(n_places, k) walking metres between each place and each hub."""
+        net = self.net
+        hw = self._hub_walk
+        a = pos[:, None] + hw[:, net.from_node[edges]].T
+        b = (net.length_m[edges] - pos)[:, None] + hw[:, net.to_node[edges]].T
+        out = np.minimum(a, b)
+        same = edges[:, None] == self.h_edge[None, :]
+        if same.any():
+            direct = np.abs(pos[:, None] - self.h_pos[None, :])
+            out = np.where(same, np.minimum(out, direct), out)
+        return out
+
+    def hub_walk_path(self, hub: int, edge: int, pos: float, toward_hub: bool) -> list[int]:
+        """Edge indices of the shortest walk between hub and the place (edge, pos)."""
+        net = self.net
+        if edge == self.h_edge[hub] and abs(pos - self.h_pos[hub]) <= self._walk_via_junction(
+                hub, edge, pos) + _EPS:
+            return [edge]
+        hw = self._hub_walk[hub]
+        ends = [(pos + hw[net.from_node[edge]], int(net.from_node[edge])),
+                (net.length_m[edge] - pos + hw[net.to_node[edge]], int(net.to_node[edge]))]
+        _, junction = min(ends)
+        pred = self._hub_walk_pred[hub]
+        nodes = [junction]
+        J = net.n_nodes
+        while pred[nodes[-1]] >= 0 and pred[nodes[-1]] < J:
+            nodes.append(int(pred[nodes[-1]]))
+        # nodes: place junction ... hub-side junction
+        path = [edge] + [net.walk_edge_between(a, b) for a, b in itertools.pairwise(nodes)]
+        path.append(int(self.h_edge[hub]))
+        path = [e for n, e in enumerate(path) if n == 0 or e != path[n - 1]]
+        return path[::-1] if toward_hub is False else path
+
+    def _walk_via_junction(self, hub: int, edge: int, pos: float) -> float:
+        net = self.net
+        hw = self._hub_walk[hub]
+        return float(min(pos + hw[net.from_node[edge]],
+                         net.length_m[edge] - pos + hw[net.to_node[edge]]))
+
+    def direct_walk(self, o: tuple[int, float], d: tuple[int, float], limit_m: float):
+        """(metres, edge path) of the shortest walk from o to d, or (inf, None)."""
+        net = self.net
+        (eo, po), (ed, pd) = o, d
+        best = INF
+        path = None
+        if eo == ed:
+            best, path = abs(pd - po), [eo]
+        starts = [int(net.from_node[eo]), int(net.to_node[eo])]
+        start_cost = [po, net.length_m[eo] - po]
+        lim = min(limit_m, best)
+        if not math.isfinite(lim):
+            lim = np.inf
+        dist, pred = dijkstra(self._walk_graph, directed=True, indices=starts,
+                              return_predecessors=True, limit=lim)
+        ends = [int(net.from_node[ed]), int(net.to_node[ed])]
+        end_cost = [pd, net.length_m[ed] - pd]
+        for si in range(2):
+            for ei in range(2):
+                c = start_cost[si] + dist[si, ends[ei]] + end_cost[ei]
+                if c < best - _EPS:
+                    best = c
+                    nodes = [ends[ei]]
+                    while nodes[-1] != starts[si]:
+                        nodes.append(int(pred[si, nodes[-1]]))
+                    nodes.reverse()
+                    path = [eo] + [net.walk_edge_between(a, b)
+                                   for a, b in itertools.pairwise(nodes)] + [ed]
+                    path = [e for n, e in enumerate(path) if n == 0 or e != path[n - 1]]
+        return best, path
+
+    # ------------------------------------------------------------------- riding
+    def _setup_ride(self, mode: Mode, rows: np.ndarray) -> _RideTable:
+        net = self.net
+        src_edges, inv = np.unique(self.h_edge[rows], return_inverse=True)
+        src_of_hub = np.full(self.k, -1, dtype=np.int64)
+        src_of_hub[rows] = inv
+        cost = net.edge_time_s(mode)
+        graph = net.ride_graph(mode)
+        T = np.full((self.k, self.k), INF)
+        loops = {}
+        # chunks of sources: scipy allocates (chunk x E) outputs; small chunks stay in cache.
+        # The e-car table is rebuilt at every speed reading: its trees (a third of the cost)
+        # are only grown for the rides asked for; the other modes keep theirs from the start.
+        tpred = {}
+        keep_trees = mode is not Mode.ECAR
+        grown = self._take_prefetched(graph, src_edges) if mode is Mode.ECAR else None
+        for lo in range(0, len(src_edges), _CHUNK):
+            if grown is not None:
+                dist = grown[lo:lo + _CHUNK]
+            elif keep_trees:
+                dist, pred = dijkstra(graph, directed=True, indices=src_edges[lo:lo + _CHUNK],
+                                      return_predecessors=True)
+                tpred.update({lo + i: pred[i] for i in range(len(pred))})
+            else:
+                dist = dijkstra(graph, directed=True, indices=src_edges[lo:lo + _CHUNK])
+            for n in np.flatnonzero((inv >= lo) & (inv < lo + _CHUNK)):
+                a = int(rows[n])
+                d = dist[inv[n] - lo]
+                T[a, rows] = self._pair_values(mode, a, rows, d, cost, graph.data)
+                loops[a] = self._loop_cost(mode, int(self.h_edge[a]), d, graph.data)
+        T[rows, rows] = INF
+        table = _RideTable(mode, rows, src_edges, src_of_hub, loops, tpred, T, T.copy(),
+                           net.speed_version, float(net.params[mode].speed_mps))
+        for a in rows:
+            self._apply_range(table, int(a))
+        return table
+
+    def _pair_values(self, mode, a, cols, dist_e, cost_e, arc_w) -> np.ndarray:
+        """Hub a -> hubs ``cols`` values of a cost (time or length: ``cost_e`` per edge,
+        ``arc_w`` per arc), given the costs ``dist_e`` from the end of a's edge to the end of
+        every edge."""
+        net = self.net
+        ea, pa = int(self.h_edge[a]), self.h_pos[a]
+        eb, pb = self.h_edge[cols], self.h_pos[cols]
+        la, lb = net.length_m[ea], net.length_m[eb]
+        start = cost_e[ea] * (la - pa) / la
+        end = cost_e[eb] * (lb - pb) / lb
+        val = start + dist_e[eb] - end
+        back = (eb == ea) & (pb < pa - _EPS)
+        if back.any():
+            loop = self._loop_cost(mode, ea, dist_e, arc_w)[0]
+            val = np.where(back, start + loop - end, val)
+        return val
+
+    def _loop_cost(self, mode, ea, dist_e, arc_w):
+        """Cheapest return to the end of edge ea after leaving it: (cost, predecessor edge)."""
+        indptr, src, arc = self.net.in_arcs(mode)
+        preds, arcs = src[indptr[ea]:indptr[ea + 1]], arc[indptr[ea]:indptr[ea + 1]]
+        if preds.size == 0:
+            return INF, -1
+        c = dist_e[preds] + arc_w[arcs]
+        j = int(np.argmin(c))
+        return float(c[j]), int(preds[j])
+
+    def _apply_range(self, table: _RideTable, a: int) -> None:
+        """Row a of R: T where the fastest path fits the best vehicle's range, else the exact
+        constrained optimum (or inf)."""
+        mode = table.mode
+        for key in [key for key in self._special if key[0] is mode and key[1] == a]:
+            del self._special[key]
+        soc = self.state.best_soc[mode][a]
+        row = table.T[a].copy()
+        if soc < 0:
+            table.R[a] = INF
+            return
+        budget = self.net.params[mode].range_m(soc)
+        if budget <= 0:
+            table.R[a] = INF
+            return
+        suspect = np.flatnonzero(np.isfinite(row) & (row * table.vmax > budget + _EPS))
+        if suspect.size:
+            fast_len = np.array([self.path_length(table, a, int(b)) for b in suspect])
+            over = suspect[fast_len > budget + _EPS]
+            if over.size:
+                min_len = self._min_lengths(mode, a)[over]
+                for b, dmin in zip(over, min_len, strict=True):
+                    if dmin > budget + _EPS:
+                        row[b] = INF
+                    else:
+                        found = self._rcsp(mode, a, int(b), budget)
+                        row[b] = INF if found is None else found[0]
+                        if found is not None:
+                            self._special[(mode, a, int(b))] = found
+        table.R[a] = row
+
+    def path_length(self, table, a, b, *, fastest: bool = False) -> float:
+        """Length (m) of the ride path from hub a to hub b: the range-constrained one where
+        the fastest does not fit, or (``fastest``) always the fastest."""
+        edges = self.fast_path(table, a, b, fastest=fastest)
+        return self.net.ride_length(table.mode, edges, self.h_pos[a], self.h_pos[b])
+
+    def fast_path(self, table: _RideTable, a: int, b: int, *, fastest: bool = False):
+        """Edge indices of the ride from hub a to hub b: the fastest (the tree of a's edge),
+        unless the range binds and ``fastest`` is not set."""
+        special = None if fastest else self._special.get((table.mode, a, b))
+        if special is not None:
+            return list(special[2])
+        s = table.src_of_hub[a]
+        ea, eb = int(self.h_edge[a]), int(self.h_edge[b])
+        pred = table.tpred.get(s)
+        if pred is None:  # the same graph as the table's: refresh() rebuilds on new speeds
+            pred = table.tpred[s] = dijkstra(self.net.ride_graph(table.mode), directed=True,
+                                             indices=int(table.src_edges[s]),
+                                             return_predecessors=True)[1]
+        if ea == eb and self.h_pos[b] >= self.h_pos[a] - _EPS:
+            return [ea]
+        end = eb
+        tail = []
+        if ea == eb:  # ride around the block back to the same edge
+            end = table.loops[a][1]
+            tail = [eb]
+        path = [end]
+        while path[-1] != ea:
+            path.append(int(pred[path[-1]]))
+        path.reverse()
+        return path + tail
+
+    def _min_lengths(self, mode: Mode, a: int) -> np.ndarray:
+        """Shortest ride length (m) from hub a to every hub, cached (lengths never change)."""
+        key = (mode, a)
+        if key not in self._min_len_rows:
+            net = self.net
+            graph = net.ride_length_graph(mode)
+            dist = dijkstra(graph, directed=True, indices=int(self.h_edge[a]))
+            cols = np.arange(self.k)
+            vals = self._pair_values(mode, a, cols, dist, net.length_m, graph.data)
+            vals[~np.array([self.state.offers(i, mode) for i in cols])] = INF
+            self._min_len_rows[key] = vals
+        return self._min_len_rows[key]
+
+    def _rcsp(self, mode: Mode, a: int, b: int, budget_m: float):
+        """Fastest ride a -> b of length <= budget: (time s, length m, edge path) or None.
+
+        Exact A* labelling: labels (time, length) per edge with Pareto dominance; reverse
+        Dijkstra lower bounds on remaining time and length prune the search."""
+        net = self.net
+        graph = net.ride_graph(mode)
+        time_e = net.edge_time_s(mode)
+        ea, eb = int(self.h_edge[a]), int(self.h_edge[b])
+        pa, pb = self.h_pos[a], self.h_pos[b]
+        la, lb = net.length_m[ea], net.length_m[eb]
+        h_t = dijkstra(graph.T.tocsr(), directed=True, indices=eb)
+        lgraph = net.ride_length_graph(mode)
+        h_l = dijkstra(lgraph.T.tocsr(), directed=True, indices=eb)
+        end_t, end_l = time_e[eb] * (lb - pb) / lb, lb - pb
+        must_move = ea == eb and pb < pa - _EPS
+        t0, l0 = time_e[ea] * (la - pa) / la, la - pa
+        counter = itertools.count()
+        labels: dict[int, list[tuple[float, float]]] = {}
+        heap = [(t0 + (0.0 if must_move else h_t[ea]), next(counter), t0, l0, ea, None,
+                 not must_move)]
+        while heap:
+            _, _, t, length, e, parent, moved = heapq.heappop(heap)
+            node = (e, parent)
+            if e == eb and moved:
+                path = []
+                while node is not None:
+                    path.append(node[0])
+                    node = node[1]
+                return (float(t - end_t), float(length - end_l), tuple(reversed(path)))
+            lo, hi = graph.indptr[e], graph.indptr[e + 1]
+            for nxt, w, lw in zip(graph.indices[lo:hi], graph.data[lo:hi], lgraph.data[lo:hi],
+                                  strict=True):
+                nxt = int(nxt)
+                nt, nl = t + w, length + lw
+                if nl + h_l[nxt] - end_l > budget_m + _EPS or not math.isfinite(h_t[nxt]):
+                    continue
+                front = labels.setdefault(nxt, [])
+                if any(ft <= nt + _EPS and fl <= nl + _EPS for ft, fl in front):
+                    continue
+                front[:] = [(ft, fl) for ft, fl in front if not (nt <= ft and nl <= fl)]
+                front.append((nt, nl))
+                heapq.heappush(heap, (nt + h_t[nxt], next(counter), nt, nl, nxt, node, True))
+        return None
+
+    def prefetch_car_times(self, arc_times: np.ndarray) -> None:
+        """Start growing the e-car distances for arc times the network will be given later
+        (:meth:`Network.ecar_arc_times`), in a second process, so that the rebuild after the
+        speed update costs nothing here. Used only if the times are exactly the applied ones."""
+        table = self.ride.get(Mode.ECAR)
+        if table is None or "fork" not in multiprocessing.get_all_start_methods():
+            return  # without fork (Windows) the rebuild stays in this process
+        if self._pool is None:
+            # fork: the worker only runs scipy on the arrays it is sent (never SUMO)
+            self._pool = multiprocessing.get_context("fork").Pool(1)
+        graph = self.net.ride_graph(Mode.ECAR)
+        job = self._pool.apply_async(_distances, (graph.indptr, graph.indices, arc_times,
+                                                  table.src_edges))
+        self._prefetched = (np.array(arc_times, dtype=float), table.src_edges, job)
+
+    def _take_prefetched(self, graph, src_edges):
+        pre, self._prefetched = self._prefetched, None
+        if pre is None or not np.array_equal(pre[0], graph.data) \
+                or not np.array_equal(pre[1], src_edges):
+            return None
+        return pre[2].get()
+
+    def close(self) -> None:
+        """Stop the prefetch worker, if one was started."""
+        if self._pool is not None:
+            self._pool.terminate()
+            self._pool = None
+
+    # ---------------------------------------------------------------- freshness
+    def refresh(self) -> None:
+        """Bring precomputed tables up to date with hub state and live speeds."""
+        for mode, table in self.ride.items():
+            if mode is Mode.ECAR and table.speed_version != self.net.speed_version:
+                self.ride[mode] = self._setup_ride(mode, table.rows)
+                self._seen[mode] = self.state.version[mode].copy()
+                continue
+            changed = np.flatnonzero(self.state.version[mode] != self._seen[mode])
+            for a in changed:
+                self._apply_range(table, int(a))
+            self._seen[mode][changed] = self.state.version[mode][changed]
+
+    # -------------------------------------------------------------------- query
+    def nearest_dock(self, mode: Mode, hub: int, soc: float) -> Leg | None:
+        """The fastest ride from ``hub`` to another hub of ``mode`` with a free dock, within
+        the range of a vehicle at ``soc``; None if there is none."""
+        self.refresh()
+        table = self.ride.get(mode)
+        if table is None or table.src_of_hub[hub] < 0:
+            return None
+        budget = self.net.params[mode].range_m(soc)
+        times = np.where(self.state.free_docks[mode] > 0, table.T[hub], INF)
+        for b in np.argsort(times, kind="stable"):
+            if not math.isfinite(times[b]):
+                return None
+            if self.path_length(table, hub, int(b)) <= budget + _EPS:
+                return self.ride_leg(mode, hub, int(b))
+        return None
+
+    # ------------------------------------------------------------ reconstruction
+    def walk_leg(self, path, from_pos, to_pos, metres, from_hub, to_hub) -> Leg:
+        return Leg(Mode.WALK, tuple(self.net.edge_ids[e] for e in path), float(from_pos),
+                   float(to_pos), metres, metres / self.walk_speed, 0.0, from_hub, to_hub)
+
+    def ride_leg(self, mode: Mode, a: int, b: int) -> Leg:
+        table = self.ride[mode]
+        special = self._special.get((mode, a, b))
+        if special is not None:
+            time_s, metres, path = special
+        else:
+            path = self.fast_path(table, a, b)
+            time_s = float(table.T[a, b])
+            metres = self.path_length(table, a, b)
+        net = self.net
+        return Leg(mode, tuple(net.edge_ids[e] for e in path), float(self.h_pos[a]),
+                   float(self.h_pos[b]), metres, float(time_s),
+                   net.params[mode].energy_wh(metres), self.hub_ids[a], self.hub_ids[b])
+
+
+def _distances(indptr, indices, data, sources) -> np.ndarray:
+    """Dijkstra distances from ``sources`` over a CSR graph (run in the prefetch worker)."""
+    n = len(indptr) - 1
+    return dijkstra(sp.csr_matrix((data, indices, indptr), shape=(n, n)), directed=True,
+                    indices=sources)
+
+

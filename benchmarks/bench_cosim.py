@@ -13,7 +13,7 @@ import sys
 import time
 from pathlib import Path
 
-from ehubsim.plugin import run
+from ehubsim.runner import run
 from ehubsim.scenario import load_scenario
 
 ROOT = Path(__file__).resolve().parent.parent

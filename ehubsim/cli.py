@@ -9,7 +9,14 @@ import statistics
 import sys
 from pathlib import Path
 
-from .errors import EhubsimError, ProfileError
+from .errors import (
+    EhubsimError,
+    InputError,
+    OutputError,
+    ProfileError,
+    RunInterrupted,
+    SimulationError,
+)
 from .hubs import HubState, load_layout
 from .journey import Journey, Status
 from .network import Network
@@ -69,6 +76,22 @@ def _preferences(args) -> Preferences:
     return Preferences.build(alpha=alpha, ban=sorted(ban), max_transitions=tmax)
 
 
+def _output_file(path: str, inputs, field: str = "--out"):
+    """An output file opened for writing: not a folder, not one of the inputs; its folder is
+    made if missing."""
+    out = Path(path)
+    if out.is_dir():
+        raise InputError("is a folder; give a file name", field=field, value=path)
+    if any(i and Path(i).resolve() == out.resolve() for i in inputs):
+        raise InputError("would overwrite an input file", field=field, value=path)
+    try:
+        out.parent.mkdir(parents=True, exist_ok=True)
+        return out.open("w")
+    except OSError as exc:
+        raise InputError(f"cannot write: {exc.strerror or exc}", field=field,
+                         value=path) from None
+
+
 def cmd_route(args) -> int:
     from .demand import read_od
 
@@ -78,7 +101,8 @@ def cmd_route(args) -> int:
     pairs = read_od(args.od, net)
     state = HubState(hubs, net.params)
     router = make_router(net, state, algorithm=args.algorithm)
-    out = open(args.out, "w") if args.out else sys.stdout  # noqa: SIM115
+    out = _output_file(args.out, [args.net, args.hubs, args.od, args.profile]) if args.out \
+        else sys.stdout
     counts = {s: 0 for s in Status}
     sequences: dict[str, int] = {}
     solve_ms, travel_s = [], []
@@ -112,28 +136,54 @@ def cmd_route(args) -> int:
 
 
 def cmd_run(args) -> int:
-    from .plugin import run
+    from .runner import run
     from .scenario import load_scenario
 
     scenario = load_scenario(args.scenario)
-    s = run(scenario, gui=args.gui or None, progress=not args.no_progress)
-    print(f"{scenario.path.name}: {s['travellers']} travellers, {s['completed']} completed "
-          f"({(s['completion_rate'] or 0):.1%}), {s['failed']} failed, "
-          f"{s['teleported']} teleported; {s['replans']} replans, {s['stockouts']} stock-outs, "
-          f"{s['full_dock_events']} full docks")
-    p, r = s["planned_travel_time_s"]["median"], s["realised_travel_time_s"]["median"]
-    if p and r:
-        print(f"  median travel time planned {p / 60:.1f} min, realised {r / 60:.1f} min")
-    print("  mode shares (travellers using the mode): " + ", ".join(
-        f"{m} {v:.0%}" for m, v in s["mode_shares"].items()))
-    print(f"  router: {s['router_ms']['routings']} routings, median "
-          f"{s['router_ms']['median']} ms; SUMO stepping {s.get('sumo_step_s')} s, plugin "
-          f"{s.get('plugin_s')} s")
-    print(f"  ledger: {scenario.output}/trips.csv, hub_series.csv, summary.json")
+    try:
+        result = run(scenario, gui=args.gui or None, progress=not args.no_progress)
+    except (RunInterrupted, SimulationError, OutputError) as exc:
+        result = exc.result
+        if result is not None:
+            _print_summary(scenario, result.summary)
+        print(f"ehubsim: {exc}", file=sys.stderr)
+        if result is not None and isinstance(exc, OutputError):
+            print(f"ehubsim: {len(result.records)} final records were kept in memory; "
+                  "the files hold what was written before the failure", file=sys.stderr)
+        return exc.exit_code if isinstance(exc, RunInterrupted) else 1
+    _print_summary(scenario, result.summary)
     return 0
 
 
+def _print_summary(scenario, s: dict) -> None:
+    outcome = s.get("outcome", "error")
+    print(f"{scenario.path.name}: {outcome}; {s['travellers']} travellers, {s['completed']} "
+          f"completed ({(s['completion_rate'] or 0):.1%}), {s['failed']} failed, "
+          f"{s['teleported']} teleported; {s.get('replans', 0)} replans, "
+          f"{s.get('stockouts', 0)} stock-outs, {s.get('full_dock_events', 0)} full docks")
+    if outcome != "completed":
+        print(f"  {s.get('reason', '')}")
+    p, r = s["planned_travel_time_s"]["median"], s["realised_travel_time_s"]["median"]
+    if p and r:
+        print(f"  median travel time planned {p / 60:.1f} min, realised {r / 60:.1f} min")
+    combos = s.get("mode_combinations", {})
+    if combos:
+        print("  journeys (completed): " + ", ".join(
+            f"{c} {v['share']:.0%}" for c, v in combos.items()))
+    skipped = s.get("not_spawned", {}).get("travellers", 0)
+    bad = s.get("invalid_od", {}).get("count", 0)
+    if skipped or bad:
+        print(f"  left out: {skipped} travellers not spawned, {bad} O-D rows not walkable")
+    router = s.get("router_ms", {})
+    if router:
+        print(f"  router: {router['routings']} routings, median {router['median']} ms; "
+              f"SUMO stepping {s.get('sumo_step_s')} s, plugin {s.get('plugin_s')} s")
+    print(f"  ledger: {scenario.output}/trips.csv, hub_series.csv, summary.json")
+
+
 def main(argv: list[str] | None = None) -> int:
+    """The command line; exit codes: 0 done, 1 internal error or a failed run (SUMO died, a
+    write failed), 2 bad input, 130 / 143 stopped by SIGINT / SIGTERM."""
     args = _parser().parse_args(argv)
     logging.basicConfig(level=logging.INFO if args.verbose else logging.WARNING,
                         format="%(levelname)s %(name)s: %(message)s")
@@ -147,9 +197,24 @@ def main(argv: list[str] | None = None) -> int:
 
             print(f"wrote {build_net(args.csv, args.out)}")
             return 0
-    except EhubsimError as exc:
+    except InputError as exc:
         print(f"ehubsim: error: {exc}", file=sys.stderr)
         return 2
+    except RunInterrupted as exc:
+        print(f"ehubsim: {exc}", file=sys.stderr)
+        return exc.exit_code
+    except KeyboardInterrupt:
+        print("ehubsim: interrupted", file=sys.stderr)
+        return 130
+    except (EhubsimError, OSError) as exc:
+        print(f"ehubsim: error: {exc}", file=sys.stderr)
+        return 1
+    except Exception as exc:
+        if args.verbose:
+            raise
+        print(f"ehubsim: internal error: {type(exc).__name__}: {exc} (run with -v for the "
+              "traceback)", file=sys.stderr)
+        return 1
     return 1
 
 

@@ -2,16 +2,18 @@
 
 from __future__ import annotations
 
-import csv
+import logging
 import math
 from dataclasses import dataclass
 from pathlib import Path
 
-from .errors import ODError
+from ._files import read_csv
+from .errors import ODError, ScenarioError
 from .journey import Place
 from .modes import Mode
 from .network import Network
 
+log = logging.getLogger(__name__)
 _EDGE_COLS = ("id", "from_edge", "to_edge")
 _GEO_COLS = ("id", "from_lon", "from_lat", "to_lon", "to_lat")
 
@@ -38,13 +40,7 @@ def read_od(path: str | Path, network: Network) -> list[ODPair]:
     :class:`ODError`; a bad row becomes an invalid :class:`ODPair` with its reason.
     """
     path = Path(path)
-    if not path.is_file():
-        raise ODError("O-D file not found", file=path)
-    with path.open(newline="") as fh:
-        reader = csv.DictReader(fh)
-        cols = [c.strip() for c in (reader.fieldnames or [])]
-        reader.fieldnames = cols
-        rows = list(reader)
+    cols, rows = read_csv(path, ODError, "O-D")
     if all(c in cols for c in _EDGE_COLS):
         geo = False
     elif all(c in cols for c in _GEO_COLS):
@@ -143,7 +139,18 @@ class TravellerSpec:
     walk_speed_factor: float = 1.0
 
 
-def travellers(scenario, network: Network) -> list[TravellerSpec]:
+@dataclass
+class Demand:
+    """The travellers of a run, and what was left out of it and why."""
+
+    travellers: list[TravellerSpec]
+    #: reason -> number of travellers left out before the run (departure outside the run)
+    not_spawned: dict[str, int]
+    #: O-D pairs or trip rows that cannot be walked: {"count": n, "first": [[id, reason], ...]}
+    invalid_od: dict
+
+
+def travellers(scenario, network: Network) -> Demand:
     """Every traveller of the run, in departure order, drawn from the scenario's seed.
 
     Rates give a Poisson process per period; each arrival takes an O-D pair uniformly and a
@@ -152,51 +159,83 @@ def travellers(scenario, network: Network) -> list[TravellerSpec]:
     pedestrian speedFactor, normc(1, 0.1, 0.2, 2), from a second stream of the same seed, so
     SUMO's own generator (which background traffic consumes) decides nothing about travellers.
     All draws happen here, before SUMO starts.
+
+    O-D pairs and trip rows that cannot be walked are left out and reported, as ``ehubsim
+    route`` does (``strict: true`` in the scenario makes them an error); trips departing
+    outside [0, end_s) are left out with a warning and counted in ``not_spawned``.
     """
     import numpy as np
-
-    from .errors import ScenarioError
 
     rng = np.random.default_rng(scenario.seed)
     walk_rng = np.random.default_rng([scenario.seed, 1])
     names = [p.name for p in scenario.profiles]
     shares = np.array([p.share for p in scenario.profiles])
     out: list[TravellerSpec] = []
+    bad: list[tuple[str, str]] = []
+    skipped: dict[str, int] = {}
+    source = scenario.trips if scenario.trips is not None else scenario.od
+
+    def invalid(rid: str, where: str, reason: str) -> None:
+        if scenario.strict:
+            raise ScenarioError(f"cannot be walked: {reason} (strict: true)", file=source,
+                                field=where, value=rid)
+        bad.append((rid, reason))
+
     if scenario.trips is not None:
-        with scenario.trips.open(newline="") as fh:
-            rows = list(csv.DictReader(fh))
+        _, rows = read_csv(scenario.trips, ScenarioError, "trips")
         for n, row in enumerate(rows, start=2):
-            try:
-                o = check_place(network, row["from_edge"], _opt(row.get("from_pos")), "from")
-                d = check_place(network, row["to_edge"], _opt(row.get("to_pos")), "to")
-            except ValueError as exc:
-                raise ScenarioError(str(exc), file=scenario.trips, field=f"line {n}",
-                                    value=row.get("id")) from None
+            depart = float(row["depart_s"])  # checked with the scenario
             prof = (row.get("profile") or "").strip() or names[rng.choice(len(names), p=shares)]
             if prof not in names:
                 raise ScenarioError(f"unknown profile; expected one of {names}",
                                     file=scenario.trips, field=f"line {n}: profile", value=prof)
-            out.append(TravellerSpec(row["id"], float(row["depart_s"]), o, d, prof,
-                                     _speed_factor(walk_rng)))
-        return sorted(out, key=lambda t: (t.depart_s, t.id))
-    pairs = read_od(scenario.od, network)
-    for n, pair in enumerate(pairs):
-        if not pair.valid:
-            raise ScenarioError(f"invalid O-D pair: {pair.reason}", file=scenario.od,
-                                field=f"row {n + 1}", value=pair.id)
-    count = 0
-    for rate in scenario.rates:
-        t = rate.begin_s
-        while rate.per_hour > 0:
-            t += rng.exponential(3600.0 / rate.per_hour)
-            if t >= rate.end_s:
-                break
-            pair = pairs[int(rng.integers(len(pairs)))]
-            prof = names[int(rng.choice(len(names), p=shares))]
-            out.append(TravellerSpec(f"t{count:05d}", round(float(t), 3), pair.origin,
-                                     pair.destination, prof, _speed_factor(walk_rng)))
-            count += 1
-    return out
+            factor = _speed_factor(walk_rng)
+            try:
+                o = check_place(network, row["from_edge"], _opt(row.get("from_pos")), "from")
+                d = check_place(network, row["to_edge"], _opt(row.get("to_pos")), "to")
+            except ValueError as exc:
+                invalid(row["id"], f"line {n}", str(exc))
+                continue
+            if not 0 <= depart < scenario.end_s:
+                why = "departs before 0 s" if depart < 0 else \
+                    f"departs at or after the end of the run ({scenario.end_s:g} s)"
+                skipped[why] = skipped.get(why, 0) + 1
+                continue
+            out.append(TravellerSpec(row["id"], depart, o, d, prof, factor))
+        out.sort(key=lambda t: (t.depart_s, t.id))
+    else:
+        pairs = []
+        for n, pair in enumerate(read_od(scenario.od, network), start=2):
+            if pair.valid:
+                pairs.append(pair)
+            else:
+                invalid(pair.id, f"line {n}", pair.reason)
+        if not pairs:
+            raise ScenarioError("no O-D pair can be walked", file=scenario.od,
+                                field="demand.od", value=len(bad))
+        count = 0
+        for rate in scenario.rates:
+            t = rate.begin_s
+            while rate.per_hour > 0:
+                t += rng.exponential(3600.0 / rate.per_hour)
+                if t >= rate.end_s:
+                    break
+                pair = pairs[int(rng.integers(len(pairs)))]
+                prof = names[int(rng.choice(len(names), p=shares))]
+                out.append(TravellerSpec(f"t{count:05d}", round(float(t), 3), pair.origin,
+                                         pair.destination, prof, _speed_factor(walk_rng)))
+                count += 1
+        late = [t for t in out if t.depart_s >= scenario.end_s]
+        if late:
+            why = f"departs at or after the end of the run ({scenario.end_s:g} s)"
+            skipped[why] = len(late)
+            out = out[:len(out) - len(late)]
+    if bad:
+        log.warning("%d %s cannot be walked and are left out, e.g. %s: %s", len(bad),
+                    "trip rows" if scenario.trips is not None else "O-D pairs", *bad[0])
+    for why, n in skipped.items():
+        log.warning("%d travellers are left out: %s", n, why)
+    return Demand(out, skipped, {"count": len(bad), "first": [list(b) for b in bad[:5]]})
 
 
 def _speed_factor(rng) -> float:

@@ -59,4 +59,27 @@ class SolverError(EhubsimError, RuntimeError):
 
 
 class SimulationError(EhubsimError, RuntimeError):
-    """SUMO stopped or reported an error that ends the run."""
+    """SUMO stopped or reported an error that ends the run (its ledger was closed first)."""
+
+    result = None  # the RunResult of the closed ledger, set by the runner
+
+
+class OutputError(EhubsimError, OSError):
+    """An output file could not be written (disk full, made unwritable): names the file and
+    how far the writing got."""
+
+    def __init__(self, message: str, *, file=None):
+        self.file = None if file is None else str(file)
+        super().__init__(f"{message} (file {self.file})" if file is not None else message)
+
+
+class RunInterrupted(EhubsimError):
+    """The run was stopped by a signal (SIGINT, SIGTERM); its ledger was closed first.
+
+    ``exit_code`` is the shell's 128 + signal number (130 for SIGINT, 143 for SIGTERM)."""
+
+    def __init__(self, signal_name: str, exit_code: int):
+        self.signal_name = signal_name
+        self.exit_code = exit_code
+        self.result = None  # the RunResult of the closed ledger, set by the runner
+        super().__init__(f"run interrupted by {signal_name}")

@@ -26,13 +26,15 @@ from pathlib import Path
 
 import numpy as np
 
-from ._yaml import read_yaml
+from ._files import read_yaml
 from .errors import LayoutError
 from .modes import VEHICLE_MODES, Mode, ModeParams
 from .network import Network
 
 _HUB_KEYS = {"id", "edge", "pos", "lon", "lat", "x", "y", "modes", "name"}
 _MODE_KEYS = {"vehicles", "docks", "soc", "charge_power_w"}
+MAX_DOCKS = 10_000  #: per hub and mode; the largest real stations have a few hundred
+SNAP_LIMIT_M = 50.0  #: default: a hub given by coordinates may lie this far from its edge
 
 
 @dataclass(frozen=True)
@@ -65,15 +67,19 @@ class Hub:
 def _number(value, *, file, field, integer=False):
     if isinstance(value, bool) or not isinstance(value, (int, float)):
         raise LayoutError("must be a number", file=file, field=field, value=value)
-    if isinstance(value, float) and math.isnan(value):
-        raise LayoutError("must not be NaN", file=file, field=field, value=value)
+    if isinstance(value, float) and not math.isfinite(value):
+        raise LayoutError("must be a finite number", file=file, field=field, value=value)
     if integer and (not float(value).is_integer()):
         raise LayoutError("must be a whole number", file=file, field=field, value=value)
     return int(value) if integer else float(value)
 
 
-def load_layout(path: str | Path, network: Network) -> list[Hub]:
+def load_layout(path: str | Path, network: Network, *,
+                snap_limit_m: float | None = None) -> list[Hub]:
     """Read and validate a hub layout against ``network``.
+
+    A hub given by coordinates must lie within ``snap_limit_m`` of an edge it can use: the
+    layout's own top-level ``snap_limit_m``, else this argument, else 50 m.
 
     Raises
     ------
@@ -82,19 +88,28 @@ def load_layout(path: str | Path, network: Network) -> list[Hub]:
     """
     path = Path(path)
     doc = read_yaml(path, LayoutError, "hub layout")
-    if not isinstance(doc, Mapping) or set(doc) - {"hubs"}:
-        raise LayoutError("a layout is a mapping with the single key 'hubs'", file=path,
-                          field="(top level)", value=sorted(doc) if isinstance(doc, Mapping)
+    if not isinstance(doc, Mapping) or set(doc) - {"hubs", "snap_limit_m"}:
+        raise LayoutError("a layout is a mapping with the key 'hubs' (and 'snap_limit_m')",
+                          file=path, field="(top level)",
+                          value=sorted(map(str, doc)) if isinstance(doc, Mapping)
                           else type(doc).__name__)
     entries = doc.get("hubs")
     if not isinstance(entries, list) or not entries:
         raise LayoutError("'hubs' must be a non-empty list", file=path, field="hubs",
                           value=entries)
-    return parse_hubs(entries, network, file=path)
+    limit = doc.get("snap_limit_m", snap_limit_m)
+    if limit is not None:
+        limit = _number(limit, file=path, field="snap_limit_m")
+        if limit <= 0:
+            raise LayoutError("must be > 0", file=path, field="snap_limit_m", value=limit)
+    return parse_hubs(entries, network, file=path, snap_limit_m=limit)
 
 
-def parse_hubs(entries: Sequence[Mapping], network: Network, *, file=None) -> list[Hub]:
-    """Validate hub entries (the items of a layout's ``hubs`` list)."""
+def parse_hubs(entries: Sequence[Mapping], network: Network, *, file=None,
+               snap_limit_m: float | None = None) -> list[Hub]:
+    """Validate hub entries (the items of a layout's ``hubs`` list); see :func:`load_layout`
+    for ``snap_limit_m``."""
+    limit = SNAP_LIMIT_M if snap_limit_m is None else float(snap_limit_m)
     hubs: list[Hub] = []
     seen: set[str] = set()
     for n, entry in enumerate(entries):
@@ -104,6 +119,9 @@ def parse_hubs(entries: Sequence[Mapping], network: Network, *, file=None) -> li
         hid = entry.get("id")
         if hid is None or (isinstance(hid, str) and not hid.strip()):
             raise LayoutError("hub without id", file=file, field=f"hubs[{n}].id", value=hid)
+        if isinstance(hid, bool) or not isinstance(hid, (str, int)):
+            raise LayoutError("a hub id is a string (quote it)", file=file,
+                              field=f"hubs[{n}].id", value=hid)
         hid = str(hid)
         where = f"hubs[{hid}]"
         if hid in seen:
@@ -125,7 +143,7 @@ def parse_hubs(entries: Sequence[Mapping], network: Network, *, file=None) -> li
                                   file=file, field=f"{where}.modes", value=name)
             modes[mode] = _parse_mode(spec, network.params[mode], file=file,
                                       where=f"{where}.modes.{mode}")
-        edge, pos = _place(entry, list(modes), network, file=file, where=where)
+        edge, pos = _place(entry, list(modes), network, file=file, where=where, limit=limit)
         hubs.append(Hub(hid, edge, pos, modes, str(entry.get("name", ""))))
     return hubs
 
@@ -143,10 +161,10 @@ def _parse_mode(spec, params: ModeParams, *, file, where) -> HubMode:
             raise LayoutError("missing", file=file, field=f"{where}.{key}")
     vehicles = _number(spec["vehicles"], file=file, field=f"{where}.vehicles", integer=True)
     docks = _number(spec["docks"], file=file, field=f"{where}.docks", integer=True)
-    if vehicles < 0:
-        raise LayoutError("must be >= 0", file=file, field=f"{where}.vehicles", value=vehicles)
-    if docks < 0:
-        raise LayoutError("must be >= 0", file=file, field=f"{where}.docks", value=docks)
+    for key, value in (("vehicles", vehicles), ("docks", docks)):
+        if not 0 <= value <= MAX_DOCKS:
+            raise LayoutError(f"must be in [0, {MAX_DOCKS}]", file=file, field=f"{where}.{key}",
+                              value=value)
     if vehicles > docks:
         raise LayoutError(f"more vehicles than docks ({docks})", file=file,
                           field=f"{where}.vehicles", value=vehicles)
@@ -171,7 +189,8 @@ def _parse_mode(spec, params: ModeParams, *, file, where) -> HubMode:
     return HubMode(docks=docks, soc=tuple(float(s) for s in socs), charge_power_w=power)
 
 
-def _place(entry, modes: list[Mode], network: Network, *, file, where) -> tuple[str, float]:
+def _place(entry, modes: list[Mode], network: Network, *, file, where,
+           limit: float) -> tuple[str, float]:
     has_edge = "edge" in entry
     has_geo = "lon" in entry or "lat" in entry
     has_xy = "x" in entry or "y" in entry
@@ -224,6 +243,10 @@ def _place(entry, modes: list[Mode], network: Network, *, file, where) -> tuple[
     else:
         x, y = a, b
     snap = network.snap(x, y, needed)
+    if snap.offset_m > limit:
+        raise LayoutError(f"the nearest edge with {', '.join(map(str, needed))} is "
+                          f"{snap.offset_m:.0f} m away (limit {limit:g} m, snap_limit_m)",
+                          file=file, field=f"{where}.{keys[0]}", value=(a, b))
     return snap.edge, snap.pos_m
 
 
@@ -399,3 +422,22 @@ class HubState:
                     changed = True
             if changed:
                 self._refresh(hub, mode)
+
+
+class HubCounters:
+    """What happened at each hub and mode during a run: pickups, drop-offs, stock-outs,
+    replans for a charge too low (``low_soc``) and riders turned away by a full hub."""
+
+    EVENTS = ("pickups", "dropoffs", "stockouts", "low_soc", "full_docks")
+
+    def __init__(self, slots):
+        self._counts = {slot: dict.fromkeys(self.EVENTS, 0) for slot in slots}
+
+    def add(self, hub: int, mode: Mode, event: str) -> None:
+        self._counts[(hub, mode)][event] += 1
+
+    def get(self, hub: int, mode: Mode, event: str) -> int:
+        return self._counts[(hub, mode)][event]
+
+    def total(self, event: str) -> int:
+        return sum(c[event] for c in self._counts.values())

@@ -1,20 +1,24 @@
 """The run's ledger: one final record per traveller, a hub time series, a run summary.
 
 Records are appended and flushed as they happen (``trips.csv``, ``hub_series.csv``), so a crash
-loses nothing already written; ``summary.json`` is written when the run closes.
+loses nothing already written; ``summary.json`` is written when the run closes, whatever ends it
+(``outcome``: completed, interrupted or error, with its ``reason``).
 """
 
 from __future__ import annotations
 
+import contextlib
 import csv
 import json
+import os
 import statistics
 from collections import Counter
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from .errors import OutputError
 from .journey import Leg
-from .modes import Mode
+from .modes import VEHICLE_MODES, Mode
 
 TRIP_COLUMNS = [
     "traveller", "profile", "spawn_s", "origin_edge", "destination_edge", "status", "reason",
@@ -81,55 +85,123 @@ def _r(x: float):
 
 
 class Ledger:
-    """Writes the ledger files of one run into ``folder``."""
+    """Writes the ledger files of one run into ``folder``.
+
+    Opening it replaces the previous run's three files at once: ``summary.json`` then says
+    ``"outcome": "running"`` until :meth:`close` writes the real one, so a run killed by SIGKILL
+    never leaves an old summary beside new trip rows. The summary's space is reserved on disk
+    at the start, so it can still be written when the disk has filled up meanwhile. A failed
+    write is kept as :attr:`failure` (an :class:`OutputError` naming the file and how many rows
+    it got) and raised once; the records stay in :attr:`final` either way."""
+
+    FILES = ("trips.csv", "hub_series.csv", "summary.json")
+    _SUMMARY_RESERVE = 1 << 16
 
     def __init__(self, folder: Path):
         self.folder = Path(folder)
         self.folder.mkdir(parents=True, exist_ok=True)
+        for name in self.FILES:
+            (self.folder / name).unlink(missing_ok=True)
+        self._summary_fh = (self.folder / "summary.json").open("w+")
+        self._summary_fh.write(json.dumps({"outcome": "running"}) + "\n")
+        self._summary_fh.flush()
+        if hasattr(os, "posix_fallocate"):
+            os.posix_fallocate(self._summary_fh.fileno(), 0, self._SUMMARY_RESERVE)
         self._trips_fh = (self.folder / "trips.csv").open("w", newline="")
         self._trips = csv.DictWriter(self._trips_fh, TRIP_COLUMNS)
-        self._trips.writeheader()
         self._series_fh = (self.folder / "hub_series.csv").open("w", newline="")
         self._series = csv.writer(self._series_fh)
-        self._series.writerow(SERIES_COLUMNS)
+        self.rows_written = {"trips.csv": 0, "hub_series.csv": 0}
         self.final: dict[str, dict] = {}
+        self.failure: OutputError | None = None
         self.closed = False
+        self._write("trips.csv", self._trips_fh, self._trips.writeheader, 0)
+        self._write("hub_series.csv", self._series_fh,
+                    lambda: self._series.writerow(SERIES_COLUMNS), 0)
+
+    def _write(self, name: str, fh, write, rows: int) -> None:
+        if self.failure is not None:
+            return  # the run is ending: its records are kept in memory
+        try:
+            write()
+            fh.flush()
+        except OSError as exc:
+            self.failure = OutputError(
+                f"could not write {name} after {self.rows_written[name]} rows: "
+                f"{exc.strerror or exc}", file=self.folder / name)
+            raise self.failure from exc
+        self.rows_written[name] += rows
 
     def finish(self, record: TripRecord, status: str, reason: str, end_s: float) -> None:
-        """The one final record of a traveller."""
+        """The one final record of a traveller (kept, and written unless a write failed)."""
         if record.traveller in self.final:
             raise RuntimeError(f"traveller {record.traveller} already has a final record")
         row = record.row(status, reason, end_s)
         self.final[record.traveller] = row
-        self._trips.writerow(row)
-        self._trips_fh.flush()
+        self._write("trips.csv", self._trips_fh, lambda: self._trips.writerow(row), 1)
 
     def hub_rows(self, rows) -> None:
-        self._series.writerows(rows)
-        self._series_fh.flush()
+        self._write("hub_series.csv", self._series_fh, lambda: self._series.writerows(rows),
+                    len(rows))
 
     def close(self, summary: dict) -> None:
-        self._trips_fh.close()
-        self._series_fh.close()
-        (self.folder / "summary.json").write_text(json.dumps(summary, indent=2) + "\n")
+        """Write the summary and close the files; never raises (see :attr:`failure`)."""
+        if self.closed:
+            return
         self.closed = True
+        if self.failure is not None:
+            summary["output_error"] = str(self.failure)
+        for fh in (self._trips_fh, self._series_fh):
+            with contextlib.suppress(OSError):  # already reported as the failure
+                fh.close()
+        text = json.dumps(summary, indent=2) + "\n"
+        try:
+            self._summary_fh.seek(0)
+            self._summary_fh.write(text)
+            self._summary_fh.truncate()
+            self._summary_fh.close()
+        except OSError as exc:
+            if self.failure is None:
+                self.failure = OutputError(f"could not write summary.json: "
+                                           f"{exc.strerror or exc}",
+                                           file=self.folder / "summary.json")
+            with contextlib.suppress(OSError):
+                self._summary_fh.close()
+
+
+def mode_combination(modes) -> str:
+    """The journey's kind by the vehicle modes it uses: ``walk only``, ``walk + ebike``,
+    ``walk + ebike + ecar`` (vehicle modes in their fixed order, each once)."""
+    used = {str(m) for m in modes}
+    vehicles = [m.value for m in VEHICLE_MODES if m.value in used]
+    return "walk only" if not vehicles else " + ".join(["walk", *vehicles])
 
 
 def summarise(final: dict[str, dict], counters: dict, timing: dict) -> dict:
-    """The run summary from the final trip records and the hub counters."""
+    """The run summary from the final trip records and the hub counters.
+
+    Travellers by vehicle mode and by mode combination count completed travellers by the modes
+    they really used; energy counts every realised ride, completed or not."""
     rows = list(final.values())
     done = [r for r in rows if r["status"] == "completed"]
     planned = [float(r["planned_travel_time_s"]) for r in done if r["planned_travel_time_s"] != ""]
     realised = [float(r["realised_travel_time_s"]) for r in done]
-    modes = Counter()
+    by_mode = Counter()
+    combos = Counter()
     energy = Counter()
-    for r in done:
+    for r in rows:
         for leg in json.loads(r["realised_legs"]):
-            energy[leg["mode"]] += leg["energy_wh"]
-        for m in set(r["realised_modes"].split()):
-            modes[m] += 1
+            if leg["mode"] != "walk":
+                energy[leg["mode"]] += leg["energy_wh"]
+    for r in done:
+        used = set(r["realised_modes"].split())
+        combos[mode_combination(used)] += 1
+        for m in VEHICLE_MODES:
+            by_mode[m.value] += m.value in used
     reasons = Counter(r["reason"] for r in rows if r["status"] == "failed")
     med = lambda xs: round(statistics.median(xs), 3) if xs else None  # noqa: E731
+    mean = lambda xs: round(statistics.fmean(xs), 3) if xs else None  # noqa: E731
+    share = lambda n: round(n / len(done), 4) if done else None  # noqa: E731
     return {
         "travellers": len(rows),
         "completed": len(done),
@@ -137,16 +209,15 @@ def summarise(final: dict[str, dict], counters: dict, timing: dict) -> dict:
         "teleported": sum(r["status"] == "teleported" for r in rows),
         "completion_rate": round(len(done) / len(rows), 4) if rows else None,
         "failed_by_reason": dict(sorted(reasons.items())),
-        "planned_travel_time_s": {"median": med(planned),
-                                  "mean": round(statistics.fmean(planned), 3) if planned else None},
-        "realised_travel_time_s": {"median": med(realised),
-                                   "mean": round(statistics.fmean(realised), 3) if realised
-                                   else None},
-        "mode_shares": {m: round(n / len(done), 4) for m, n in sorted(modes.items())} if done
-        else {},
+        "planned_travel_time_s": {"median": med(planned), "mean": mean(planned)},
+        "realised_travel_time_s": {"median": med(realised), "mean": mean(realised)},
+        "travellers_by_vehicle_mode": {m: {"travellers": n, "share": share(n)}
+                                       for m, n in by_mode.items()},
+        "mode_combinations": {c: {"travellers": n, "share": share(n)}
+                              for c, n in sorted(combos.items(), key=lambda kv: -kv[1])},
         "replans": sum(int(r["replans"]) for r in rows),
         "teleported_trips": sum(int(r["teleported"]) for r in rows),
-        "energy_used_wh": {m: round(e, 2) for m, e in sorted(energy.items()) if m != "walk"},
+        "energy_used_wh": {m.value: round(energy[m.value], 2) for m in VEHICLE_MODES},
         **counters,
         **timing,
     }

@@ -93,6 +93,13 @@ DEFAULT_PARAMS: Mapping[Mode, ModeParams] = {
 }
 
 _FIELDS = {f.name: f.type for f in dataclasses.fields(ModeParams)}
+#: SUMO's vehicle classes (sumo.dlr.de/docs/Definition_of_Vehicles,_Vehicle_Types,_and_Routes)
+SUMO_VCLASSES = frozenset([
+    "private", "emergency", "authority", "army", "vip", "pedestrian", "passenger", "hov", "taxi",
+    "bus", "coach", "delivery", "truck", "trailer", "motorcycle", "moped", "bicycle", "evehicle",
+    "tram", "rail_urban", "rail", "rail_electric", "rail_fast", "ship", "container", "cable_car",
+    "subway", "aircraft", "wheelchair", "scooter", "drone", "custom1", "custom2",
+])
 
 
 def mode_params(overrides: Mapping | None = None, *, file=None) -> dict[Mode, ModeParams]:
@@ -114,20 +121,25 @@ def mode_params(overrides: Mapping | None = None, *, file=None) -> dict[Mode, Mo
                 raise InputError(f"unknown mode parameter; expected one of {sorted(_FIELDS)}",
                                  file=file, field=where, value=key)
             if key == "vclass":
-                if not isinstance(value, str) or not value:
-                    raise InputError("vclass must be a SUMO vehicle class name",
-                                     file=file, field=where, value=value)
+                if not isinstance(value, str) or value not in SUMO_VCLASSES:
+                    raise InputError("vclass must be a SUMO vehicle class name, e.g. bicycle, "
+                                     "scooter, passenger", file=file, field=where, value=value)
                 changes[key] = value
                 continue
             try:
+                if isinstance(value, bool):
+                    raise TypeError
                 number = float(value)
-            except (TypeError, ValueError):
+            except (TypeError, ValueError, OverflowError):
                 raise InputError("must be a number", file=file, field=where, value=value) from None
             if not math.isfinite(number) or number < 0:
                 raise InputError("must be a finite number >= 0", file=file, field=where,
                                  value=value)
             if key == "speed_mps" and number <= 0:
                 raise InputError("speed must be > 0", file=file, field=where, value=value)
+            if mode.is_vehicle and key in ("battery_wh", "energy_wh_per_km") and number <= 0:
+                raise InputError(f"{key} of a vehicle mode must be > 0", file=file,
+                                 field=where, value=value)
             if key == "reserve_soc" and number >= 1:
                 raise InputError("reserve_soc must be in [0, 1)", file=file, field=where,
                                  value=value)

@@ -8,12 +8,14 @@ Use from your own TraCI (or libsumo) script, in two lines::
 Each step: read SUMO's events in one batch; at each traveller's decision point (a waiting stage
 at a hub) pick up, dock, go on to another hub, or replan; every ``speed_interval_s`` give the
 router the live car speeds; every ``charge_interval_s`` recharge docked vehicles; spawn the
-travellers due now, route them with the exact router and insert them. Every traveller that
-enters ends in exactly one final record of the ledger.
+travellers due now, route them with the scenario's router and insert them. Every traveller
+that enters ends in exactly one final record of the ledger, whatever ends the run
+(:meth:`EhubPlugin.close`). :mod:`ehubsim.runner` starts, steps and closes SUMO around it.
 """
 
 from __future__ import annotations
 
+import contextlib
 import enum
 import heapq
 import logging
@@ -21,13 +23,12 @@ import math
 import time
 from collections import Counter
 from dataclasses import dataclass, field
-from pathlib import Path
 
 import numpy as np
 import traci.step
 
 from .demand import TravellerSpec, travellers
-from .hubs import HubState, load_layout
+from .hubs import HubCounters, HubState, load_layout
 from .journey import Leg, Place
 from .ledger import Ledger, RealisedLeg, TripRecord, summarise
 from .modes import VEHICLE_MODES, Mode
@@ -35,10 +36,9 @@ from .network import Network
 from .preferences import Preferences
 from .routing import make_router
 from .scenario import HOLD, Scenario, load_scenario
-from .sumo_bridge import SumoBridge, lane_xy
+from .sumo_bridge import SumoBridge
 
 log = logging.getLogger(__name__)
-GUI_SETTINGS = Path(__file__).parent / "data" / "gui" / "hubs.xml"  #: hubs labelled with stock
 _MAX_REPLANS_PER_STEP = 4
 _PRESENCE_CHECK_S = 10.0  #: how often persons removed by SUMO are looked for
 _RECHECK_S = 1.0  #: how often a walker past its earliest arrival is looked at
@@ -67,13 +67,21 @@ class Rental:
 
 
 @dataclass
+class PlannedLeg:
+    """A leg still to travel, with what is held for it: the vehicle at its pickup hub (its id)
+    and a dock at its drop-off hub."""
+
+    leg: Leg
+    vehicle: str | None = None
+    dock: bool = False
+
+
+@dataclass
 class Traveller:
     spec: TravellerSpec
     prefs: Preferences
     record: TripRecord
-    legs: list[Leg] = field(default_factory=list)
-    hold_vehicle: list[str | None] = field(default_factory=list)
-    hold_dock: list[bool] = field(default_factory=list)
+    plan: list[PlannedLeg] = field(default_factory=list)
     phase: Phase = Phase.TO_PICKUP
     rental: Rental | None = None
     current: RealisedLeg | None = None
@@ -91,12 +99,15 @@ class EhubPlugin(traci.step.StepListener):
     Parameters
     ----------
     conn : ``libsumo``, ``traci`` or a ``traci.Connection``, already started.
-    scenario : the validated scenario; ``network``, ``hubs`` and ``demand`` are built from it
-        unless given (the runner builds them before SUMO starts, so bad input fails first).
+    scenario : the validated scenario; ``network``, ``hubs``, ``demand`` and the ``ledger``
+        are built from it unless given (the runner builds them before SUMO starts, so bad
+        input fails first). ``notes`` go into the summary as they are (what the demand left
+        out, warnings).
     """
 
     def __init__(self, conn, scenario: Scenario, *, network: Network | None = None,
-                 hubs=None, demand: list[TravellerSpec] | None = None):
+                 hubs=None, demand: list[TravellerSpec] | None = None,
+                 ledger: Ledger | None = None, notes: dict | None = None):
         self.sc = scenario
         self.net = network or Network(scenario.net_file, scenario.params)
         hubs = hubs if hubs is not None else load_layout(scenario.hubs, self.net)
@@ -104,20 +115,26 @@ class EhubPlugin(traci.step.StepListener):
         self.router = make_router(self.net, self.state, algorithm=scenario.algorithm)
         self.hub_index = self.state.index
         self.profiles = {p.name: p.prefs for p in scenario.profiles}
-        self.pending = list(demand if demand is not None else travellers(scenario, self.net))
+        if demand is None:
+            built = travellers(scenario, self.net)
+            demand = built.travellers
+            notes = {"not_spawned": built.not_spawned, "invalid_od": built.invalid_od,
+                     **(notes or {})}
+        self.pending = list(demand)
         self.pending.reverse()  # pop() takes the earliest
         self.bridge = SumoBridge(conn, self.net.params)
-        self.ledger = Ledger(scenario.output)
+        self.ledger = ledger if ledger is not None else Ledger(scenario.output)
+        self.notes = dict(notes or {})
         self.active: dict[str, Traveller] = {}
         self.rentals: dict[str, Traveller] = {}  # SUMO vehicle id -> rider
-        self.counts: dict[tuple[int, Mode], Counter] = {s: Counter() for s in self.state.slots()}
+        self.counts = HubCounters(self.state.slots())
         self.initial_stock = {s: self.state.stock(*s) for s in self.state.slots()}
-        self.lost: Counter = Counter()
+        self.lost: Counter = Counter()  # (mode, reason) of vehicles that never came back
         self.spawned = 0
         self.router_ms: list[float] = []
         self.plugin_s = 0.0
         self.closed = False
-        now = self.bridge.time()
+        now = self.now = self.bridge.time()
         self._next_speed = now
         self._speeds_due: tuple[float, np.ndarray] | None = None
         self._next_charge = now + scenario.charge_interval_s
@@ -130,8 +147,7 @@ class EhubPlugin(traci.step.StepListener):
         # number of steps (MSPModel_NonInteracting::PState::computeDuration): n - 1 extra steps
         # for n edges is then a lower bound but for that rare case, where the look is 1 s late
         self._edge_step_s = 1.0 if self.bridge.pedestrian_model() == "nonInteracting" else 0.0
-        xy = [lane_xy(conn, h.edge, h.pos_m) for h in hubs]
-        self.bridge.show_hubs(hubs, xy)
+        self.bridge.show_hubs(hubs)
 
     @classmethod
     def from_scenario(cls, path, conn) -> EhubPlugin:
@@ -143,7 +159,7 @@ class EhubPlugin(traci.step.StepListener):
         if self.closed:
             return False
         start = time.perf_counter()
-        now = self.bridge.time()  # the listener's argument is not the time
+        now = self.now = self.bridge.time()  # the listener's argument is not the time
         try:
             ev = self.bridge.events()
             self._vehicles(ev)
@@ -151,9 +167,7 @@ class EhubPlugin(traci.step.StepListener):
             if now >= self._next_speed:
                 live = self.net.with_speeds(self.bridge.edge_speeds())
                 self._speeds_due = (now + SPEED_LAG_S, live)
-                prefetch = getattr(self.router, "prefetch_car_times", None)
-                if prefetch is not None:
-                    prefetch(self.net.ecar_arc_times(live))
+                self.router.prefetch_car_times(self.net.ecar_arc_times(live))
                 self._next_speed = now + self.sc.speed_interval_s
             if self._speeds_due is not None and now >= self._speeds_due[0]:
                 self.net.update_speeds(self._speeds_due[1])
@@ -186,10 +200,10 @@ class EhubPlugin(traci.step.StepListener):
         for pid in sorted(ev.arrived_persons & self.active.keys()):
             tr = self.active[pid]
             if tr.phase is Phase.FINAL_WALK and tr.record.teleported:
-                self._close_leg(tr, now, tr.legs[0].distance_m)
+                self._close_leg(tr, now, tr.plan[0].leg.distance_m)
                 self._finish(tr, "teleported", "SUMO teleported the rider's vehicle", now)
             elif tr.phase is Phase.FINAL_WALK:
-                self._close_leg(tr, now, tr.legs[0].distance_m)
+                self._close_leg(tr, now, tr.plan[0].leg.distance_m)
                 self._finish(tr, "completed", "", now)
             else:
                 self._finish(tr, "failed", f"left SUMO while {tr.phase.value}", now)
@@ -218,10 +232,8 @@ class EhubPlugin(traci.step.StepListener):
             tr.inserted = True
             tr.replans_now = 0
             if tr.phase is Phase.TO_PICKUP:
-                self._close_leg(tr, now, tr.legs[0].distance_m)
-                tr.legs.pop(0)
-                tr.hold_vehicle.pop(0)
-                tr.hold_dock.pop(0)
+                self._close_leg(tr, now, tr.plan[0].leg.distance_m)
+                tr.plan.pop(0)
                 self._next_leg(tr, now)
             else:
                 self._dropoff(tr, now)
@@ -236,18 +248,18 @@ class EhubPlugin(traci.step.StepListener):
         prefs = self.profiles[spec.profile]
         record = TripRecord(spec.id, spec.profile, now, spec.origin.edge,
                             spec.destination.edge)
+        tr = Traveller(spec, prefs, record, spawn_s=now)
+        pid = self._pid(spec.id)
+        self.active[pid] = tr  # from here on, whatever happens ends in its one record
         self.spawned += 1
         journey = self._route(record, spec.origin, spec.destination, prefs)
         if not journey.ok:
-            self.ledger.finish(record, "failed", f"no journey: {journey.reason}", now)
+            self._finish(tr, "failed", f"no journey: {journey.reason}", now)
             return
         record.planned = journey.legs
         record.planned_cost = journey.cost
         record.planned_travel_time_s = journey.travel_time_s
-        tr = Traveller(spec, prefs, record, spawn_s=now)
         self._adopt(tr, journey.legs)
-        pid = self._pid(spec.id)
-        self.active[pid] = tr
         self.bridge.add_person(pid, spec.origin.edge, spec.origin.pos_m, spec.walk_speed_factor)
         self._next_leg(tr, now, initial=True)
 
@@ -262,40 +274,36 @@ class EhubPlugin(traci.step.StepListener):
     def _adopt(self, tr: Traveller, legs) -> None:
         """Make ``legs`` the traveller's plan, holding vehicles and docks where the policy says."""
         self._release(tr)
-        tr.legs = list(legs)
-        tr.hold_vehicle, tr.hold_dock = [], []
-        for leg in tr.legs:
-            vid, dock = None, False
-            if leg.mode.is_vehicle and self.sc.reservation[leg.mode] == HOLD:
-                vid = self.state.hold_vehicle(self.hub_index[leg.from_hub], leg.mode)
-                dock = self.state.hold_dock(self.hub_index[leg.to_hub], leg.mode)
-            tr.hold_vehicle.append(vid)
-            tr.hold_dock.append(dock)
+        tr.plan = [PlannedLeg(leg) for leg in legs]
+        for p in tr.plan:
+            if p.leg.mode.is_vehicle and self.sc.reservation[p.leg.mode] == HOLD:
+                p.vehicle = self.state.hold_vehicle(self.hub_index[p.leg.from_hub], p.leg.mode)
+                p.dock = self.state.hold_dock(self.hub_index[p.leg.to_hub], p.leg.mode)
 
     def _release(self, tr: Traveller) -> None:
-        for leg, vid, dock in zip(tr.legs, tr.hold_vehicle, tr.hold_dock, strict=True):
-            if vid is not None:
-                self.state.release_vehicle(self.hub_index[leg.from_hub], leg.mode, vid)
-            if dock:
-                self.state.release_dock(self.hub_index[leg.to_hub], leg.mode)
-        tr.hold_vehicle = [None] * len(tr.legs)
-        tr.hold_dock = [False] * len(tr.legs)
+        """Give back every hold of the traveller's plan."""
+        for p in tr.plan:
+            if p.vehicle is not None:
+                self.state.release_vehicle(self.hub_index[p.leg.from_hub], p.leg.mode,
+                                           p.vehicle)
+                p.vehicle = None
+            if p.dock:
+                self.state.release_dock(self.hub_index[p.leg.to_hub], p.leg.mode)
+                p.dock = False
 
     def _next_leg(self, tr: Traveller, now: float, *, initial: bool = False,
                   wait_s: float = 0.0) -> None:
         """Hand SUMO the traveller's next leg; the traveller stands at a hub (or the origin)."""
         pid = self._pid(tr.spec.id)
-        while not initial and len(tr.legs) > 1 and tr.legs[0].mode is Mode.WALK \
-                and tr.legs[0].distance_m <= 1e-9:
-            tr.legs.pop(0)  # a zero-length walk between two rentals at one hub
-            tr.hold_vehicle.pop(0)
-            tr.hold_dock.pop(0)
-        leg = tr.legs[0]
+        while not initial and len(tr.plan) > 1 and tr.plan[0].leg.mode is Mode.WALK \
+                and tr.plan[0].leg.distance_m <= 1e-9:
+            tr.plan.pop(0)  # a zero-length walk between two rentals at one hub
+        leg = tr.plan[0].leg
         if leg.mode.is_vehicle:
             self._pickup(tr, now)
             return
         self.bridge.append_walk(pid, leg.edges, leg.to_pos_m)
-        if len(tr.legs) > 1:
+        if len(tr.plan) > 1:
             self.bridge.append_wait(pid, f"at hub {leg.to_hub}")
             tr.phase = Phase.TO_PICKUP
         else:
@@ -310,25 +318,24 @@ class EhubPlugin(traci.step.StepListener):
             self.bridge.end_stage(pid)
 
     def _pickup(self, tr: Traveller, now: float) -> None:
-        leg = tr.legs[0]
+        planned = tr.plan[0]
+        leg = planned.leg
         a, b, mode = self.hub_index[leg.from_hub], self.hub_index[leg.to_hub], leg.mode
         params = self.net.params[mode]
-        vid = tr.hold_vehicle[0]
-        if vid is None:
+        if planned.vehicle is None:
             if self.state.available(a, mode) == 0:
-                self.counts[(a, mode)]["stockouts"] += 1
+                self.counts.add(a, mode, "stockouts")
                 self._replan(tr, a, now, "stock-out")
                 return
             best = float(self.state.best_soc[mode][a])
             if params.range_m(best) < leg.distance_m - 1e-6:
-                self.counts[(a, mode)]["low_soc"] += 1
+                self.counts.add(a, mode, "low_soc")
                 self._replan(tr, a, now, "charge too low")
                 return
-        vid = self.state.take(a, mode, vid)
-        self.counts[(a, mode)]["pickups"] += 1
-        dock_held = tr.hold_dock[0]
-        tr.hold_vehicle[0] = None
-        tr.hold_dock[0] = False
+        vid = self.state.take(a, mode, planned.vehicle)
+        self.counts.add(a, mode, "pickups")
+        dock_held = planned.dock
+        planned.vehicle, planned.dock = None, False  # the rental carries them on
         self._ride(tr, leg, vid, self.state.soc[vid], a, b, dock_held, now)
 
     def _ride(self, tr, leg: Leg, vid: str, soc: float, a: int, b: int, dock_held: bool,
@@ -370,15 +377,13 @@ class EhubPlugin(traci.step.StepListener):
         self._close_leg(tr, now, driven_m, energy)
         if rental.dock_held or self.state.can_dock(b, mode):
             self.state.dock(b, mode, rental.vehicle, soc, held=rental.dock_held)
-            self.counts[(b, mode)]["dropoffs"] += 1
+            self.counts.add(b, mode, "dropoffs")
             dock_s = params.dropoff_s
             if dock_s > 0:
                 self.bridge.append_wait(self._pid(tr.spec.id), f"docking at hub "
                                         f"{self.state.hubs[b].id}", dock_s)
             tr.rental = None
-            tr.legs.pop(0)
-            tr.hold_vehicle.pop(0)
-            tr.hold_dock.pop(0)
+            tr.plan.pop(0)
             if tr.replan_at_dock:
                 tr.replan_at_dock = False
                 self._replan(tr, b, now, "after riding on from a full hub", count=False,
@@ -387,15 +392,14 @@ class EhubPlugin(traci.step.StepListener):
                 self._next_leg(tr, now, wait_s=dock_s)
             return
         # a full dock: ride on to the nearest hub of the mode with a free dock, then replan
-        self.counts[(b, mode)]["full_docks"] += 1
+        self.counts.add(b, mode, "full_docks")
         nxt = self.router.nearest_dock(mode, b, soc)
         if nxt is None:
-            self.lost[mode] += 1
             self._finish(tr, "failed", "no hub with a free dock within range", now)
             return
         tr.record.replans += 1
         tr.replan_at_dock = True
-        tr.legs[0] = nxt
+        tr.plan[0] = PlannedLeg(nxt)
         self._ride(tr, nxt, rental.vehicle, soc, b, self.hub_index[nxt.to_hub], False, now)
 
     def _replan(self, tr: Traveller, hub: int, now: float, why: str, *, count=True,
@@ -422,80 +426,118 @@ class EhubPlugin(traci.step.StepListener):
             tr.record.realised.append(tr.current)
             tr.current = None
 
-    def _finish(self, tr: Traveller, status: str, reason: str, now: float) -> None:
+    def _finish(self, tr: Traveller, status: str, reason: str, now: float, *,
+                ending: bool = False) -> None:
+        """The traveller's one final record; a vehicle it still rides is lost, or (``ending``:
+        the run closes) in use at the end."""
         pid = self._pid(tr.spec.id)
+        self.active.pop(pid, None)
         self._release(tr)
         if tr.rental is not None:
             self.rentals.pop(tr.rental.sumo_id, None)
             if tr.rental.dock_held:
                 self.state.release_dock(tr.rental.to_hub, tr.rental.mode)
             if status != "completed":
-                self.lost[tr.rental.mode] += 1
+                self.lost[(tr.rental.mode, "in use at the end" if ending else reason)] += 1
             tr.rental = None
         if tr.current is not None and status != "completed":
             tr.current.end_s = now
             tr.record.realised.append(tr.current)
             tr.current = None
-        self.active.pop(pid, None)
         self.ledger.finish(tr.record, status, reason, now)
 
     # ------------------------------------------------------------------- hubs
-    def _series(self, now: float) -> None:
+    def _series(self, now: float, *, label: bool = True) -> None:
         rows = []
+        c = self.counts
         for hub, mode in self.state.slots():
-            c = self.counts[(hub, mode)]
             h = self.state.hubs[hub]
             soc = self.state.mean_soc(hub, mode)
             rows.append([now, h.id, mode.value, self.state.stock(hub, mode),
                          self.state.held(hub, mode), self.state.dock_holds(hub, mode),
                          self.state.docks(hub, mode), "" if math.isnan(soc) else round(soc, 4),
-                         c["pickups"], c["dropoffs"], c["stockouts"], c["full_docks"]])
+                         c.get(hub, mode, "pickups"), c.get(hub, mode, "dropoffs"),
+                         c.get(hub, mode, "stockouts"), c.get(hub, mode, "full_docks")])
         self.ledger.hub_rows(rows)
+        if not label:
+            return
         for i, h in enumerate(self.state.hubs):
-            label = " ".join(f"{m.value[1:4]}:{self.state.stock(i, m)}/{self.state.docks(i, m)}"
-                             for m in VEHICLE_MODES if self.state.offers(i, m))
-            self.bridge.label_hub(h.id, f"{h.id} {label}")
+            text = " ".join(f"{m.value[1:4]}:{self.state.stock(i, m)}/{self.state.docks(i, m)}"
+                            for m in VEHICLE_MODES if self.state.offers(i, m))
+            self.bridge.label_hub(h.id, f"{h.id} {text}")
 
     # ------------------------------------------------------------------ close
-    def close(self, reason: str = "simulation ended before arrival", timing=None) -> dict:
-        """Fail every open traveller with ``reason``, write the summary, return it."""
+    def close(self, reason: str = "simulation ended before arrival", timing=None, *,
+              outcome: str = "completed") -> dict:
+        """Fail every open traveller with ``reason``, write the summary, return it.
+
+        ``outcome`` is ``completed`` (the run reached its end), ``interrupted`` (a signal) or
+        ``error``; the summary carries it and, unless completed, ``reason``. Never raises on
+        the way: SUMO may be gone and the disk full, and the worker is stopped first."""
         if self.closed:
             return {}
-        stop = getattr(self.router, "close", None)
-        if stop is not None:
-            stop()
+        self.closed = True
         try:
-            now = self.bridge.time()
-        except Exception:  # SUMO is gone
-            now = float("nan")
-        for pid in list(self.active):
-            self._finish(self.active[pid], "failed", reason, now)
-        if math.isfinite(now):
-            self._series(now)
+            self.router.close()
+        except Exception as exc:  # the e-car worker may already be gone
+            log.warning("closing the router: %s", exc)
+        now = self.now
+        open_at_end = len(self.active)
+        for pid in sorted(self.active):
+            tr = self.active.get(pid)
+            if tr is None:
+                continue
+            try:
+                self._finish(tr, "failed", reason, now, ending=True)
+            except Exception:  # an interrupt mid-update, or a write failure: still one record
+                if tr.record.traveller not in self.ledger.final:
+                    with contextlib.suppress(OSError):  # kept in memory; the ledger says
+                        self.ledger.finish(tr.record, "failed", reason, now)  # which file
+        try:
+            self._series(now, label=False)
+        except Exception as exc:
+            log.warning("the last hub series rows: %s", exc)
+        c = self.counts
+        lost: dict[str, dict[str, int]] = {}
+        for (mode, why), n in sorted(self.lost.items(), key=lambda kv: (kv[0][0].value,
+                                                                         kv[0][1])):
+            if why != "in use at the end":
+                lost.setdefault(mode.value, {})[why] = n
         counters = {
-            "stockouts": sum(c["stockouts"] for c in self.counts.values()),
-            "low_soc_replans": sum(c["low_soc"] for c in self.counts.values()),
-            "full_dock_events": sum(c["full_docks"] for c in self.counts.values()),
-            "pickups": sum(c["pickups"] for c in self.counts.values()),
-            "dropoffs": sum(c["dropoffs"] for c in self.counts.values()),
-            "vehicles_lost": dict(sorted((m.value, n) for m, n in self.lost.items())),
+            "stockouts": c.total("stockouts"),
+            "low_soc_replans": c.total("low_soc"),
+            "full_dock_events": c.total("full_docks"),
+            "pickups": c.total("pickups"),
+            "dropoffs": c.total("dropoffs"),
+            "vehicles_in_use_at_end": {m.value: self.lost[(m, "in use at the end")]
+                                       for m in VEHICLE_MODES},
+            "vehicles_lost": lost,
             "router_ms": {"median": round(float(np.median(self.router_ms)), 4)
                           if self.router_ms else None,
                           "total_s": round(sum(self.router_ms) / 1e3, 3),
                           "routings": len(self.router_ms)},
         }
-        summary = summarise(self.ledger.final, counters, dict(timing or {}))
+        summary = {"outcome": outcome,
+                   "reason": reason if outcome != "completed" else
+                   (f"{reason}: {open_at_end} travellers under way" if open_at_end else ""),
+                   **summarise(self.ledger.final, counters, dict(timing or {}))}
         summary["spawned"] = self.spawned
+        notes = dict(self.notes)
+        skipped = dict(notes.pop("not_spawned", {}))
+        if self.pending:
+            skipped["the run ended before their departure"] = len(self.pending)
+        summary["not_spawned"] = {"travellers": sum(skipped.values()), "reasons": skipped}
+        summary.update(notes)
         self.ledger.close(summary)
-        self.closed = True
         return summary
 
     def check_invariants(self) -> None:
         """Stock ledger per hub and mode: initial - pickups + returns = stock, within docks."""
+        c = self.counts
         for slot in self.state.slots():
-            c = self.counts[slot]
             stock = self.state.stock(*slot)
-            if self.initial_stock[slot] - c["pickups"] + c["dropoffs"] != stock:
+            if self.initial_stock[slot] - c.get(*slot, "pickups") + c.get(*slot, "dropoffs") \
+                    != stock:
                 raise AssertionError(f"stock ledger broken at {slot}")
             if not 0 <= stock <= self.state.docks(*slot):
                 raise AssertionError(f"stock outside [0, docks] at {slot}")
@@ -505,79 +547,3 @@ class EhubPlugin(traci.step.StepListener):
         for vid, soc in self.state.soc.items():
             if not 0.0 <= soc <= 1.0:
                 raise AssertionError(f"charge of {vid} outside [0, 1]: {soc}")
-
-
-def run(scenario: Scenario, *, gui: bool | None = None, progress: bool = False,
-        conn=None, on_step=None) -> dict:
-    """Run a scenario headless with libsumo (or sumo-gui through traci), return the summary.
-
-    The network, the layout and the demand are built and validated before SUMO starts.
-    ``conn`` chooses the connection module (libsumo, or traci for sumo-gui); ``on_step(plugin,
-    conn)`` is called after every step (checks, custom output)."""
-    net = Network(scenario.net_file, scenario.params)
-    hubs = load_layout(scenario.hubs, net)
-    demand = travellers(scenario, net)
-    gui = scenario.gui if gui is None else gui
-    if conn is None:
-        if gui:
-            import traci as conn
-        else:
-            import libsumo as conn
-    cmd = ["sumo", "-c", str(scenario.sumo_config), "--end", str(scenario.end_s),
-           "--seed", str(scenario.seed), *scenario.sumo_args]
-    if gui:  # sumo-gui answers TraCI only once its play button is pressed: --start does it
-        cmd = ["sumo-gui", *cmd[1:], "--start", "--quit-on-end"]
-        if "--gui-settings-file" not in cmd:
-            cmd += ["--gui-settings-file", str(GUI_SETTINGS)]
-    conn.start(cmd)
-    sumo_s = 0.0
-    wall = time.perf_counter()
-    reason = "simulation ended before arrival"
-    try:
-        plugin = EhubPlugin(conn, scenario, network=net, hubs=hubs, demand=demand)
-        bar = None
-        if progress:
-            from tqdm import tqdm
-
-            bar = tqdm(total=int(scenario.end_s), unit="sim s", leave=False)
-        steps = 0
-        sumo_errors = _sumo_errors(conn)
-        while True:
-            try:
-                if conn.simulation.getTime() >= scenario.end_s:
-                    break
-                t0 = time.perf_counter()
-                conn.simulationStep()
-                sumo_s += time.perf_counter() - t0
-                plugin.step()
-                if on_step is not None:
-                    on_step(plugin, conn)
-            except sumo_errors as exc:
-                reason = f"SUMO stopped: {exc}"
-                log.error("%s", reason)
-                break
-            steps += 1
-            if bar is not None:
-                bar.update(1)
-            if not plugin.pending and not plugin.active:
-                break
-        if bar is not None:
-            bar.close()
-        timing = {"steps": steps, "sumo_step_s": round(sumo_s, 3),
-                  "plugin_s": round(plugin.plugin_s, 3),
-                  "wall_s": round(time.perf_counter() - wall, 3)}
-        return plugin.close(reason, timing)
-    finally:
-        try:
-            conn.close()
-        except Exception as exc:  # a SUMO that died cannot be closed again
-            log.warning("closing SUMO: %s", exc)
-
-
-def _sumo_errors(conn) -> tuple[type[Exception], ...]:
-    """The exceptions through which a connection reports that SUMO failed or went away."""
-    import traci.exceptions
-
-    errors = (traci.exceptions.TraCIException, traci.exceptions.FatalTraCIError)
-    native = getattr(conn, "TraCIException", None)
-    return (*errors, native) if isinstance(native, type) else errors

@@ -7,7 +7,7 @@ from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from ._yaml import read_yaml
+from ._files import read_yaml
 from .errors import ProfileError
 from .modes import Mode
 

@@ -27,6 +27,8 @@ Paths are relative to the scenario file. Every field (defaults in brackets)::
     modes: {}                   # [defaults] per-mode parameter overrides (see ehubsim.modes)
     seed: 42                    # [0] drives every random draw of the run
     output: ../out/run          # [out/<scenario name>] folder for the ledger
+    strict: false               # [false] O-D pairs / trip rows that cannot be walked are an
+                                #   error (else left out and reported in the summary)
 
 Every problem is a :class:`ScenarioError` naming the file, field and value, raised before SUMO
 starts.
@@ -34,20 +36,20 @@ starts.
 
 from __future__ import annotations
 
-import csv
 import math
 import xml.etree.ElementTree as ET
 from collections.abc import Mapping
 from dataclasses import dataclass
 from pathlib import Path
 
-from ._yaml import read_yaml
+from ._files import read_csv, read_text, read_yaml
 from .errors import InputError, ScenarioError
 from .modes import VEHICLE_MODES, Mode, ModeParams, mode_params
 from .preferences import Preferences, profile_from_mapping
 from .routing import Algorithm
 
-_TOP = {"sumo", "hubs", "demand", "profiles", "router", "policies", "modes", "seed", "output"}
+_TOP = {"sumo", "hubs", "demand", "profiles", "router", "policies", "modes", "seed", "output",
+        "strict"}
 _SUMO = {"config", "end_s", "gui", "args"}
 _DEMAND = {"od", "rates", "trips"}
 _ROUTER = {"algorithm", "speed_interval_s"}
@@ -92,6 +94,7 @@ class Scenario:
     params: Mapping[Mode, ModeParams]
     seed: int
     output: Path
+    strict: bool = False  #: O-D pairs or trip rows that cannot be walked are an error
 
 
 def _err(msg, path, fld, value=None):
@@ -158,7 +161,6 @@ def load_scenario(path: str | Path) -> Scenario:
     rates: list[Rate] = []
     if "trips" in demand:
         trips = _file(demand, "trips", base, path, "demand.trips")
-        _check_trips(trips, path)
     else:
         od = _file(demand, "od", base, path, "demand.od")
         raw = demand.get("rates")
@@ -242,38 +244,79 @@ def load_scenario(path: str | Path) -> Scenario:
     if out is not None and (not isinstance(out, str) or not out):
         raise _err("must be a folder path", path, "output", out)
     output = (base / out).resolve() if out else (Path.cwd() / "out" / path.stem)
+    strict = doc.get("strict", False)
+    if not isinstance(strict, bool):
+        raise _err("must be true or false", path, "strict", strict)
+    if trips is not None:
+        _check_trips(trips, path)
     return Scenario(path, cfg, net_file, end_s, gui, tuple(args), hubs, od, tuple(rates), trips,
                     tuple(profiles), algorithm, speed_iv, reservation, charge_iv, series_iv,
-                    params, seed, output)
+                    params, seed, output, strict)
 
 
 def _read_sumocfg(cfg: Path, path: Path) -> tuple[Path, float | None]:
+    """The net file and the end time a SUMO configuration names."""
     try:
-        root = ET.parse(cfg).getroot()
+        root = ET.fromstring(read_text(cfg, ScenarioError, "SUMO config"))
     except ET.ParseError as exc:
         raise _err(f"SUMO config is not valid XML: {exc}", path, "sumo.config", str(cfg)) from None
     net = root.find(".//net-file")
     if net is None or not net.get("value"):
         raise _err("SUMO config names no net-file", path, "sumo.config", str(cfg))
-    net_file = (cfg.parent / net.get("value")).resolve()
+    net_file = (cfg.parent / net.get("value").split(",")[0]).resolve()
     if not net_file.is_file():
         raise _err("the SUMO config's net-file does not exist", path, "sumo.config",
                    str(net_file))
     end = root.find(".//time/end")
-    return net_file, (float(end.get("value")) if end is not None else None)
+    if end is None:
+        return net_file, None
+    return net_file, _time_value(end.get("value"), cfg, "time.end")
+
+
+def _time_value(text, file, where) -> float:
+    """A SUMO time option's value in seconds (a number; SUMO also reads h:m:s)."""
+    value = None
+    if isinstance(text, str) and text.strip():
+        parts = text.strip().split(":")
+        try:
+            nums = [float(x) for x in parts]
+        except ValueError:
+            nums = None
+        if nums and len(nums) <= 4 and all(math.isfinite(x) for x in nums):
+            value = 0.0
+            for x, unit in zip(reversed(nums), (1, 60, 3600, 86400), strict=False):
+                value += x * unit
+    if value is None or value < 0:
+        raise ScenarioError("must be a time in seconds (or h:m:s) >= 0", file=file,
+                            field=where, value=text)
+    return value
 
 
 def _check_trips(trips: Path, path: Path) -> None:
-    with trips.open(newline="") as fh:
-        reader = csv.DictReader(fh)
-        cols = set(reader.fieldnames or [])
-        need = {"id", "depart_s", "from_edge", "to_edge"}
-        if not need <= cols:
-            raise _err(f"trips file needs columns {sorted(need)}", path, "demand.trips",
-                       sorted(cols))
-        for n, row in enumerate(reader, start=2):
-            try:
-                float(row["depart_s"])
-            except ValueError:
-                raise _err(f"depart_s is not a number on line {n}", path, "demand.trips",
-                           row["depart_s"]) from None
+    """Columns, unique ids and finite departure times of a trips file (edges are checked
+    against the network with the demand)."""
+    cols, rows = read_csv(trips, ScenarioError, "trips")
+    need = {"id", "depart_s", "from_edge", "to_edge"}
+    if not need <= set(cols):
+        raise ScenarioError(f"trips file needs columns {sorted(need)}", file=trips,
+                            field="header", value=cols)
+    if not rows:
+        raise ScenarioError("trips file has no trips, only a header", file=trips, field="rows",
+                            value=0)
+    seen: dict[str, int] = {}
+    for n, row in enumerate(rows, start=2):
+        rid = (row.get("id") or "").strip()
+        if not rid:
+            raise ScenarioError("trip without id", file=trips, field=f"line {n}: id", value=rid)
+        if rid in seen:
+            raise ScenarioError(f"trip id repeated (first on line {seen[rid]})", file=trips,
+                                field=f"line {n}: id", value=rid)
+        seen[rid] = n
+        raw = row.get("depart_s")
+        try:
+            depart = float(raw)
+        except (TypeError, ValueError):
+            depart = math.nan
+        if not math.isfinite(depart):
+            raise ScenarioError("depart_s must be a finite number of seconds", file=trips,
+                                field=f"line {n}: depart_s", value=raw)

@@ -15,13 +15,105 @@ SUMO behaviours this module is built around (SUMO 1.28):
 
 from __future__ import annotations
 
+import contextlib
+import os
+import subprocess
+import sys
+import tempfile
+import xml.etree.ElementTree as ET
 from dataclasses import dataclass, field
+from pathlib import Path
 
 import traci.constants as tc
 
+from .errors import SimulationError
 from .modes import VEHICLE_MODES, Mode, ModeParams
 
 WAIT_S = 86400.0  #: a decision-point wait; the plugin always ends it the step it starts
+GUI_SETTINGS = Path(__file__).parent / "data" / "gui" / "hubs.xml"  #: hubs labelled with stock
+
+
+# ------------------------------------------------------------------ starting and stopping
+def sumo_binary(gui: bool = False) -> str:
+    """The sumo (or sumo-gui) binary as sumolib finds it: $SUMO_HOME/bin, else the
+    eclipse-sumo package's, else the PATH (so an unactivated venv still finds its own)."""
+    import sumolib
+
+    return sumolib.checkBinary("sumo-gui" if gui else "sumo")
+
+
+def sumo_command(config: Path, *, end_s: float, seed: int, args=(), gui: bool = False) -> list:
+    """What ehubsim starts: ``sumo -c CONFIG --end END --seed SEED ARGS`` (sumo-gui adds
+    ``--start --quit-on-end`` and the hub-label view settings)."""
+    cmd = [sumo_binary(gui), "-c", str(config), "--end", str(end_s), "--seed", str(seed),
+           *args]
+    if gui:  # sumo-gui answers TraCI only once its play button is pressed: --start does it
+        cmd += ["--start", "--quit-on-end"]
+        if "--gui-settings-file" not in cmd:
+            cmd += ["--gui-settings-file", str(GUI_SETTINGS)]
+    return cmd
+
+
+def effective_options(config: Path, args=()) -> dict[str, str]:
+    """SUMO's own reading of a configuration and extra arguments, without loading the net:
+    ``--save-configuration`` parses every option and writes the result. Raises ValueError with
+    SUMO's error in one line when it rejects them."""
+    with tempfile.TemporaryDirectory() as tmp:
+        out = Path(tmp) / "effective.sumocfg"
+        cmd = [sumo_binary(), "-c", str(config), *args, "--save-configuration", str(out)]
+        try:
+            done = subprocess.run(cmd, capture_output=True, text=True, timeout=60,
+                                  check=False, stdin=subprocess.DEVNULL)
+        except (OSError, subprocess.TimeoutExpired) as exc:
+            raise ValueError(f"could not run {cmd[0]}: {exc}") from None
+        if done.returncode != 0 or not out.is_file():
+            lines = [ln.strip() for ln in (done.stderr + done.stdout).splitlines()
+                     if ln.strip() and not ln.startswith("Quitting")]
+            raise ValueError(" ".join(lines[:2]) or f"sumo exited with {done.returncode}")
+        root = ET.parse(out).getroot()
+    return {el.tag: el.get("value", "") for el in root.iter() if el is not root
+            and el.get("value") is not None}
+
+
+def has_display() -> bool:
+    """Whether a window can be opened (sumo-gui): X or Wayland on Linux, always elsewhere."""
+    if not sys.platform.startswith("linux"):
+        return True
+    return bool(os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY"))
+
+
+def connection(gui: bool):
+    """libsumo (in-process, headless) or traci (sumo-gui, or by choice)."""
+    if gui:
+        import traci
+
+        return traci
+    import libsumo
+
+    return libsumo
+
+
+def start(conn, cmd: list) -> None:
+    """Start SUMO; a refusal becomes a :class:`SimulationError` in one line."""
+    try:
+        conn.start(cmd)
+    except sumo_errors(conn) as exc:
+        raise SimulationError(f"SUMO did not start: {exc or 'see its message above'}") from None
+
+
+def close(conn) -> None:
+    """Close the connection; a SUMO that died cannot be closed again, which is fine."""
+    with contextlib.suppress(Exception):  # any failure here means SUMO is already gone
+        conn.close()
+
+
+def sumo_errors(conn) -> tuple[type[Exception], ...]:
+    """The exceptions through which a connection reports that SUMO failed or went away."""
+    import traci.exceptions
+
+    errors = (traci.exceptions.TraCIException, traci.exceptions.FatalTraCIError)
+    native = getattr(conn, "TraCIException", None)
+    return (*errors, native) if isinstance(native, type) else errors
 
 
 @dataclass
@@ -53,6 +145,9 @@ class SumoBridge:
             conn.vehicletype.setMaxSpeed(self.vtype[mode], p.speed_mps)
             conn.vehicletype.setSpeedFactor(self.vtype[mode], 1.0)
             conn.vehicletype.setSpeedDeviation(self.vtype[mode], 0.0)
+
+    def step(self) -> None:
+        self.conn.simulationStep()
 
     # --------------------------------------------------------------- reading
     def time(self) -> float:
@@ -140,9 +235,10 @@ class SumoBridge:
             self.conn.person.remove(pid)
 
     # ------------------------------------------------------------------- gui
-    def show_hubs(self, hubs, xy) -> None:
+    def show_hubs(self, hubs) -> None:
         """A point of interest per hub, labelled with its stock (seen in sumo-gui)."""
-        for hub, (x, y) in zip(hubs, xy, strict=True):
+        for hub in hubs:
+            x, y = lane_xy(self.conn, hub.edge, hub.pos_m)
             self.conn.poi.add(f"{self.prefix}_hub_{hub.id}", float(x), float(y),
                               (0, 160, 220, 255), poiType=hub.id, layer=100, width=12,
                               height=12)
@@ -161,4 +257,5 @@ def lane_xy(conn, edge: str, pos: float) -> tuple[float, float]:
     return float(x), float(y)
 
 
-__all__ = ["StepEvents", "SumoBridge", "lane_xy"]
+__all__ = ["GUI_SETTINGS", "StepEvents", "SumoBridge", "close", "connection", "effective_options",
+           "lane_xy", "start", "sumo_binary", "sumo_command", "sumo_errors"]

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import csv
+import json
 import shutil
 import subprocess
 from pathlib import Path
@@ -12,8 +13,9 @@ import pytest
 import traci
 import yaml
 
-from ehubsim.errors import ScenarioError
-from ehubsim.plugin import EhubPlugin, run
+from ehubsim.errors import ScenarioError, SimulationError
+from ehubsim.plugin import EhubPlugin
+from ehubsim.runner import run
 from ehubsim.scenario import load_scenario
 
 from .conftest import ROOT
@@ -63,7 +65,7 @@ def expected_ids(sc):
 
 def test_every_traveller_ends_in_one_record_and_stock_balances(tmp_path):
     sc = scenario(tmp_path)
-    summary = run(sc, on_step=checked)
+    summary = run(sc, on_step=checked).summary
     rows = ledger(sc)
     assert set(rows) == expected_ids(sc) and summary["travellers"] == len(rows) == 4
     assert summary["completed"] == 4
@@ -92,7 +94,7 @@ def test_libsumo_and_traci_give_the_same_ledger(tmp_path):
 
 def test_holds_prevent_the_stock_out(tmp_path):
     sc = scenario(tmp_path, policies={"reservation": "hold"})
-    summary = run(sc, on_step=checked)
+    summary = run(sc, on_step=checked).summary
     assert summary["stockouts"] == 0 and summary["replans"] == 0
     assert summary["completed"] == 4
 
@@ -106,7 +108,7 @@ TWO_RIDERS = [("r1", 1, "x00", "x30", 55, 120), ("r2", 2, "x00", "x30", 56, 120)
 
 def test_a_rider_at_a_full_dock_goes_on_to_the_nearest_free_one(tmp_path):
     sc = scenario(tmp_path, hubs=[HUB_A, HUB_B, HUB_C], trips=TWO_RIDERS, profiles=[BIKES_ONLY])
-    summary = run(sc, on_step=checked)
+    summary = run(sc, on_step=checked).summary
     rows = ledger(sc)
     assert summary["full_dock_events"] == 1 and summary["completed"] == 2
     late = max(rows.values(), key=lambda r: float(r["end_s"]))
@@ -117,7 +119,7 @@ def test_charge_too_low_for_the_planned_leg_replans(tmp_path):
     a = dict(HUB_A, modes={"ebike": {"vehicles": 2, "docks": 2, "soc": [0.9, 0.055]}})
     b = dict(HUB_B, modes={"ebike": {"vehicles": 0, "docks": 3}})
     sc = scenario(tmp_path, hubs=[a, b], trips=TWO_RIDERS, profiles=[BIKES_ONLY])
-    summary = run(sc, on_step=checked)
+    summary = run(sc, on_step=checked).summary
     assert summary["low_soc_replans"] == 1 and summary["completed"] == 2
     # the second rider finds only the flat bike, replans at the hub and walks on
     assert sorted(r["realised_modes"] for r in ledger(sc).values()) == ["walk ebike walk",
@@ -135,15 +137,16 @@ def test_a_vehicle_removed_mid_ride_fails_its_rider_and_is_lost(tmp_path):
                 conn.vehicle.remove(vid)
                 removed.append(vid)
 
-    summary = run(sc, on_step=remove_rental)
+    summary = run(sc, on_step=remove_rental).summary
     row = ledger(sc)["r1"]
     assert removed and row["status"] == "failed" and "mid-ride" in row["reason"]
-    assert summary["vehicles_lost"] == {"ebike": 1}
+    assert summary["vehicles_lost"] == {"ebike": {"removed by SUMO mid-ride": 1}}
+    assert summary["vehicles_in_use_at_end"]["ebike"] == 0
 
 
 def test_the_run_ending_early_fails_every_open_traveller(tmp_path):
     sc = scenario(tmp_path, sumo={"config": str(SCEN / "grid.sumocfg"), "end_s": 60})
-    summary = run(sc, on_step=checked)
+    summary = run(sc, on_step=checked).summary
     rows = ledger(sc)
     assert set(rows) == expected_ids(sc)
     assert summary["failed"] == 4
@@ -159,13 +162,16 @@ def test_sumo_dying_mid_run_closes_the_ledger(tmp_path):
             subprocess.run(["pkill", "-9", "-P", str(wrapper.pid)], check=False)
             wrapper.kill()
 
-    summary = run(sc, conn=traci, on_step=kill_sumo)
+    with pytest.raises(SimulationError) as err:
+        run(sc, conn=traci, on_step=kill_sumo)
+    summary = err.value.result.summary
     rows = ledger(sc)
     assert set(rows) == expected_ids(sc)  # every traveller that entered has its record
     failed = [r for r in rows.values() if r["status"] == "failed"]
     assert len(failed) == summary["failed"] == 4
-    assert all(r["reason"].startswith("SUMO stopped") for r in failed)
-    assert (sc.output / "summary.json").is_file()
+    assert all(r["reason"].startswith("run interrupted: SUMO stopped") for r in failed)
+    on_disk = json.loads((sc.output / "summary.json").read_text())
+    assert on_disk["outcome"] == "error" and on_disk["failed"] == 4
 
 
 def test_a_fatal_sumo_error_in_libsumo_ends_the_run_and_closes_the_ledger(tmp_path):
@@ -182,17 +188,19 @@ def test_a_fatal_sumo_error_in_libsumo_ends_the_run_and_closes_the_ledger(tmp_pa
             libsumo.simulationStep(*args)
 
     sc = scenario(tmp_path)
-    summary = run(sc, conn=FailingLibsumo(), on_step=checked)
+    with pytest.raises(SimulationError) as err:
+        run(sc, conn=FailingLibsumo(), on_step=checked)
+    summary = err.value.result.summary
     rows = ledger(sc)
     assert set(rows) == expected_ids(sc) and summary["failed"] == 4
-    assert all(r["reason"] == "SUMO stopped: Person 'x' has no sidewalk on edge 'e'"
-               for r in rows.values())
+    assert all(r["reason"] == "run interrupted: SUMO stopped: Person 'x' has no sidewalk on "
+               "edge 'e'" for r in rows.values())
     assert summary["steps"] == 100 and (sc.output / "summary.json").is_file()
 
 
-def test_gui_runs_start_sumo_gui_playing_with_hubs_labelled(tmp_path):
+def test_gui_runs_start_sumo_gui_playing_with_hubs_labelled(tmp_path, monkeypatch):
     """sumo-gui answers TraCI only once playing; the view settings label the hub POIs."""
-    from ehubsim.plugin import GUI_SETTINGS
+    from ehubsim.sumo_bridge import GUI_SETTINGS
 
     class Started(Exception):
         pass
@@ -206,9 +214,10 @@ def test_gui_runs_start_sumo_gui_playing_with_hubs_labelled(tmp_path):
             pass
 
     conn = Conn()
+    monkeypatch.setenv("DISPLAY", ":99")  # the command is all this test looks at
     with pytest.raises(Started):
         run(scenario(tmp_path), gui=True, conn=conn)
-    assert conn.cmd[0] == "sumo-gui" and "--start" in conn.cmd
+    assert Path(conn.cmd[0]).name == "sumo-gui" and "--start" in conn.cmd
     settings = conn.cmd[conn.cmd.index("--gui-settings-file") + 1]
     assert settings == str(GUI_SETTINGS) and 'poiType_show="1"' in GUI_SETTINGS.read_text()
 
@@ -261,12 +270,20 @@ def test_bad_scenarios_fail_before_sumo_starts(tmp_path, what, change, field):
     assert err.value.file == str(path.resolve()) and err.value.field == field
 
 
-def test_a_bad_trip_row_fails_before_sumo_starts(tmp_path):
+def test_a_trip_row_that_cannot_be_walked_is_left_out_and_reported(tmp_path):
     trips = [("ok", 1, "x00", "x33", 1, 1), ("bad", 2, "x00", "nowhere", 1, 1)]
-    sc = scenario(tmp_path, trips=trips)
+    res = run(scenario(tmp_path / "lax", trips=trips))
+    assert [r["traveller"] for r in res.records] == ["ok"]
+    assert res.summary["invalid_od"] == {"count": 1,
+                                         "first": [["bad", "unknown to edge 'nowhere'"]]}
+
+
+def test_strict_makes_a_trip_row_that_cannot_be_walked_an_error(tmp_path):
+    trips = [("ok", 1, "x00", "x33", 1, 1), ("bad", 2, "x00", "nowhere", 1, 1)]
+    sc = scenario(tmp_path, trips=trips, strict=True)
     with pytest.raises(ScenarioError, match="nowhere") as err:
         run(sc, conn=_NoSumo)
-    assert err.value.field == "line 3"
+    assert err.value.field == "line 3" and err.value.value == "bad"
 
 
 class _NoSumo:
@@ -293,7 +310,7 @@ def test_dublin_short_run_keeps_the_invariants(tmp_path):
         if len(steps) % 10 == 0:
             plugin.check_invariants()
 
-    summary = run(sc, on_step=every_ten)
+    summary = run(sc, on_step=every_ten).summary
     rows = ledger(sc)
     assert len(rows) == summary["travellers"] == summary["spawned"] >= 150
     assert summary["completion_rate"] > 0.9

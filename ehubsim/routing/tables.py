@@ -17,6 +17,7 @@ import heapq
 import itertools
 import math
 import multiprocessing
+import signal
 from dataclasses import dataclass
 
 import numpy as np
@@ -376,7 +377,7 @@ class HubTables:
             return  # without fork (Windows) the rebuild stays in this process
         if self._pool is None:
             # fork: the worker only runs scipy on the arrays it is sent (never SUMO)
-            self._pool = multiprocessing.get_context("fork").Pool(1)
+            self._pool = multiprocessing.get_context("fork").Pool(1, initializer=_as_worker)
         graph = self.net.ride_graph(Mode.ECAR)
         job = self._pool.apply_async(_distances, (graph.indptr, graph.indices, arc_times,
                                                   table.src_edges))
@@ -443,6 +444,13 @@ class HubTables:
         return Leg(mode, tuple(net.edge_ids[e] for e in path), float(self.h_pos[a]),
                    float(self.h_pos[b]), metres, float(time_s),
                    net.params[mode].energy_wh(metres), self.hub_ids[a], self.hub_ids[b])
+
+
+def _as_worker() -> None:
+    """The forked worker dies on SIGTERM (the run's handler would only set a flag) and leaves
+    Ctrl-C to the run, which stops it."""
+    signal.signal(signal.SIGTERM, signal.SIG_DFL)
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
 
 
 def _distances(indptr, indices, data, sources) -> np.ndarray:

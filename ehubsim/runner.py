@@ -1,0 +1,241 @@
+"""One closed-loop run: check everything, start SUMO through the bridge, step the plugin, and
+close the ledger whatever ends the run.
+
+    result = run(load_scenario("scenario.yaml"))      # a RunResult
+    result.summary["completion_rate"], result.records[0]["status"]
+
+Before SUMO starts: the network, layout, demand and SUMO's options (``sumo --save-
+configuration`` parses them without loading the net) are validated, the output folder is
+checked writable and apart from every input, and the previous ledger is replaced. The run
+adds ``--end END --seed SEED`` to SUMO's command line after ``-c CONFIG`` (and the scenario's
+``sumo.args`` after those). Then SIGINT and SIGTERM only ask the loop to stop after the current
+step (a second one stops at once); any ending - a signal, an exception, SUMO dying, a full
+disk - fails every traveller still under way with ``run interrupted: ...`` and writes
+``summary.json`` with its ``outcome`` before the error reaches the caller.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import logging
+import signal
+import threading
+import time
+from dataclasses import dataclass
+from pathlib import Path
+
+from . import sumo_bridge as bridge
+from .demand import travellers
+from .errors import (
+    EhubsimError,
+    OutputError,
+    RunInterrupted,
+    ScenarioError,
+    SimulationError,
+)
+from .hubs import load_layout
+from .ledger import Ledger, summarise
+from .network import Network
+from .plugin import EhubPlugin
+from .scenario import Scenario
+
+log = logging.getLogger(__name__)
+EXIT_CODES = {"completed": 0, "SIGINT": 130, "SIGTERM": 143}
+
+
+@dataclass
+class RunResult:
+    """What a run leaves: its summary, every traveller's final record (the rows of
+    ``trips.csv``, kept in memory even where a write failed) and the output folder."""
+
+    summary: dict
+    records: list[dict]
+    output: Path
+
+    @property
+    def outcome(self) -> str:
+        return self.summary.get("outcome", "error")
+
+
+@dataclass
+class Prepared:
+    network: Network
+    hubs: list
+    demand: list
+    notes: dict
+
+
+def prepare(scenario: Scenario, *, gui: bool = False) -> Prepared:
+    """Everything a run needs that can be checked before SUMO starts (typed errors)."""
+    if gui and not bridge.has_display():
+        raise ScenarioError("sumo-gui needs a display: DISPLAY is not set (run headless, or "
+                            "under xvfb-run)", file=scenario.path, field="sumo.gui", value=True)
+    try:
+        options = bridge.effective_options(scenario.sumo_config, scenario.sumo_args)
+    except ValueError as exc:
+        raise ScenarioError(f"SUMO rejects its options: {exc}", file=scenario.path,
+                            field="sumo.args", value=list(scenario.sumo_args)) from None
+    warnings = _option_warnings(options)
+    for w in warnings:
+        log.warning("%s", w)
+    net = Network(scenario.net_file, scenario.params)
+    hubs = load_layout(scenario.hubs, net)
+    demand = travellers(scenario, net)
+    notes = {"not_spawned": demand.not_spawned, "invalid_od": demand.invalid_od,
+             "warnings": warnings}
+    return Prepared(net, hubs, demand.travellers, notes)
+
+
+def _option_warnings(options: dict[str, str]) -> list[str]:
+    out = []
+    model = options.get("pedestrian.model", "striping")
+    if model != "nonInteracting":
+        out.append(f"SUMO's pedestrian model is {model!r}: walkers then queue and cross "
+                   "junctions on walking areas, so realised walks take longer than planned "
+                   "(1.66x measured on Dublin with 'striping'); ehubsim plans for "
+                   "'nonInteracting'")
+    try:
+        step = float(options.get("step-length", "1"))
+    except ValueError:
+        step = 1.0
+    if step > 1.0:
+        out.append(f"SUMO's step length is {step:g} s: stages end on step boundaries, so each "
+                   "walk and ride is realised up to a step later than planned")
+    return out
+
+
+def _open_ledger(scenario: Scenario) -> Ledger:
+    out = scenario.output
+    inputs = {p.resolve() for p in (scenario.path, scenario.sumo_config, scenario.net_file,
+                                    scenario.hubs, scenario.od, scenario.trips) if p}
+    for name in Ledger.FILES:
+        if (out / name).resolve() in inputs:
+            raise ScenarioError(f"the output would overwrite an input ({name})",
+                                file=scenario.path, field="output", value=str(out))
+    if out.exists() and not out.is_dir():
+        raise ScenarioError("the output folder is a file", file=scenario.path, field="output",
+                            value=str(out))
+    try:
+        return Ledger(out)
+    except OSError as exc:
+        raise ScenarioError(f"cannot write the output folder: {exc.strerror or exc}",
+                            file=scenario.path, field="output", value=str(out)) from None
+
+
+class _Signals:
+    """SIGINT and SIGTERM as a request to stop after the current step; a second signal
+    raises at once. Installed only in the main thread (signal handlers live there)."""
+
+    def __init__(self):
+        self.received: tuple[str, int] | None = None
+        self._old = {}
+
+    def __enter__(self):
+        if threading.current_thread() is threading.main_thread():
+            for sig in (signal.SIGINT, signal.SIGTERM):
+                self._old[sig] = signal.signal(sig, self._handle)
+        return self
+
+    def _handle(self, signum, frame):
+        name = signal.Signals(signum).name
+        if self.received is not None:
+            raise RunInterrupted(name, EXIT_CODES[name])
+        self.received = (name, EXIT_CODES[name])
+
+    def check(self) -> None:
+        if self.received is not None:
+            raise RunInterrupted(*self.received)
+
+    def __exit__(self, *exc):
+        for sig, old in self._old.items():
+            signal.signal(sig, old)
+        return False
+
+
+def run(scenario: Scenario, *, gui: bool | None = None, progress: bool = False,
+        conn=None, on_step=None) -> RunResult:
+    """Run a scenario headless with libsumo (or sumo-gui through traci).
+
+    ``conn`` chooses the connection module (libsumo, or traci); ``on_step(plugin, conn)`` is
+    called after every step (checks, custom output). Returns the :class:`RunResult` of a run
+    that reached its end (every traveller arrived, or the end time); raises
+    :class:`RunInterrupted` (a signal), :class:`SimulationError` (SUMO failed),
+    :class:`OutputError` (a write failed) or the error that stopped it, each after the ledger
+    was closed and with the result as its ``result``."""
+    gui = scenario.gui if gui is None else gui
+    prepared = prepare(scenario, gui=gui)
+    ledger = _open_ledger(scenario)
+    conn = conn or bridge.connection(gui)
+    cmd = bridge.sumo_command(scenario.sumo_config, end_s=scenario.end_s, seed=scenario.seed,
+                              args=scenario.sumo_args, gui=gui)
+    plugin = None
+    outcome, reason, error = "completed", "simulation ended before arrival", None
+    steps, sumo_s, wall = 0, 0.0, time.perf_counter()
+    bar = None
+    with _Signals() as signals:
+        try:
+            bridge.start(conn, cmd)
+            try:
+                plugin = EhubPlugin(conn, scenario, network=prepared.network,
+                                    hubs=prepared.hubs, demand=prepared.demand, ledger=ledger,
+                                    notes=prepared.notes)
+                if progress:
+                    from tqdm import tqdm
+
+                    bar = tqdm(total=int(scenario.end_s), unit="sim s", leave=False)
+                sumo_errors = bridge.sumo_errors(conn)
+                while True:
+                    signals.check()
+                    try:
+                        if plugin.bridge.time() >= scenario.end_s:
+                            break
+                        t0 = time.perf_counter()
+                        plugin.bridge.step()
+                        sumo_s += time.perf_counter() - t0
+                    except sumo_errors as exc:
+                        signals.check()  # SUMO died of the same Ctrl-C
+                        raise SimulationError(f"SUMO stopped: {exc}") from exc
+                    plugin.step()
+                    if on_step is not None:
+                        on_step(plugin, conn)
+                    steps += 1
+                    if bar is not None:
+                        bar.update(1)
+                    if not plugin.pending and not plugin.active:
+                        break
+            finally:
+                if bar is not None:
+                    bar.close()
+        except RunInterrupted as exc:
+            outcome, reason, error = "interrupted", f"run interrupted: {exc.signal_name}", exc
+        except KeyboardInterrupt:  # no handler outside the main thread
+            error = RunInterrupted("SIGINT", EXIT_CODES["SIGINT"])
+            outcome, reason = "interrupted", "run interrupted: SIGINT"
+        except Exception as exc:
+            outcome, error = "error", exc
+            what = str(exc) if isinstance(exc, EhubsimError) else f"{type(exc).__name__}: {exc}"
+            reason = f"run interrupted: {what}"
+        finally:
+            timing = {"steps": steps, "sumo_step_s": round(sumo_s, 3),
+                      "plugin_s": round(plugin.plugin_s, 3) if plugin else 0.0,
+                      "wall_s": round(time.perf_counter() - wall, 3)}
+            if plugin is not None:
+                summary = plugin.close(reason, timing, outcome=outcome)
+            else:  # SUMO or the plugin did not start: nobody entered
+                summary = {"outcome": outcome, "reason": reason,
+                           **summarise({}, {}, timing), **prepared.notes}
+                ledger.close(summary)
+            bridge.close(conn)
+    if error is None and ledger.failure is not None:
+        outcome, error = "error", ledger.failure
+    result = RunResult(summary, list(ledger.final.values()), scenario.output)
+    if error is not None:
+        if isinstance(error, OutputError) or ledger.failure is not None:
+            error = ledger.failure or error
+        with contextlib.suppress(AttributeError, TypeError):
+            error.result = result
+        raise error
+    return result
+
+
+__all__ = ["RunResult", "prepare", "run"]

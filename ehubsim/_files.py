@@ -26,23 +26,24 @@ def read_text(path: str | Path, error: type[InputError], what: str, *,
     path = Path(path)
     if not path.is_file():
         raise error(f"{what} file not found" if not path.exists() else f"{what} is not a file",
-                    file=path)
+                    file=path, field="(path)", value=str(path))
     try:
         size = path.stat().st_size
         if size > limit:
             raise error(f"{what} file is larger than {limit // 2**20} MB", file=path,
-                        value=size)
+                        field="(size)", value=size)
         data = path.read_bytes()
     except OSError as exc:
-        raise error(f"cannot read {what} file: {exc.strerror or exc}", file=path) from None
+        raise error(f"cannot read {what} file: {exc.strerror or exc}", file=path,
+                    field="(path)", value=str(path)) from None
     if b"\0" in data:
-        raise error(f"{what} file is binary, not text (a NUL byte at offset "
-                    f"{data.index(0)})", file=path)
+        raise error(f"{what} file is binary, not text", file=path, field="(contents)",
+                    value=f"NUL byte at offset {data.index(0)}")
     try:
         return data.decode("utf-8-sig")
     except UnicodeDecodeError as exc:
-        raise error(f"{what} file is not UTF-8 text (byte 0x{data[exc.start]:02x} at offset "
-                    f"{exc.start})", file=path) from None
+        raise error(f"{what} file is not UTF-8 text", file=path, field="(contents)",
+                    value=f"byte 0x{data[exc.start]:02x} at offset {exc.start}") from None
 
 
 def read_csv(path: str | Path, error: type[InputError], what: str) -> tuple[list[str], list]:
@@ -54,7 +55,8 @@ def read_csv(path: str | Path, error: type[InputError], what: str) -> tuple[list
         reader.fieldnames = cols
         return cols, list(reader)
     except csv.Error as exc:
-        raise error(f"not a valid CSV file: {exc}", file=path) from None
+        raise error("not a valid CSV file", file=path, field="(contents)",
+                    value=str(exc)) from None
 
 
 def read_yaml(path: str | Path, error: type[InputError], what: str):
@@ -66,13 +68,19 @@ def read_yaml(path: str | Path, error: type[InputError], what: str):
         for token in yaml.scan(text):
             if isinstance(token, (yaml.AliasToken, yaml.AnchorToken)):
                 mark = token.start_mark
-                raise error(f"YAML anchors and aliases are not accepted (line {mark.line + 1}); "
-                            "write the values out", file=path, value=getattr(token, "value", ""))
+                raise error("YAML anchors and aliases are not accepted; write the values out",
+                            file=path, field=f"(line {mark.line + 1})",
+                            value=("*" if isinstance(token, yaml.AliasToken) else "&")
+                            + str(token.value))
         doc = yaml.safe_load(text)
     except yaml.YAMLError as exc:
-        raise error(f"not valid YAML: {exc}", file=path) from None
+        mark = getattr(exc, "problem_mark", None)
+        raise error(f"not valid YAML: {getattr(exc, 'problem', None) or exc}", file=path,
+                    field=f"(line {mark.line + 1})" if mark else "(contents)",
+                    value=str(mark.line + 1) if mark else "") from None
     except RecursionError:
-        raise error("YAML nested too deeply", file=path) from None
+        raise error("YAML nested too deeply", file=path, field="(contents)",
+                    value="depth") from None
     if doc is None:
-        raise error(f"{what} file is empty", file=path)
+        raise error(f"{what} file is empty", file=path, field="(contents)", value="")
     return doc

@@ -92,7 +92,8 @@ class Ledger:
     never leaves an old summary beside new trip rows. The summary's space is reserved on disk
     at the start, so it can still be written when the disk has filled up meanwhile. A failed
     write is kept as :attr:`failure` (an :class:`OutputError` naming the file and how many rows
-    it got) and raised once; the records stay in :attr:`final` either way."""
+    it got) and raised once; that file is written no more, the others go on, and the records
+    stay in :attr:`final` either way."""
 
     FILES = ("trips.csv", "hub_series.csv", "summary.json")
     _SUMMARY_RESERVE = 1 << 16
@@ -103,33 +104,36 @@ class Ledger:
         for name in self.FILES:
             (self.folder / name).unlink(missing_ok=True)
         self._summary_fh = (self.folder / "summary.json").open("w+")
-        self._summary_fh.write(json.dumps({"outcome": "running"}) + "\n")
+        running = json.dumps({"outcome": "running"})  # padded: the blocks stay allocated
+        self._summary_fh.write(running.ljust(self._SUMMARY_RESERVE - 1) + "\n")
         self._summary_fh.flush()
-        if hasattr(os, "posix_fallocate"):
-            os.posix_fallocate(self._summary_fh.fileno(), 0, self._SUMMARY_RESERVE)
+        os.fsync(self._summary_fh.fileno())
         self._trips_fh = (self.folder / "trips.csv").open("w", newline="")
         self._trips = csv.DictWriter(self._trips_fh, TRIP_COLUMNS)
         self._series_fh = (self.folder / "hub_series.csv").open("w", newline="")
         self._series = csv.writer(self._series_fh)
         self.rows_written = {"trips.csv": 0, "hub_series.csv": 0}
         self.final: dict[str, dict] = {}
-        self.failure: OutputError | None = None
+        self.failure: OutputError | None = None  # the first failed write
+        self._failed: set[str] = set()
         self.closed = False
         self._write("trips.csv", self._trips_fh, self._trips.writeheader, 0)
         self._write("hub_series.csv", self._series_fh,
                     lambda: self._series.writerow(SERIES_COLUMNS), 0)
 
     def _write(self, name: str, fh, write, rows: int) -> None:
-        if self.failure is not None:
-            return  # the run is ending: its records are kept in memory
+        if name in self._failed:
+            return  # the run is ending: the records are kept in memory, other files go on
         try:
             write()
             fh.flush()
         except OSError as exc:
-            self.failure = OutputError(
-                f"could not write {name} after {self.rows_written[name]} rows: "
-                f"{exc.strerror or exc}", file=self.folder / name)
-            raise self.failure from exc
+            err = OutputError(f"could not write {name} after {self.rows_written[name]} rows: "
+                              f"{exc.strerror or exc}", file=self.folder / name)
+            self._failed.add(name)
+            if self.failure is None:
+                self.failure = err
+            raise err from exc
         self.rows_written[name] += rows
 
     def finish(self, record: TripRecord, status: str, reason: str, end_s: float) -> None:

@@ -55,6 +55,7 @@ _DEMAND = {"od", "rates", "trips"}
 _ROUTER = {"algorithm", "speed_interval_s"}
 _POLICIES = {"reservation", "charge_interval_s", "series_interval_s"}
 HOLD, NO_HOLD = "hold", "none"
+MAX_PER_HOUR = 1_000_000  #: a rate above this is a typo (a city's whole hour of trips)
 
 
 @dataclass(frozen=True)
@@ -177,7 +178,11 @@ def load_scenario(path: str | Path) -> Scenario:
             e = _number(r["end_s"], path, f"{where}.end_s")
             if e <= b:
                 raise _err("end_s must be after begin_s", path, f"{where}.end_s", r["end_s"])
-            rates.append(Rate(b, e, _number(r["per_hour"], path, f"{where}.per_hour")))
+            per_hour = _number(r["per_hour"], path, f"{where}.per_hour")
+            if per_hour > MAX_PER_HOUR:
+                raise _err(f"must be <= {MAX_PER_HOUR:,} travellers per hour", path,
+                           f"{where}.per_hour", r["per_hour"])
+            rates.append(Rate(b, e, per_hour))
 
     profiles_doc = doc.get("profiles", [{"name": "neutral", "share": 1.0}])
     if not isinstance(profiles_doc, list) or not profiles_doc:

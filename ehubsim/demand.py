@@ -52,7 +52,7 @@ def read_od(path: str | Path, network: Network) -> list[ODPair]:
         raise ODError(f"header must have columns {list(_EDGE_COLS)} or {list(_GEO_COLS)}",
                       file=path, field="header", value=cols)
     if not rows:
-        raise ODError("O-D file has no rows", file=path)
+        raise ODError("O-D file has no rows, only a header", file=path, field="rows", value=0)
     pairs = []
     seen = set()
     for n, row in enumerate(rows, start=2):

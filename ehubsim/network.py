@@ -63,17 +63,20 @@ class Network:
     def __init__(self, net_file: str | Path, params: Mapping[Mode, ModeParams] | None = None):
         self.path = Path(net_file)
         if not self.path.is_file():
-            raise NetworkError("network file not found", file=self.path)
+            raise NetworkError("network file not found", file=self.path, field="(path)",
+                               value=str(self.path))
         self.params = dict(params or mode_params())
         try:
             net = sumolib.net.readNet(str(self.path), withConnections=True, withInternal=True,
                                       withPedestrianConnections=False)
         except Exception as exc:  # sumolib raises bare Exceptions and SAX errors
-            raise NetworkError(f"cannot read SUMO network: {exc}", file=self.path) from exc
+            raise NetworkError("cannot read SUMO network", file=self.path, field="(contents)",
+                               value=str(exc)[:200]) from None
         self._net = net
         edges = [e for e in net.getEdges(withInternal=False) if e.getFunction() == ""]
         if not edges:
-            raise NetworkError("network has no normal edges", file=self.path)
+            raise NetworkError("network has no normal edges", file=self.path, field="edges",
+                               value=0)
         self.edge_ids: list[str] = [e.getID() for e in edges]
         self.edge_index: dict[str, int] = {eid: i for i, eid in enumerate(self.edge_ids)}
         nodes = sorted({e.getFromNode().getID() for e in edges}

@@ -37,7 +37,7 @@ from .hubs import load_layout
 from .ledger import Ledger, summarise
 from .network import Network
 from .plugin import EhubPlugin
-from .scenario import Scenario
+from .scenario import Scenario, time_value
 
 log = logging.getLogger(__name__)
 EXIT_CODES = {"completed": 0, "SIGINT": 130, "SIGTERM": 143}
@@ -75,6 +75,16 @@ def prepare(scenario: Scenario, *, gui: bool = False) -> Prepared:
     except ValueError as exc:
         raise ScenarioError(f"SUMO rejects its options: {exc}", file=scenario.path,
                             field="sumo.args", value=list(scenario.sumo_args)) from None
+    for name in ("begin", "end", "step-length"):  # SUMO reads time values only when it runs
+        if name in options:
+            try:
+                time_value(options[name], scenario.sumo_config, name)
+            except ScenarioError as exc:
+                given = any(a.lstrip("-") == name for a in scenario.sumo_args)
+                raise ScenarioError(f"SUMO option --{name} must be a time in seconds",
+                                    file=scenario.path if given else scenario.sumo_config,
+                                    field="sumo.args" if given else name,
+                                    value=exc.value) from None
     warnings = _option_warnings(options)
     for w in warnings:
         log.warning("%s", w)
@@ -110,8 +120,8 @@ def _open_ledger(scenario: Scenario) -> Ledger:
                                     scenario.hubs, scenario.od, scenario.trips) if p}
     for name in Ledger.FILES:
         if (out / name).resolve() in inputs:
-            raise ScenarioError(f"the output would overwrite an input ({name})",
-                                file=scenario.path, field="output", value=str(out))
+            raise ScenarioError("the output would overwrite an input", file=scenario.path,
+                                field="output", value=str(out / name))
     if out.exists() and not out.is_dir():
         raise ScenarioError("the output folder is a file", file=scenario.path, field="output",
                             value=str(out))

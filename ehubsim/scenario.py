@@ -275,10 +275,10 @@ def _read_sumocfg(cfg: Path, path: Path) -> tuple[Path, float | None]:
     end = root.find(".//time/end")
     if end is None:
         return net_file, None
-    return net_file, _time_value(end.get("value"), cfg, "time.end")
+    return net_file, time_value(end.get("value"), cfg, "time.end")
 
 
-def _time_value(text, file, where) -> float:
+def time_value(text, file, where) -> float:
     """A SUMO time option's value in seconds (a number; SUMO also reads h:m:s)."""
     value = None
     if isinstance(text, str) and text.strip():
@@ -293,7 +293,7 @@ def _time_value(text, file, where) -> float:
                 value += x * unit
     if value is None or value < 0:
         raise ScenarioError("must be a time in seconds (or h:m:s) >= 0", file=file,
-                            field=where, value=text)
+                            field=where, value="(no value)" if text is None else text)
     return value
 
 

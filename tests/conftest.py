@@ -26,6 +26,13 @@ def grid_net():
 
 
 @pytest.fixture(scope="session")
+def dublin_net():
+    """Dublin City Centre, read once (live speeds untouched: tests that change them build
+    their own)."""
+    return Network(ROOT / "sumo_scenarios" / "dublin_cc" / "dcc.net.xml.gz")
+
+
+@pytest.fixture(scope="session")
 def range_oracle():
     return Oracle(NETS / "range.net.xml", mode_params())
 

@@ -23,8 +23,8 @@ LAYOUTS = sorted((ROOT / "hub_layouts").glob("dublin_bikes_*.yaml"))
 
 
 @pytest.fixture(scope="module")
-def dublin():
-    return Network(DUBLIN / "dcc.net.xml.gz")
+def dublin(dublin_net):
+    return dublin_net
 
 
 def walk_reach(net: Network, edge: str) -> np.ndarray:

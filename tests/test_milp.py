@@ -12,7 +12,6 @@ from hypothesis import strategies as st
 from ehubsim.hubs import HubState, load_layout
 from ehubsim.journey import Place, Status
 from ehubsim.modes import Mode
-from ehubsim.network import Network
 from ehubsim.preferences import Preferences
 from ehubsim.routing import MilpRouter, PaperRouter, ReducedMilpRouter, make_router
 
@@ -21,6 +20,8 @@ from .test_properties import instances
 from .test_router import DEST, ORIG, random_layout, range_layout
 
 REL = 1e-6
+ABS = 1e-6  #: seconds; costs near 0 (origin at a hub) compare absolutely
+SOCS = [0.9, 0.07, 0.075, 0.081, 0.09, 0.1, 0.2, 0.5, 0.06, 0.3]
 
 
 def cross_check(net, hubs, state, exact, o, d, prefs, oracle=None):
@@ -30,7 +31,7 @@ def cross_check(net, hubs, state, exact, o, d, prefs, oracle=None):
     assert got.status is want.status
     if not want.ok:
         return want, []
-    assert math.isclose(got.cost, want.cost, rel_tol=REL), (got.cost, want.cost)
+    assert math.isclose(got.cost, want.cost, rel_tol=REL, abs_tol=ABS), (got.cost, want.cost)
     if oracle is not None:
         oracle.recompute(want, prefs, {h.id: h for h in hubs})
     heuristics = []
@@ -38,7 +39,7 @@ def cross_check(net, hubs, state, exact, o, d, prefs, oracle=None):
         j = cls(net, state, tables=exact).route(o, d, prefs)
         assert not j.exact
         if j.ok:
-            assert j.cost >= want.cost * (1 - REL), (cls.name, j.cost, want.cost)
+            assert j.cost >= want.cost * (1 - REL) - ABS, (cls.name, j.cost, want.cost)
             if oracle is not None:
                 oracle.recompute(j, prefs, {h.id: h for h in hubs})
         heuristics.append(j)
@@ -62,21 +63,41 @@ def test_grid_instances_exact_equals_milp(grid_net, grid_oracle, seed):
                     random_place(grid_net, rng), prefs, grid_oracle)
 
 
-@pytest.mark.parametrize("soc", [0.9, 0.07, 0.075, 0.081, 0.09, 0.1, 0.2, 0.5, 0.06, 0.3])
+def only_slow_ride_fits(range_net, range_oracle):
+    """[shortest, fastest) ride length from hA to hB, from the oracle: budgets in it fit only
+    the slower, shorter ride."""
+    a, b = [(h["edge"], h["pos"]) for h in range_layout(0.9)]
+    fastest = range_oracle.ride(Mode.EBIKE, a, b, math.inf)[1]
+    lo, hi = 0.0, fastest  # the shortest length: the least budget with any ride
+    for _ in range(60):
+        mid = (lo + hi) / 2
+        lo, hi = (lo, mid) if range_oracle.ride(Mode.EBIKE, a, b, mid) else (mid, hi)
+    return hi, fastest
+
+
+def test_the_range_cases_cover_the_band_where_only_the_slow_ride_fits(range_net, range_oracle):
+    lo, hi = only_slow_ride_fits(range_net, range_oracle)
+    budgets = [range_net.params[Mode.EBIKE].range_m(s) for s in SOCS]
+    assert lo < hi and sum(lo <= b < hi for b in budgets) >= 3
+    assert any(b < lo for b in budgets) and any(b >= hi for b in budgets)
+
+
+@pytest.mark.parametrize("soc", SOCS)
 def test_range_net_where_the_heuristic_reduction_fails(range_net, range_oracle, soc):
     hubs, state, exact = build(range_net, range_layout(soc))
     want, (paper, reduced) = cross_check(range_net, hubs, state, exact, ORIG, DEST,
                                          Preferences(), range_oracle)
     budget = range_net.params[Mode.EBIKE].range_m(soc)
-    if 1173 <= budget < 2155:  # only the slow direct street fits the battery
+    lo, hi = only_slow_ride_fits(range_net, range_oracle)
+    if lo <= budget < hi:  # only the slow direct street fits the battery
         assert Mode.EBIKE in want.modes
         assert reduced.cost > want.cost * (1 + REL)  # it only knows the fastest ride
         assert paper.cost > want.cost * (1 + REL)
 
 
 @pytest.fixture(scope="module")
-def dublin():
-    net = Network(ROOT / "sumo_scenarios" / "dublin_cc" / "dcc.net.xml.gz")
+def dublin(dublin_net):
+    net = dublin_net
     hubs = load_layout(ROOT / "hub_layouts" / "dublin_bikes_020.yaml", net)
     return net, hubs
 
@@ -104,7 +125,8 @@ def test_dublin_instances_exact_equals_milp(dublin, seed):
                     prefs)
 
 
-@settings(max_examples=40, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@settings(max_examples=40, deadline=None, derandomize=True, database=None,
+          suppress_health_check=[HealthCheck.too_slow])
 @given(data=st.data())
 def test_property_exact_equals_milp(grid_net, grid_oracle, data):
     layout, o, d, prefs = data.draw(instances(grid_net))

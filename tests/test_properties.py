@@ -42,7 +42,8 @@ def instances(draw, net):
     return layout, Place(o, po), Place(d, pd), prefs
 
 
-@settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@settings(max_examples=60, deadline=None, derandomize=True, database=None,
+          suppress_health_check=[HealthCheck.too_slow])
 @given(data=st.data())
 def test_exact_equals_brute_force(grid_net, grid_oracle, data):
     layout, o, d, prefs = data.draw(instances(grid_net))
@@ -51,4 +52,4 @@ def test_exact_equals_brute_force(grid_net, grid_oracle, data):
     want = grid_oracle.optimum(hubs, stock_of(state), (o.edge, o.pos_m), (d.edge, d.pos_m), prefs)
     assert j.status is Status.OK
     grid_oracle.recompute(j, prefs, {h.id: h for h in hubs})
-    assert math.isclose(j.cost, want, rel_tol=1e-6, abs_tol=1e-9), (j.cost, want)
+    assert math.isclose(j.cost, want, rel_tol=1e-6, abs_tol=1e-6), (j.cost, want)

@@ -36,8 +36,10 @@ def test_sumo_drives_every_ride_leg_and_walks_every_walk_leg(grid_net, tmp_path)
     legs = [leg for j in journeys(grid_net, range(6)) for leg in j.legs]
     rides = [leg for leg in legs if leg.mode.is_vehicle]
     assert len({leg.mode for leg in rides}) == 3, "want rides of every vehicle mode"
+    log = tmp_path / "sumo.log"  # a walk over edges that do not touch only warns there
     libsumo.start(["sumo", "-n", str(NETS / "grid.net.xml"), "--no-step-log", "true",
-                   "--no-warnings", "true", "--begin", "0", "--ignore-route-errors", "false",
+                   "--begin", "0", "--ignore-route-errors", "false",
+                   "--pedestrian.model", "nonInteracting", "--log", str(log),
                    "--tripinfo-output", str(tmp_path / "tripinfo.xml")])
     try:
         for mode in (Mode.EBIKE, Mode.ESCOOTER, Mode.ECAR):
@@ -64,7 +66,15 @@ def test_sumo_drives_every_ride_leg_and_walks_every_walk_leg(grid_net, tmp_path)
         assert libsumo.person.getIDCount() == 0
     finally:
         libsumo.close()
-    driven = {t.get("id"): float(t.get("routeLength"))
-              for t in ET.parse(tmp_path / "tripinfo.xml").getroot().iter("tripinfo")}
+    root = ET.parse(tmp_path / "tripinfo.xml").getroot()
+    driven = {t.get("id"): float(t.get("routeLength")) for t in root.iter("tripinfo")}
     for n, leg in enumerate(rides):
         assert driven[f"v{n}"] == pytest.approx(leg.distance_m, abs=0.01), leg
+    # SUMO's own record of each walk: the edges walked end to end, at the planned length
+    walked = {p.get("id"): p.find("walk") for p in root.iter("personinfo")}
+    assert set(walked) == {f"p{n}" for n in range(len(walks))}
+    for n, leg in enumerate(walks):
+        assert float(walked[f"p{n}"].get("routeLength")) == pytest.approx(
+            leg.distance_m, abs=0.01), leg
+        assert float(walked[f"p{n}"].get("arrivalPos")) == pytest.approx(leg.to_pos_m, abs=0.01)
+    assert "disconnect" not in log.read_text()

@@ -1,17 +1,25 @@
 """Closed-loop benchmark: the Dublin City Centre scenario (one hour of demand, background traffic).
 
-    python benchmarks/bench_cosim.py [SCENARIO.yaml]
+    python benchmarks/bench_cosim.py [SCENARIO.yaml] [--traci] [--end S]
 
 Prints the wall time split into SUMO stepping and plugin work (the plugin's share of SUMO's
 own stepping time is the figure the target is set on), routings per second, and planned versus
 realised travel times. Both times are measured in the same process and the same run.
+``--traci`` runs the same scenario over libsumo and then over traci in the same process and
+prints the ratio of their loop wall times (target: traci within 2x of libsumo). ``--end`` cuts
+the run short (simulated seconds).
 """
 
 from __future__ import annotations
 
-import sys
+import argparse
+import dataclasses
+import tempfile
 import time
 from pathlib import Path
+
+import libsumo
+import traci
 
 from ehubsim.runner import run
 from ehubsim.scenario import load_scenario
@@ -20,29 +28,53 @@ ROOT = Path(__file__).resolve().parent.parent
 DEFAULT = ROOT / "sumo_scenarios" / "dublin_cc" / "scenario.yaml"
 
 
-def main(argv=None) -> int:
-    argv = sys.argv[1:] if argv is None else argv
-    scenario = load_scenario(argv[0] if argv else DEFAULT)
+def one(scenario, conn, label: str) -> dict:
     t = time.perf_counter()
-    s = run(scenario)
+    s = run(scenario, conn=conn).summary
     wall = time.perf_counter() - t
     sumo, plugin = s["sumo_step_s"], s["plugin_s"]
     router = s["router_ms"]
-    print(f"scenario {scenario.path.name}: {s['travellers']} travellers over "
+    print(f"[{label}] scenario {scenario.path.name}: {s['travellers']} travellers over "
           f"{s['steps']} simulated seconds")
-    print(f"wall {wall:.1f} s (set-up and SUMO start {wall - s['wall_s']:.1f} s, loop "
-          f"{s['wall_s']:.1f} s): SUMO stepping {sumo:.1f} s, plugin {plugin:.1f} s "
+    print(f"[{label}] wall {wall:.1f} s (set-up and SUMO start {wall - s['wall_s']:.1f} s, "
+          f"loop {s['wall_s']:.1f} s): SUMO stepping {sumo:.1f} s, plugin {plugin:.1f} s "
           f"= {plugin / sumo:.1%} of SUMO's stepping time (target <= 25%)")
-    print(f"router: {router['routings']} routings, {router['total_s']:.2f} s in total, median "
-          f"{router['median']:.3f} ms = {1e3 / router['median']:.0f} routings/s "
-          f"(target >= 300/s); {router['routings'] / plugin:.0f} routings per plugin second")
+    if router["routings"]:
+        print(f"[{label}] router: {router['routings']} routings, {router['total_s']:.2f} s in "
+              f"total, median {router['median']:.3f} ms = {1e3 / router['median']:.0f} "
+              f"routings/s (target >= 300/s)")
     p, r = s["planned_travel_time_s"], s["realised_travel_time_s"]
-    print(f"travel time of completed trips: planned median {p['median']:.0f} s, realised "
-          f"median {r['median']:.0f} s (ratio {r['median'] / p['median']:.2f}); mean "
-          f"{p['mean']:.0f} s vs {r['mean']:.0f} s")
-    print(f"completed {s['completed']} ({s['completion_rate']:.1%}), failed {s['failed']}, "
-          f"teleported {s['teleported']}; replans {s['replans']}, stock-outs "
+    if p["median"] and r["median"]:
+        print(f"[{label}] travel time of completed trips: planned median {p['median']:.0f} s, "
+              f"realised median {r['median']:.0f} s (ratio {r['median'] / p['median']:.2f})")
+    print(f"[{label}] completed {s['completed']} ({s['completion_rate'] or 0:.1%}), failed "
+          f"{s['failed']}, teleported {s['teleported']}; replans {s['replans']}, stock-outs "
           f"{s['stockouts']}, full docks {s['full_dock_events']}")
+    combos = ", ".join(f"{c} {v['share']:.1%}" for c, v in s["mode_combinations"].items())
+    print(f"[{label}] journeys: {combos}")
+    return s
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("scenario", nargs="?", default=str(DEFAULT))
+    ap.add_argument("--traci", action="store_true", help="also run over traci and compare")
+    ap.add_argument("--end", type=float, help="stop at this simulated time")
+    args = ap.parse_args(argv)
+    scenario = load_scenario(args.scenario)
+    with tempfile.TemporaryDirectory() as tmp:
+        if args.end:
+            scenario = dataclasses.replace(scenario, end_s=args.end)
+        if args.traci:
+            scenario = dataclasses.replace(scenario, output=Path(tmp) / "libsumo")
+        a = one(scenario, libsumo, "libsumo")
+        if args.traci:
+            b = one(dataclasses.replace(scenario, output=Path(tmp) / "traci"), traci, "traci")
+            same = (Path(tmp) / "libsumo" / "trips.csv").read_bytes() == \
+                (Path(tmp) / "traci" / "trips.csv").read_bytes()
+            print(f"traci / libsumo loop wall time: {b['wall_s'] / a['wall_s']:.2f}x "
+                  f"(target <= 2x); plugin {b['plugin_s'] / a['plugin_s']:.2f}x, SUMO stepping "
+                  f"{b['sumo_step_s'] / a['sumo_step_s']:.2f}x; same ledger: {same}")
     return 0
 
 

@@ -184,26 +184,28 @@ class SumoBridge:
         self._speed_edges = list(edges)
         self._watched = set(edges)
         self._occupied: set[str] = set()
-        if self._traci and edges:
-            # over a socket, one context subscription brings every edge's speed in one message
-            self.conn.edge.subscribeContext(edges[0], tc.CMD_GET_EDGE_VARIABLE, 1e7,
-                                            [tc.LAST_STEP_MEAN_SPEED])
 
     def edge_speeds(self) -> dict[str, float]:
-        """Last-step mean speed (m/s) of the watched edges that changed since the last call
-        (SUMO gives an empty edge's speed limit, so an edge left empty twice is unchanged)."""
-        if not self._traci:
-            # in-process libsumo: direct reads at the interval cost less than a per-step
-            # subscription that SUMO would evaluate on every step; only edges a vehicle is on
-            # now, or was on at the last read, can differ from their limit
+        """Last-step mean speed (m/s) of the watched edges that may have changed since the
+        last call: only edges a vehicle is on now, or was on at the last call, can differ
+        from their limit (SUMO gives an empty edge's speed limit)."""
+        if self._traci:
+            # every vehicle's edge in one message: a context subscription whose window is this
+            # step alone is answered at once and never evaluated again (a standing
+            # subscription of every edge's speed cost SUMO ~0.4 s a step on Dublin)
+            t = self.time()
+            ego = self._speed_edges[0]
+            self.conn.edge.subscribeContext(ego, tc.CMD_GET_VEHICLE_VARIABLE, 1e7,
+                                            [tc.VAR_ROAD_ID], t, t)
+            res = self.conn.edge.getContextSubscriptionResults(ego) or {}
+            now = {v[tc.VAR_ROAD_ID] for v in res.values()} & self._watched
+        else:  # in process, direct reads cost less than any subscription
             road = self.conn.vehicle.getRoadID
             now = {road(v) for v in self.conn.vehicle.getIDList()} & self._watched
-            get = self.conn.edge.getLastStepMeanSpeed
-            out = {e: get(e) for e in sorted(now | self._occupied)}
-            self._occupied = now
-            return out
-        res = self.conn.edge.getContextSubscriptionResults(self._speed_edges[0]) or {}
-        return {e: v[tc.LAST_STEP_MEAN_SPEED] for e, v in res.items()}
+        get = self.conn.edge.getLastStepMeanSpeed
+        out = {e: get(e) for e in sorted(now | self._occupied)}
+        self._occupied = now
+        return out
 
     # --------------------------------------------------------------- writing
     def add_person(self, pid: str, edge: str, pos: float, speed_factor: float) -> None:

@@ -9,7 +9,7 @@ import yaml
 from ehubsim.cli import main
 from ehubsim.preferences import Preferences
 
-from .conftest import NETS
+from .conftest import NETS, ROOT
 
 
 def test_route_cli_writes_one_line_per_od(tmp_path, grid_net, grid_oracle):
@@ -65,7 +65,6 @@ def test_bad_layout_is_an_error_exit(tmp_path, capsys):
 
 
 def test_the_readme_example_runs(tmp_path):
-    from .conftest import ROOT
 
     out = tmp_path / "grid.jsonl"
     data = ROOT / "tests" / "data"
@@ -75,3 +74,23 @@ def test_the_readme_example_runs(tmp_path):
     rows = {r["id"]: r for r in map(json.loads, out.read_text().splitlines())}
     assert rows["long"]["status"] == "ok" and rows["long"]["transitions"] >= 2
     assert rows["bad"]["status"] == "invalid"
+
+
+def test_the_readme_python_example_runs(tmp_path, monkeypatch):
+    """The README's 'From Python' example, as written, routes a pair and runs a scenario."""
+    text = (ROOT / "README.md").read_text()
+    lines = []
+    for line in text.split("## From Python", 1)[1].splitlines()[1:]:
+        if line and not line.startswith("    "):
+            if lines:
+                break
+            continue
+        lines.append(line[4:])
+    code = "\n".join(lines)
+    assert "make_router" in code and "run(" in code
+    monkeypatch.chdir(ROOT)
+    shown = []
+    exec(compile(code, "README.md", "exec"), {"print": lambda *a: shown.append(a)})
+    (status, cost, modes), (rate, statuses) = shown
+    assert str(status) == "ok" and cost > 0 and modes[0] == modes[-1] == "walk"
+    assert rate == 1.0 and statuses == ["completed"] * 4

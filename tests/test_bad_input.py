@@ -96,6 +96,8 @@ CASES = [
     ("scenario alias bomb", _file("s.yaml", BOMB), ScenarioError, "(line 1)", "&a"),
     ("scenario not YAML", _file("s.yaml", "sumo: [unclosed\n"), ScenarioError, "(line", ""),
     ("scenario empty", _file("s.yaml", "# nothing\n"), ScenarioError, "(contents)", ""),
+    ("scenario over 20 MB", _file("s.yaml", "#" * (21 << 20) + "\n"), ScenarioError,
+     "(size)", "22020097"),
     ("layout not UTF-8", _file("grid_hubs.yaml", NOT_UTF8), LayoutError, "(contents)", "0xff"),
     ("layout binary", _file("grid_hubs.yaml", BINARY), LayoutError, "(contents)", "NUL"),
     ("layout alias bomb", _file("grid_hubs.yaml", BOMB), LayoutError, "(line 1)", "&a"),

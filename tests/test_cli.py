@@ -94,3 +94,44 @@ def test_the_readme_python_example_runs(tmp_path, monkeypatch):
     (status, cost, modes), (rate, statuses) = shown
     assert str(status) == "ok" and cost > 0 and modes[0] == modes[-1] == "walk"
     assert rate == 1.0 and statuses == ["completed"] * 4
+
+
+def test_milp_output_is_json_lines_only(capfd):
+    """HiGHS writes a banner to file descriptor 1 when created; it must not reach stdout."""
+    data = ROOT / "tests" / "data"
+    rc = main(["route", str(NETS / "grid.net.xml"), "--hubs", str(data / "grid_hubs.yaml"),
+               "--od", str(data / "grid_od.csv"), "--algorithm", "milp"])
+    out = capfd.readouterr().out
+    assert rc == 0 and out
+    rows = [json.loads(line) for line in out.splitlines()]  # every line is JSON
+    assert [r["algorithm"] for r in rows] == ["milp"] * 3
+
+
+def test_an_internal_error_is_one_line_and_exit_1(tmp_path, monkeypatch, capsys):
+    import pytest
+
+    from ehubsim.plugin import EhubPlugin
+    from ehubsim.scenario import load_scenario
+
+    from .test_closed_loop import scenario
+
+    path = scenario(tmp_path).path
+    monkeypatch.setattr(EhubPlugin, "_series", lambda *a, **k: 1 / 0)
+    assert main(["run", str(path), "--no-progress"]) == 1
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "ZeroDivisionError" in err and "Traceback" not in err
+    with pytest.raises(ZeroDivisionError):  # -v shows the traceback
+        main(["-v", "run", str(path), "--no-progress"])
+    summary = json.loads((load_scenario(path).output / "summary.json").read_text())
+    assert summary["outcome"] == "error" and "ZeroDivisionError" in summary["reason"]
+
+
+def test_sumo_is_found_the_way_sumolib_finds_it(monkeypatch):
+    from pathlib import Path
+
+    from ehubsim.sumo_bridge import sumo_command
+
+    monkeypatch.setenv("PATH", "/nonexistent")  # a venv that is not activated
+    cmd = sumo_command(Path("x.sumocfg"), end_s=10, seed=3)
+    assert Path(cmd[0]).is_absolute() and Path(cmd[0]).name == "sumo"
+    assert cmd[1:] == ["-c", "x.sumocfg", "--end", "10", "--seed", "3"]

@@ -320,3 +320,28 @@ def test_dublin_short_run_keeps_the_invariants(tmp_path):
 def test_expected_ledger_is_committed():
     assert (EXPECTED / "trips.csv").is_file() and (EXPECTED / "hub_series.csv").is_file()
     assert Path(EXPECTED / "README.md").is_file()
+
+
+def test_a_pedestrian_model_other_than_noninteracting_is_warned_about(tmp_path):
+    from ehubsim.runner import prepare
+
+    sc = scenario(tmp_path, sumo={"config": str(SCEN / "grid.sumocfg"),
+                                  "args": ["--pedestrian.model", "striping",
+                                           "--step-length", "2"]})
+    warnings = prepare(sc).notes["warnings"]
+    assert len(warnings) == 2 and "'striping'" in warnings[0] and "2 s" in warnings[1]
+    assert prepare(scenario(tmp_path / "ok")).notes["warnings"] == []
+
+
+def test_vehicles_ridden_at_the_end_are_in_use_not_lost_and_their_energy_counts(tmp_path):
+    sc = scenario(tmp_path, hubs=[HUB_A, HUB_B, HUB_C], trips=TWO_RIDERS, profiles=[BIKES_ONLY],
+                  sumo={"config": str(SCEN / "grid.sumocfg"), "end_s": 150})
+    s = run(sc, on_step=checked).summary
+    assert s["vehicles_in_use_at_end"]["ebike"] == 2 and s["vehicles_lost"] == {}
+    assert s["completed"] == 0 and s["energy_used_wh"]["ebike"] == 0  # no ride has ended
+    s = run(scenario(tmp_path / "all", hubs=[HUB_A, HUB_B, HUB_C], trips=TWO_RIDERS,
+                     profiles=[BIKES_ONLY]), on_step=checked).summary
+    rode = s["travellers_by_vehicle_mode"]
+    assert rode["ebike"]["travellers"] == 2 and rode["ecar"]["travellers"] == 0
+    assert s["mode_combinations"] == {"walk + ebike": {"travellers": 2, "share": 1.0}}
+    assert s["energy_used_wh"]["ebike"] > 0

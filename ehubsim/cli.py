@@ -59,6 +59,14 @@ def _parser() -> argparse.ArgumentParser:
                      help="scenario YAML (default: Dublin City Centre, one hour)")
     run.add_argument("--gui", action="store_true", help="run sumo-gui, hubs shown with stock")
     run.add_argument("--no-progress", action="store_true", help="no progress bar")
+    st = sub.add_parser("study", help="run a study: cells x seeds, on Dask, with a report")
+    st.add_argument("study", help="study YAML (see ehubsim.study.spec)")
+    st.add_argument("--scheduler", metavar="ADDRESS",
+                    help="an existing Dask scheduler (default: a LocalCluster started here)")
+    st.add_argument("--workers", type=int, metavar="N",
+                    help="LocalCluster worker processes (default: one per core)")
+    st.add_argument("--serial", action="store_true", help="run in this process, no Dask")
+    st.add_argument("--no-progress", action="store_true", help="no progress bar")
     b = sub.add_parser("build-net", help="convert an osmnx edge-list CSV into a SUMO network")
     b.add_argument("csv", help="edge list (u, v, key, highway, lanes, maxspeed, geometry, ...)")
     b.add_argument("out", help="output .net.xml or .net.xml.gz")
@@ -155,6 +163,22 @@ def cmd_run(args) -> int:
     return 0
 
 
+def cmd_study(args) -> int:
+    from .study import load_study, run_study
+
+    study = load_study(args.study)
+    if args.workers is not None and args.workers < 1:
+        raise InputError("must be >= 1", field="--workers", value=args.workers)
+    done = run_study(study, scheduler=args.scheduler, workers=args.workers,
+                     serial=args.serial, progress=not args.no_progress)
+    print(f"{study.name}: {len(study.cells)} cells x {len(study.seeds)} seeds; ran "
+          f"{done.ran}, already done {done.skipped}, failed {len(done.failed)}")
+    for r in done.failed[:5]:
+        print(f"  failed: {r['cell']} seed {r['seed']}: {r['error']}")
+    print(f"  report: {study.output / 'report.md'} (results.csv, summary.csv, plots)")
+    return 1 if done.failed else 0
+
+
 def _print_summary(scenario, s: dict) -> None:
     outcome = s.get("outcome", "error")
     print(f"{scenario.path.name}: {outcome}; {s['travellers']} travellers, {s['completed']} "
@@ -192,6 +216,8 @@ def main(argv: list[str] | None = None) -> int:
             return cmd_route(args)
         if args.command == "run":
             return cmd_run(args)
+        if args.command == "study":
+            return cmd_study(args)
         if args.command == "build-net":
             from .osm_edges import build_net
 

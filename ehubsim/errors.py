@@ -54,6 +54,10 @@ class ScenarioError(InputError):
     """A scenario file is invalid."""
 
 
+class StudyError(InputError):
+    """A study file is invalid."""
+
+
 class SolverError(EhubsimError, RuntimeError):
     """A solver failed in a way that is not an answer (not 'infeasible', not 'time limit')."""
 

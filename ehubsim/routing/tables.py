@@ -373,8 +373,9 @@ class HubTables:
         (:meth:`Network.ecar_arc_times`), in a second process, so that the rebuild after the
         speed update costs nothing here. Used only if the times are exactly the applied ones."""
         table = self.ride.get(Mode.ECAR)
-        if table is None or "fork" not in multiprocessing.get_all_start_methods():
-            return  # without fork (Windows) the rebuild stays in this process
+        if table is None or "fork" not in multiprocessing.get_all_start_methods() \
+                or multiprocessing.current_process().daemon:
+            return  # without fork (Windows), or in a daemonic process, it stays here
         if self._pool is None:
             # fork: the worker only runs scipy on the arrays it is sent (never SUMO)
             self._pool = multiprocessing.get_context("fork").Pool(1, initializer=_as_worker)

@@ -1,0 +1,316 @@
+"""Evaluating one cell of a study for one seed: a static routing of every O-D pair against a
+snapshot of the layout, or a closed-loop run. Plain functions of plain data, so that a Dask
+worker (or this process) can run them; networks and O-D files are read once per process."""
+
+from __future__ import annotations
+
+import copy
+import csv
+import dataclasses
+import itertools
+import math
+import time
+from collections import Counter
+from collections.abc import Mapping
+from pathlib import Path
+
+import numpy as np
+import yaml
+
+from .._files import read_yaml
+from ..demand import read_od
+from ..errors import LayoutError
+from ..hubs import HubState, parse_hubs
+from ..journey import Status
+from ..ledger import mode_combination
+from ..modes import VEHICLE_MODES, Mode
+from ..network import Network
+from ..preferences import Preferences, load_profile
+from ..routing import make_router
+from ..scenario import Profile, Rate, load_scenario
+
+_NETS: dict[str, Network] = {}
+_ODS: dict[tuple[str, str], list] = {}
+_SPEEDS: dict[tuple[str, float], dict[str, float]] = {}
+COMBOS = ["walk only", *(" + ".join(["walk", *c]) for n in range(1, 4)
+                         for c in itertools.combinations([m.value for m in VEHICLE_MODES], n))]
+
+
+def network(path: Path) -> Network:
+    """The network of ``path``, read once per process (live speeds reset to free flow)."""
+    key = str(path)
+    if key not in _NETS:
+        _NETS[key] = Network(path)
+    net = _NETS[key]
+    net.update_speeds(net.lane_speed_mps[Mode.ECAR])  # back to each edge's limit: free flow
+    return net
+
+
+# --------------------------------------------------------------------- layouts
+def layout_doc(path: Path, levels: Mapping, net: Network) -> dict:
+    """The layout of ``path`` with the cell's ``modes``, ``fleet_scale`` and ``soc`` applied."""
+    doc = read_yaml(path, LayoutError, "hub layout")
+    doc = copy.deepcopy(dict(doc))
+    entries = doc.get("hubs") or []
+    modes = levels.get("modes")
+    if modes is not None:
+        want = [m.value for m in VEHICLE_MODES] if modes == "all" else list(modes)
+        kept = []
+        for entry in entries:
+            have = dict(entry.get("modes") or {})
+            template = max(have.values(), key=lambda s: s.get("docks", 0)) if have else None
+            new = {}
+            for m in want:
+                if m in have:
+                    new[m] = have[m]
+                elif template is not None and _edge_allows(net, entry, Mode(m)):
+                    soc = template.get("soc", 1.0)
+                    new[m] = {"vehicles": template["vehicles"], "docks": template["docks"],
+                              "soc": soc if not isinstance(soc, list) else max(soc, default=1)}
+            if new:
+                kept.append({**entry, "modes": new})
+        doc["hubs"] = entries = kept
+    scale = levels.get("fleet_scale")
+    soc = levels.get("soc")
+    for entry in entries:
+        for m, spec in entry["modes"].items():
+            if scale is not None:
+                n = min(int(spec["docks"]), round(spec["vehicles"] * scale))
+                given = spec.get("soc", 1.0)
+                if isinstance(given, list):
+                    given = [given[i % len(given)] for i in range(n)] if given else 1.0
+                spec["vehicles"], spec["soc"] = n, given
+            if soc is not None:
+                value = soc.get(m) if isinstance(soc, Mapping) else soc
+                if value is not None:
+                    spec["soc"] = float(value)
+    return doc
+
+
+def _edge_allows(net: Network, entry, mode: Mode) -> bool:
+    """Whether a hub's street takes ``mode`` (a hub given by coordinates snaps to one that
+    does)."""
+    if "edge" not in entry:
+        return True
+    idx = net.index_of(str(entry["edge"]))
+    return idx is not None and bool(net.allows[mode][idx] and net.main_component[mode][idx])
+
+
+# ---------------------------------------------------------------------- static
+def preferences(base_profile: Path | None, levels: Mapping) -> Preferences:
+    prefs = load_profile(levels["profile"]) if levels.get("profile") else (
+        load_profile(base_profile) if base_profile else Preferences())
+    alpha = {m.value: v for m, v in prefs.alpha.items()}
+    alpha.update(levels.get("alpha") or {})
+    ban = levels["ban"] if levels.get("ban") is not None else [m.value for m in prefs.banned]
+    tmax = levels.get("max_transitions", prefs.max_transitions)
+    return Preferences.build(alpha=alpha, ban=ban, max_transitions=tmax)
+
+
+def snapshot_speeds(sumocfg: str, at_s: float, seed: int = 0) -> dict[str, float]:
+    """SUMO's last-step mean speed of every edge at ``at_s`` of a configuration's traffic
+    (run headless in this process with libsumo; kept for the process)."""
+    key = (sumocfg, at_s)
+    if key not in _SPEEDS:
+        import libsumo
+
+        from .. import sumo_bridge as bridge
+
+        libsumo.start([bridge.sumo_binary(), "-c", sumocfg, "--end", str(at_s), "--seed",
+                       str(seed), "--no-step-log", "true", "--no-warnings", "true"])
+        try:
+            while libsumo.simulation.getTime() < at_s:
+                libsumo.simulationStep()
+            get = libsumo.edge.getLastStepMeanSpeed
+            _SPEEDS[key] = {e: get(e) for e in libsumo.edge.getIDList() if not e.startswith(":")}
+        finally:
+            libsumo.close()
+    return _SPEEDS[key]
+
+
+def evaluate_static(base: Mapping, levels: Mapping, seed: int) -> tuple[dict, dict, list]:
+    """Route every O-D pair (or ``base.sample`` of them, drawn by the seed) against the cell's
+    layout; returns (metrics, timings, per-hub rows)."""
+    net = network(base["net"])
+    speeds = levels.get("speeds")
+    if isinstance(speeds, Mapping):
+        net.update_speeds(snapshot_speeds(speeds["sumocfg"], speeds["at_s"]))
+    key = (str(base["net"]), str(base["od"]))
+    if key not in _ODS:
+        _ODS[key] = [p for p in read_od(base["od"], net) if p.valid]
+    pairs = _ODS[key]
+    if base.get("sample") and base["sample"] < len(pairs):
+        rng = np.random.default_rng(seed)
+        pairs = [pairs[i] for i in sorted(rng.choice(len(pairs), base["sample"],
+                                                     replace=False))]
+    doc = layout_doc(Path(levels["layout"]), levels, net)
+    hubs = parse_hubs(doc["hubs"], net, file=levels["layout"],
+                      snap_limit_m=doc.get("snap_limit_m"))
+    prefs = preferences(base.get("profile"), levels)
+    algorithm = levels.get("algorithm", "exact")
+    t0 = time.perf_counter()
+    router = make_router(net, HubState(hubs, net.params), algorithm=algorithm)
+    precompute_s = time.perf_counter() - t0
+    try:
+        journeys = [router.route(p.origin, p.destination, prefs) for p in pairs]
+        exact = journeys
+        if not router.exact:
+            ref = make_router(net, HubState(hubs, net.params), algorithm="exact")
+            exact = [ref.route(p.origin, p.destination, prefs) for p in pairs]
+            ref.close()
+    finally:
+        router.close()
+    metrics = journey_metrics(journeys, exact, hubs)
+    metrics["hubs"] = len(hubs)
+    solve = np.array([j.solve_ms for j in journeys])
+    timings = {"precompute_s": round(precompute_s, 4),
+               "solve_ms_median": round(float(np.median(solve)), 4),
+               "solve_ms_p90": round(float(np.percentile(solve, 90)), 4),
+               "solve_ms_p99": round(float(np.percentile(solve, 99)), 4),
+               "solve_ms_mean": round(float(solve.mean()), 4)}
+    if not router.exact:
+        timings["exact_solve_ms_median"] = round(float(np.median([j.solve_ms
+                                                                  for j in exact])), 4)
+    pickups = Counter(leg.from_hub for j in journeys if j.ok for leg in j.legs
+                      if leg.mode.is_vehicle)
+    hub_rows = [{"hub": h.id, "pickups": pickups.get(h.id, 0)} for h in hubs]
+    return metrics, timings, hub_rows
+
+
+def journey_metrics(journeys, exact, hubs) -> dict:
+    n = len(journeys)
+    ok = [j for j in journeys if j.ok]
+    out = {"pairs": n, "journeys": len(ok),
+           "no_journey_share": _r(sum(j.status is Status.NO_JOURNEY for j in journeys) / n)
+           if n else None}
+    costs = np.array([j.cost for j in ok])
+    times = np.array([j.travel_time_s for j in ok])
+    out["cost_mean"] = _r(costs.mean()) if ok else None
+    out["cost_median"] = _r(np.median(costs)) if ok else None
+    out["travel_time_mean_s"] = _r(times.mean()) if ok else None
+    out["travel_time_median_s"] = _r(np.median(times)) if ok else None
+    out["transitions_mean"] = _r(np.mean([j.transitions for j in ok])) if ok else None
+    combos = Counter(mode_combination(j.modes) for j in ok)
+    for c in COMBOS:
+        out[f"share_{_slug(c)}"] = _r(combos.get(c, 0) / len(ok)) if ok else None
+    for m in VEHICLE_MODES:
+        out[f"use_{m.value}"] = _r(sum(m in j.modes for j in ok) / len(ok)) if ok else None
+    if exact is not journeys:
+        both = [(j, e) for j, e in zip(journeys, exact, strict=True) if e.ok]
+        miss = [j for j, e in both if not j.ok or j.cost > e.cost * (1 + 1e-6) + 1e-6]
+        gaps = [(j.cost - e.cost) / e.cost for j, e in both if j.ok and e.cost > 0]
+        out["miss_rate"] = _r(len(miss) / len(both)) if both else None
+        out["mean_gap"] = _r(float(np.mean(gaps))) if gaps else None
+        out["exact_cost_mean"] = _r(np.mean([e.cost for _, e in both])) if both else None
+    return out
+
+
+def _slug(text: str) -> str:
+    return text.replace(" + ", "_").replace(" ", "_")
+
+
+def _r(x, nd=6):
+    return None if x is None or not math.isfinite(float(x)) else round(float(x), nd)
+
+
+# ---------------------------------------------------------------- closed loop
+def closed_scenario(scenario_path: Path, levels: Mapping, seed: int, out: Path):
+    """The base scenario with the cell's levels applied, writing its ledger under ``out``."""
+    sc = load_scenario(scenario_path)
+    out.mkdir(parents=True, exist_ok=True)
+    changes: dict = {"seed": int(seed), "output": out / "ledger"}
+    hub_file = Path(levels.get("layout", sc.hubs))
+    if any(k in levels for k in ("modes", "fleet_scale", "soc")):
+        net = network(sc.net_file)
+        doc = layout_doc(hub_file, levels, net)
+        hub_file = out / "layout.yaml"
+        hub_file.write_text(yaml.safe_dump(doc, sort_keys=False))
+    changes["hubs"] = hub_file.resolve()
+    if "algorithm" in levels:
+        from ..routing import Algorithm
+
+        changes["algorithm"] = Algorithm(levels["algorithm"])
+    if "reservation" in levels:
+        r = levels["reservation"]
+        changes["reservation"] = {m: (r if isinstance(r, str) else r.get(m.value,
+                                                                          sc.reservation[m]))
+                                  for m in VEHICLE_MODES}
+    if "demand_scale" in levels:
+        if sc.trips is not None:
+            from ..errors import StudyError
+
+            raise StudyError("demand_scale needs a scenario with rates, not a trips file",
+                             file=scenario_path, field="demand", value=str(sc.trips))
+        changes["rates"] = tuple(Rate(r.begin_s, r.end_s, r.per_hour * levels["demand_scale"])
+                                 for r in sc.rates)
+    if any(k in levels for k in ("profile", "alpha", "ban", "max_transitions")):
+        profiles = sc.profiles
+        if levels.get("profile"):
+            profiles = (Profile(Path(levels["profile"]).stem, 1.0,
+                                load_profile(levels["profile"])),)
+        new = []
+        for p in profiles:
+            alpha = {m.value: v for m, v in p.prefs.alpha.items()}
+            alpha.update(levels.get("alpha") or {})
+            ban = levels["ban"] if levels.get("ban") is not None else \
+                [m.value for m in p.prefs.banned]
+            tmax = levels.get("max_transitions", p.prefs.max_transitions)
+            new.append(Profile(p.name, p.share, Preferences.build(alpha=alpha, ban=ban,
+                                                                  max_transitions=tmax)))
+        changes["profiles"] = tuple(new)
+    return dataclasses.replace(sc, **changes)
+
+
+def evaluate_closed(base: Mapping, levels: Mapping, seed: int, out: Path
+                    ) -> tuple[dict, dict, list]:
+    """One closed-loop run of the cell; returns (metrics, timings, per-hub rows)."""
+    from ..runner import run
+
+    sc = closed_scenario(base["scenario"], levels, seed, out)
+    result = run(sc)
+    s = result.summary
+    done = s["completed"]
+    metrics = {"travellers": s["travellers"], "completed": done,
+               "completion_rate": s["completion_rate"], "failed": s["failed"],
+               "teleported": s["teleported"],
+               "planned_time_median_s": s["planned_travel_time_s"]["median"],
+               "realised_time_median_s": s["realised_travel_time_s"]["median"],
+               "planned_time_mean_s": s["planned_travel_time_s"]["mean"],
+               "realised_time_mean_s": s["realised_travel_time_s"]["mean"],
+               "replans": s["replans"], "stockouts": s["stockouts"],
+               "full_docks": s["full_dock_events"], "pickups": s["pickups"]}
+    ratio = [float(r["realised_travel_time_s"]) / float(r["planned_travel_time_s"])
+             for r in result.records if r["status"] == "completed"
+             and r["planned_travel_time_s"] not in ("", 0, "0")]
+    metrics["realised_over_planned"] = _r(np.median(ratio)) if ratio else None
+    for m in VEHICLE_MODES:
+        used = s["travellers_by_vehicle_mode"].get(m.value, {})
+        metrics[f"use_{m.value}"] = used.get("share")
+        metrics[f"energy_{m.value}_wh"] = s["energy_used_wh"].get(m.value)
+    combos = s["mode_combinations"]
+    for c in COMBOS:
+        metrics[f"share_{_slug(c)}"] = _r(combos.get(c, {}).get("travellers", 0) / done) \
+            if done else None
+    hub_rows = hub_stockouts(sc.output / "hub_series.csv")
+    metrics["stockout_minutes"] = _r(sum(r["stockout_minutes"] for r in hub_rows), 2)
+    timings = {"wall_s": s["wall_s"], "sumo_step_s": s["sumo_step_s"],
+               "plugin_s": s["plugin_s"], "router_median_ms": s["router_ms"]["median"]}
+    return metrics, timings, hub_rows
+
+
+def hub_stockouts(series: Path) -> list[dict]:
+    """Per hub and mode: pickups, and minutes with no vehicle available (stock minus held),
+    from the hub time series (each row's state held until the next row)."""
+    rows: dict[tuple[str, str], list] = {}
+    with series.open(newline="") as fh:
+        for r in csv.DictReader(fh):
+            rows.setdefault((r["hub"], r["mode"]), []).append(r)
+    out = []
+    for (hub, mode), rs in rows.items():
+        minutes = 0.0
+        for a, b in itertools.pairwise(rs):
+            if int(a["stock"]) - int(a["held"]) <= 0:
+                minutes += (float(b["time_s"]) - float(a["time_s"])) / 60.0
+        out.append({"hub": hub, "mode": mode, "pickups": int(rs[-1]["pickups"]),
+                    "stockout_minutes": round(minutes, 2)})
+    return out

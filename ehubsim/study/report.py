@@ -1,0 +1,270 @@
+"""A study's tables, plots and report.
+
+* ``results.csv`` / ``results.parquet``: tidy, one row per cell x seed, the factors as columns,
+  then every outcome metric (deterministic: the same inputs give the same file);
+* ``timings.csv``: solve times and wall times per cell x seed (machine-dependent, so apart);
+* ``hubs.csv``: per cell, seed and hub (and mode): pickups, stock-out minutes;
+* ``summary.csv``: per cell and metric: seeds, mean and 95 % confidence interval (Student t
+  over seeds), and against the baseline the paired difference (same seeds) with its CI;
+* PNG plots: each metric against each numeric factor with CI bands (one line per level of
+  the other factors), and stacked mode-combination shares per cell;
+* ``report.md``: the tables and the plots together.
+"""
+
+from __future__ import annotations
+
+import csv
+import math
+from collections.abc import Sequence
+from pathlib import Path
+
+import numpy as np
+
+from .spec import Study
+
+KEY_METRICS = ("cost_mean", "travel_time_mean_s", "no_journey_share", "miss_rate", "mean_gap",
+               "completion_rate", "realised_time_median_s", "stockouts", "stockout_minutes",
+               "full_docks", "replans")
+
+
+def ci95(values: Sequence[float]) -> tuple[float, float, float]:
+    """(mean, low, high) of the 95 % Student-t interval; the interval is NaN for one value."""
+    from scipy import stats
+
+    x = np.asarray([v for v in values if v is not None and math.isfinite(v)], dtype=float)
+    if x.size == 0:
+        return math.nan, math.nan, math.nan
+    m = float(x.mean())
+    if x.size < 2:
+        return m, math.nan, math.nan
+    half = float(stats.t.ppf(0.975, x.size - 1) * x.std(ddof=1) / math.sqrt(x.size))
+    return m, m - half, m + half
+
+
+def _rows(study: Study, records: list[dict], part: str) -> tuple[list[str], list[dict]]:
+    ordered = sorted(records, key=lambda r: (r["cell_index"], r["seed"]))
+    names: list[str] = []
+    for r in ordered:
+        for k in r[part]:
+            if k not in names:
+                names.append(k)
+    rows = []
+    for r in ordered:
+        row = {"cell": r["cell"], **{f: r["levels"].get(f, "") for f in study.factors},
+               "seed": r["seed"], "status": r["status"], "error": r["error"]}
+        row.update({k: r[part].get(k) for k in names})
+        rows.append(row)
+    return ["cell", *study.factors, "seed", "status", "error", *names], rows
+
+
+def _write_csv(path: Path, cols: list[str], rows: list[dict]) -> Path:
+    with path.open("w", newline="") as fh:
+        w = csv.DictWriter(fh, cols)
+        w.writeheader()
+        for row in rows:
+            w.writerow({k: ("" if v is None else v) for k, v in row.items()})
+    return path
+
+
+def summary_rows(study: Study, records: list[dict]) -> list[dict]:
+    ok = [r for r in records if r["status"] == "ok"]
+    metrics: list[str] = []
+    for r in ok:
+        metrics += [m for m, v in r["metrics"].items() if m not in metrics
+                    and isinstance(v, (int, float)) and not isinstance(v, bool)]
+    if study.metrics:
+        metrics = [m for m in study.metrics if m in metrics]
+    by_cell: dict[str, dict[int, dict]] = {}
+    for r in ok:
+        by_cell.setdefault(r["cell"], {})[r["seed"]] = r["metrics"]
+    base = by_cell.get(study.baseline.label, {}) if study.baseline else {}
+    out = []
+    for cell in study.cells:
+        seeds = by_cell.get(cell.label, {})
+        for m in metrics:
+            vals = [seeds[s].get(m) for s in sorted(seeds)]
+            mean, lo, hi = ci95([v for v in vals if v is not None])
+            row = {"cell": cell.label, **{f: cell.level_text(f) for f in study.factors},
+                   "metric": m, "seeds": sum(v is not None for v in vals),
+                   "mean": _f(mean), "ci_low": _f(lo), "ci_high": _f(hi)}
+            if study.baseline is not None:
+                common = [s for s in sorted(seeds) if s in base
+                          and seeds[s].get(m) is not None and base[s].get(m) is not None]
+                d = [seeds[s][m] - base[s][m] for s in common]
+                dm, dlo, dhi = ci95(d)
+                row.update(diff=_f(dm), diff_ci_low=_f(dlo), diff_ci_high=_f(dhi),
+                           paired_seeds=len(common))
+            out.append(row)
+    return out
+
+
+def _f(x):
+    return None if x is None or not math.isfinite(x) else round(float(x), 6)
+
+
+def write_report(study: Study, records: list[dict]) -> list[Path]:
+    out = study.output
+    out.mkdir(parents=True, exist_ok=True)
+    files = []
+    cols, rows = _rows(study, records, "metrics")
+    files.append(_write_csv(out / "results.csv", cols, rows))
+    try:
+        import pandas as pd
+
+        frame = pd.read_csv(out / "results.csv", dtype={f: str for f in study.factors})
+        frame.to_parquet(out / "results.parquet", index=False)
+        files.append(out / "results.parquet")
+    except ImportError:  # pragma: no cover - pandas and pyarrow are dependencies
+        pass
+    tcols, trows = _rows(study, records, "timings")
+    files.append(_write_csv(out / "timings.csv", tcols, trows))
+    hub_rows = [{"cell": r["cell"], "seed": r["seed"], **h}
+                for r in sorted(records, key=lambda r: (r["cell_index"], r["seed"]))
+                for h in r.get("hubs", [])]
+    if hub_rows:
+        hcols = list(dict.fromkeys(k for h in hub_rows for k in h))
+        files.append(_write_csv(out / "hubs.csv", hcols, hub_rows))
+    summ = summary_rows(study, records)
+    scols = list(dict.fromkeys(k for r in summ for k in r)) or ["cell", "metric"]
+    files.append(_write_csv(out / "summary.csv", scols, summ))
+    plots = _plots(study, summ, records)
+    files += plots
+    files.append(_markdown(study, records, summ, plots))
+    return files
+
+
+def _numeric(study: Study, factor: str) -> list[float] | None:
+    try:
+        vals = [float(c.level_text(factor)) for c in study.cells]
+    except ValueError:
+        if factor == "layout":  # layouts named by their hub count sort as numbers
+            try:
+                return [float(c.level_text(factor).rsplit("_", 1)[-1]) for c in study.cells]
+            except ValueError:
+                return None
+        return None
+    return vals
+
+
+def _plots(study: Study, summ: list[dict], records: list[dict]) -> list[Path]:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    out = study.output
+    files = []
+    specs = list(study.plots or [])
+    if not specs:
+        metrics = [m for m in dict.fromkeys(r["metric"] for r in summ)
+                   if m in KEY_METRICS or (study.metrics and m in study.metrics)]
+        for f in study.factors:
+            if _numeric(study, f) is not None and len({c.level_text(f) for c in study.cells}) > 1:
+                specs += [{"x": f, "y": m} for m in metrics]
+    for spec in specs:
+        x, y = spec.get("x"), spec["y"]
+        xs = _numeric(study, x) if x else None
+        if xs is None:
+            continue
+        others = [f for f in study.factors if f != x]
+        groups: dict[str, list] = {}
+        for cell, xv in zip(study.cells, xs, strict=True):
+            row = next((r for r in summ if r["cell"] == cell.label and r["metric"] == y), None)
+            if row is None or row["mean"] is None:
+                continue
+            g = " ".join(f"{f}={cell.level_text(f)}" for f in others) or y
+            groups.setdefault(g, []).append((xv, row["mean"], row["ci_low"], row["ci_high"]))
+        if not groups:
+            continue
+        fig, ax = plt.subplots(figsize=(6.4, 4.0), dpi=110)
+        for g, pts in groups.items():
+            pts.sort()
+            xv = [p[0] for p in pts]
+            ax.plot(xv, [p[1] for p in pts], marker="o", label=g)
+            if all(p[2] is not None for p in pts):
+                ax.fill_between(xv, [p[2] for p in pts], [p[3] for p in pts], alpha=0.2)
+        ax.set_xlabel(x if x != "layout" else "hubs (layout)")
+        ax.set_ylabel(y)
+        ax.grid(alpha=0.3)
+        if len(groups) > 1:
+            ax.legend(fontsize=7)
+        ax.set_title(f"{study.name}: {y} against {x}", fontsize=9)
+        fig.tight_layout()
+        path = out / f"{y}_vs_{x}.png"
+        fig.savefig(path)
+        plt.close(fig)
+        files.append(path)
+    shares = [m for m in dict.fromkeys(r["metric"] for r in summ) if m.startswith("share_")]
+    if shares:
+        fig, ax = plt.subplots(figsize=(max(6.4, 0.5 * len(study.cells) + 2), 4.4), dpi=110)
+        bottom = np.zeros(len(study.cells))
+        for m in shares:
+            vals = np.array([next((r["mean"] for r in summ if r["cell"] == c.label
+                                   and r["metric"] == m), None) or 0.0 for c in study.cells])
+            if vals.sum() <= 0:
+                continue
+            ax.bar(range(len(study.cells)), vals, bottom=bottom,
+                   label=m.removeprefix("share_").replace("_", " + ").replace(
+                       "walk + only", "walk only"))
+            bottom += vals
+        ax.set_xticks(range(len(study.cells)),
+                      [c.label.replace(" ", "\n") for c in study.cells], fontsize=6)
+        ax.set_ylabel("share of journeys")
+        ax.set_ylim(0, 1.0)
+        ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.0, 1.0))
+        ax.set_title(f"{study.name}: journeys by mode combination", fontsize=9)
+        fig.tight_layout()
+        path = out / "mode_combinations.png"
+        fig.savefig(path)
+        plt.close(fig)
+        files.append(path)
+    return files
+
+
+def _markdown(study: Study, records, summ, plots) -> Path:
+    lines = [f"# Study {study.name}", "",
+             f"{study.kind} study from `{study.path.name}`: {len(study.cells)} cells x "
+             f"{len(study.seeds)} seeds; {sum(r['status'] == 'ok' for r in records)} results, "
+             f"{sum(r['status'] != 'ok' for r in records)} failed."]
+    if study.baseline is not None:
+        lines.append(f"Baseline: `{study.baseline.label}` (differences are paired by seed).")
+    lines += ["", "Mean over seeds [95 % CI]" + (", difference to the baseline [95 % CI]"
+                                                  if study.baseline else "") + ":", ""]
+    metrics = [m for m in dict.fromkeys(r["metric"] for r in summ)
+               if (study.metrics and m in study.metrics) or (not study.metrics
+                                                             and m in KEY_METRICS)]
+    if metrics:
+        lines.append("| cell | " + " | ".join(metrics) + " |")
+        lines.append("|---|" + "---:|" * len(metrics))
+        for c in study.cells:
+            cells = []
+            for m in metrics:
+                row = next((r for r in summ if r["cell"] == c.label and r["metric"] == m), None)
+                if row is None or row["mean"] is None:
+                    cells.append("")
+                    continue
+                text = _num(row["mean"])
+                if row["ci_low"] is not None:
+                    text += f" [{_num(row['ci_low'])}, {_num(row['ci_high'])}]"
+                if row.get("diff") is not None and c is not study.baseline:
+                    text += f"; Δ {_num(row['diff'])}"
+                    if row.get("diff_ci_low") is not None:
+                        text += f" [{_num(row['diff_ci_low'])}, {_num(row['diff_ci_high'])}]"
+                cells.append(text)
+            lines.append(f"| {c.label} | " + " | ".join(cells) + " |")
+    failed = [r for r in records if r["status"] != "ok"]
+    if failed:
+        lines += ["", "Failed:", ""] + [f"- `{r['cell']}` seed {r['seed']}: {r['error']}"
+                                        for r in failed]
+    lines += ["", "Tables: `results.csv` (per cell and seed), `summary.csv`, `timings.csv`"
+              + (", `hubs.csv`" if any(r.get("hubs") for r in records) else "") + "."]
+    for p in plots:
+        lines += ["", f"![{p.stem}]({p.name})"]
+    path = study.output / "report.md"
+    path.write_text("\n".join(lines) + "\n")
+    return path
+
+
+def _num(x: float) -> str:
+    ax = abs(x)
+    return f"{x:.4f}" if ax < 1 else f"{x:.2f}" if ax < 100 else f"{x:,.0f}"

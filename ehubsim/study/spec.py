@@ -1,0 +1,386 @@
+"""The study file: what to vary, over which seeds, against which baseline.
+
+    kind: static                       # or closed-loop
+    base:                              # closed-loop: a scenario file
+      net: ../../sumo_scenarios/dublin_cc/dcc.net.xml.gz      #   (base: scenario.yaml)
+      od: ../../sumo_scenarios/dublin_cc/od_pairs.csv
+      profile: no_ecar.yaml            # optional: the preferences of every pair
+      sample: 200                      # optional: O-D pairs drawn per seed (default: all)
+    factors:                           # the full factorial of these levels ...
+      layout: ../../hub_layouts/dublin_bikes_0[125]0.yaml    # files, or a glob
+      fleet_scale: [0.5, 1, 2]
+    cells:                             # ... unless the combinations are listed
+      - {layout: ..., fleet_scale: 1}
+    seeds: 3                           # a count (0, 1, 2) or a list; the same for every cell
+    baseline: {fleet_scale: 1}         # the cell others are compared with (levels it fixes)
+    metrics: [cost_mean, share_walk_only]   # the summary's metrics (default: all)
+    plots: [{x: fleet_scale, y: cost_mean}]  # default: every metric of the summary against
+                                             # every numeric factor, and mode shares
+    output: ../../out/my_study         # default: out/<study name>
+
+Factors: ``layout`` (files or globs), ``fleet_scale`` (vehicles per hub x, docks kept),
+``soc`` (every vehicle's charge, or ``{mode: charge}``), ``modes`` (the vehicle modes hubs
+offer: ``all`` = every mode at every hub whose street allows it, or a list), ``profile`` (a
+profile file), ``alpha`` (``{mode: factor}``), ``ban`` (a list of modes), ``max_transitions``,
+``algorithm``, ``speeds`` (``free``, or ``{sumocfg: F, at_s: T}``: SUMO's edge speeds at time T
+of that configuration's background traffic), and for closed-loop studies ``reservation``
+(``hold`` / ``none`` / per mode) and ``demand_scale`` (the scenario's rates x).
+"""
+
+from __future__ import annotations
+
+import glob
+import hashlib
+import itertools
+import json
+import math
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from .._files import read_yaml
+from ..errors import InputError, StudyError
+from ..modes import VEHICLE_MODES, Mode
+from ..routing import Algorithm
+
+KINDS = ("static", "closed-loop")
+STATIC_FACTORS = ("layout", "fleet_scale", "soc", "modes", "profile", "alpha", "ban",
+                  "max_transitions", "algorithm", "speeds")
+CLOSED_FACTORS = (*STATIC_FACTORS[:-1], "reservation", "demand_scale")
+_TOP = {"kind", "base", "factors", "cells", "seeds", "baseline", "metrics", "plots", "output",
+        "name"}
+MAX_CELLS = 100_000
+
+
+@dataclass(frozen=True)
+class Cell:
+    """One combination of factor levels. ``levels`` holds the values as given (layout
+    resolved to an absolute path); ``label`` is what tables and plots show."""
+
+    levels: Mapping[str, object]
+    label: str
+
+    def level_text(self, factor: str) -> str:
+        return level_text(factor, self.levels.get(factor))
+
+
+@dataclass(frozen=True)
+class Study:
+    path: Path
+    name: str
+    kind: str
+    base: Mapping[str, Path | int | None]
+    factors: tuple[str, ...]            # in the file's order
+    cells: tuple[Cell, ...]
+    seeds: tuple[int, ...]
+    baseline: Cell | None
+    metrics: tuple[str, ...] | None
+    plots: tuple[Mapping[str, str], ...] | None
+    output: Path
+    digest: str = field(default="")     # hash of the base's contents, for the cell keys
+
+
+def level_text(factor: str, value) -> str:
+    """A level as a short label: a layout by its file stem, mappings as k=v."""
+    if value is None:
+        return ""
+    if factor == "layout":
+        return Path(str(value)).stem
+    if factor == "profile":
+        return Path(str(value)).stem
+    if isinstance(value, Mapping):
+        return ",".join(f"{k}={level_text('', v)}" for k, v in value.items())
+    if isinstance(value, (list, tuple)):
+        return "+".join(map(str, value)) or "none"
+    return f"{value:g}" if isinstance(value, float) else str(value)
+
+
+def _err(msg, path, fld, value=None):
+    return StudyError(msg, file=path, field=fld, value=value)
+
+
+def _file(value, base: Path, path, where) -> Path:
+    if not isinstance(value, str) or not value:
+        raise _err("must be a file path", path, where, value)
+    p = (base / value).resolve()
+    if not p.is_file():
+        raise _err("file not found", path, where, value)
+    return p
+
+
+def file_digest(path: Path) -> str:
+    h = hashlib.sha256()
+    with Path(path).open("rb") as fh:
+        for chunk in iter(lambda: fh.read(1 << 20), b""):
+            h.update(chunk)
+    return h.hexdigest()
+
+
+def load_study(path: str | Path) -> Study:
+    """Read and validate a study file; every problem is a :class:`StudyError` naming the
+    file, field and value, raised before anything runs."""
+    path = Path(path).resolve()
+    doc = read_yaml(path, StudyError, "study")
+    if not isinstance(doc, Mapping):
+        raise _err("a study is a mapping", path, "(top level)", type(doc).__name__)
+    unknown = set(doc) - _TOP
+    if unknown:
+        key = sorted(map(str, unknown))[0]
+        raise _err(f"unknown key; expected some of {sorted(_TOP)}", path, key, key)
+    here = path.parent
+    kind = doc.get("kind", "static")
+    if kind not in KINDS:
+        raise _err(f"must be one of {list(KINDS)}", path, "kind", kind)
+    base = _base(doc.get("base"), kind, here, path)
+    allowed = STATIC_FACTORS if kind == "static" else CLOSED_FACTORS
+    raw = doc.get("factors") or {}
+    if not isinstance(raw, Mapping):
+        raise _err("must be a mapping of factor -> list of levels", path, "factors", raw)
+    factors: dict[str, list] = {}
+    for name, levels in raw.items():
+        where = f"factors.{name}"
+        if name not in allowed:
+            raise _err(f"unknown factor for a {kind} study; expected some of {list(allowed)}",
+                       path, where, name)
+        if name == "layout" and isinstance(levels, str):
+            levels = [levels]
+        if not isinstance(levels, list) or not levels:
+            raise _err("must be a non-empty list of levels", path, where, levels)
+        factors[name] = [_level(name, v, here, path, f"{where}[{n}]", kind)
+                         for n, v in enumerate(levels)]
+        if name == "layout":
+            factors[name] = [p for group in factors[name] for p in group]
+    cells = _cells(doc.get("cells"), factors, here, path, kind)
+    if len(cells) > MAX_CELLS:
+        raise _err(f"more than {MAX_CELLS:,} cells", path, "factors", len(cells))
+    seeds = _seeds(doc.get("seeds", 1), path)
+    order = list(factors) or sorted({k for c in cells for k in c.levels})
+    baseline = _baseline(doc.get("baseline"), cells, path)
+    metrics = doc.get("metrics")
+    if metrics is not None and (not isinstance(metrics, list) or not metrics
+                                or not all(isinstance(m, str) for m in metrics)):
+        raise _err("must be a non-empty list of metric names", path, "metrics", metrics)
+    plots = doc.get("plots")
+    if plots is not None:
+        if not isinstance(plots, list) or not all(isinstance(p, Mapping) and set(p) <= {"x", "y"}
+                                                  and "y" in p for p in plots):
+            raise _err("must be a list of {x: factor, y: metric}", path, "plots", plots)
+        for n, p in enumerate(plots):
+            if p.get("x") is not None and p["x"] not in order:
+                raise _err("x must be one of the study's factors", path, f"plots[{n}].x",
+                           p["x"])
+    name = doc.get("name", path.stem)
+    if not isinstance(name, str) or not name:
+        raise _err("must be a name", path, "name", name)
+    out = doc.get("output")
+    if out is not None and (not isinstance(out, str) or not out):
+        raise _err("must be a folder path", path, "output", out)
+    output = (here / out).resolve() if out else (Path.cwd() / "out" / name)
+    digest = hashlib.sha256(json.dumps(
+        {k: (file_digest(v) if isinstance(v, Path) else v) for k, v in sorted(base.items())},
+        sort_keys=True).encode()).hexdigest()
+    return Study(path, name, kind, base, tuple(order), tuple(cells), seeds, baseline,
+                 tuple(metrics) if metrics else None, tuple(plots) if plots else None,
+                 output, digest)
+
+
+def _base(doc, kind, here, path) -> dict:
+    if kind == "closed-loop":
+        if isinstance(doc, Mapping) and set(doc) == {"scenario"}:
+            doc = doc["scenario"]
+        return {"scenario": _file(doc, here, path, "base")}
+    if not isinstance(doc, Mapping):
+        raise _err("must be a mapping {net, od[, profile, sample]}", path, "base", doc)
+    unknown = set(doc) - {"net", "od", "profile", "sample"}
+    if unknown:
+        raise _err("unknown key; expected some of ['net', 'od', 'profile', 'sample']", path,
+                   f"base.{sorted(map(str, unknown))[0]}", sorted(map(str, unknown))[0])
+    for req in ("net", "od"):
+        if req not in doc:
+            raise _err("missing", path, f"base.{req}")
+    out = {"net": _file(doc["net"], here, path, "base.net"),
+           "od": _file(doc["od"], here, path, "base.od"),
+           "profile": _file(doc["profile"], here, path, "base.profile")
+           if doc.get("profile") is not None else None}
+    sample = doc.get("sample")
+    if sample is not None and (isinstance(sample, bool) or not isinstance(sample, int)
+                               or sample <= 0):
+        raise _err("must be a whole number > 0", path, "base.sample", sample)
+    out["sample"] = sample
+    return out
+
+
+def _level(name, value, here, path, where, kind):
+    """A validated level (layouts: the list of files it names)."""
+    if name == "layout":
+        if not isinstance(value, str) or not value:
+            raise _err("must be a layout file or a glob", path, where, value)
+        if any(ch in value for ch in "*?["):
+            found = sorted(Path(p).resolve() for p in glob.glob(str(here / value)))
+            if not found:
+                raise _err("the glob matches no file", path, where, value)
+            return [str(p) for p in found]
+        return [str(_file(value, here, path, where))]
+    if name in ("fleet_scale", "demand_scale"):
+        if isinstance(value, bool) or not isinstance(value, (int, float)) \
+                or not math.isfinite(value) or value < 0 or value > 1000:
+            raise _err("must be a number in [0, 1000]", path, where, value)
+        return float(value)
+    if name == "soc":
+        if isinstance(value, Mapping):
+            return {str(_mode(m, path, where, vehicle=True)): _fraction(v, path, f"{where}.{m}")
+                    for m, v in value.items()}
+        return _fraction(value, path, where)
+    if name == "modes":
+        if value == "all":
+            return "all"
+        if not isinstance(value, list) or not value:
+            raise _err("must be 'all' or a non-empty list of vehicle modes", path, where, value)
+        return [str(_mode(m, path, where, vehicle=True)) for m in value]
+    if name == "profile":
+        return str(_file(value, here, path, where))
+    if name == "alpha":
+        if not isinstance(value, Mapping) or not value:
+            raise _err("must map mode -> factor", path, where, value)
+        out = {}
+        for m, v in value.items():
+            if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v) \
+                    or v <= 0:
+                raise _err("must be a finite number > 0", path, f"{where}.{m}", v)
+            out[str(_mode(m, path, where))] = float(v)
+        return out
+    if name == "ban":
+        if not isinstance(value, list):
+            raise _err("must be a list of vehicle modes", path, where, value)
+        return [str(_mode(m, path, where, vehicle=True)) for m in value]
+    if name == "max_transitions":
+        if isinstance(value, bool) or not isinstance(value, int) or not 0 <= value <= 20:
+            raise _err("must be a whole number in [0, 20]", path, where, value)
+        return value
+    if name == "algorithm":
+        try:
+            return Algorithm(value).value
+        except ValueError:
+            raise _err(f"unknown algorithm; expected one of {[a.value for a in Algorithm]}",
+                       path, where, value) from None
+    if name == "speeds":
+        if value == "free":
+            return "free"
+        if not isinstance(value, Mapping) or set(value) != {"sumocfg", "at_s"}:
+            raise _err("must be 'free' or {sumocfg: FILE, at_s: T}", path, where, value)
+        at = value["at_s"]
+        if isinstance(at, bool) or not isinstance(at, (int, float)) or not 0 < at <= 86400:
+            raise _err("must be a time in (0, 86400] s", path, f"{where}.at_s", at)
+        return {"sumocfg": str(_file(value["sumocfg"], here, path, f"{where}.sumocfg")),
+                "at_s": float(at)}
+    if name == "reservation":
+        if value in ("hold", "none"):
+            return value
+        if not isinstance(value, Mapping) or not all(v in ("hold", "none")
+                                                     for v in value.values()):
+            raise _err("must be hold, none, or {mode: hold | none}", path, where, value)
+        return {str(_mode(m, path, where, vehicle=True)): v for m, v in value.items()}
+    raise _err("unknown factor", path, where, name)  # pragma: no cover - checked before
+
+
+def _mode(name, path, where, *, vehicle=False) -> Mode:
+    try:
+        mode = Mode.parse(str(name), file=path, field=where, error=StudyError)
+    except InputError as exc:
+        raise _err(str(exc).split(" (file")[0], path, where, name) from None
+    if vehicle and mode not in VEHICLE_MODES:
+        raise _err("must be a vehicle mode", path, where, name)
+    return mode
+
+
+def _fraction(value, path, where) -> float:
+    if isinstance(value, bool) or not isinstance(value, (int, float)) \
+            or not 0.0 <= value <= 1.0:
+        raise _err("must be a charge in [0, 1]", path, where, value)
+    return float(value)
+
+
+def _label(levels: Mapping) -> str:
+    return " ".join(f"{k}={level_text(k, v)}" for k, v in levels.items()) or "base"
+
+
+def _cells(raw, factors: dict, here, path, kind) -> list[Cell]:
+    if raw is None:
+        names = list(factors)
+        combos = itertools.product(*(factors[n] for n in names)) if names else [()]
+        return [Cell(dict(zip(names, combo, strict=True)),
+                     _label(dict(zip(names, combo, strict=True)))) for combo in combos]
+    if not isinstance(raw, list) or not raw:
+        raise _err("must be a non-empty list of {factor: level}", path, "cells", raw)
+    allowed = STATIC_FACTORS if kind == "static" else CLOSED_FACTORS
+    out = []
+    for n, c in enumerate(raw):
+        if not isinstance(c, Mapping) or not c:
+            raise _err("must be a mapping of factor -> level", path, f"cells[{n}]", c)
+        levels = {}
+        for name, value in c.items():
+            if name not in allowed:
+                raise _err(f"unknown factor; expected some of {list(allowed)}", path,
+                           f"cells[{n}].{name}", name)
+            lv = _level(name, value, here, path, f"cells[{n}].{name}", kind)
+            if name == "layout":
+                if len(lv) != 1:
+                    raise _err("a cell names one layout file", path, f"cells[{n}].layout",
+                               value)
+                lv = lv[0]
+            levels[name] = lv
+        out.append(Cell(levels, _label(levels)))
+    labels = [c.label for c in out]
+    if len(set(labels)) != len(labels):
+        dup = next(lb for lb in labels if labels.count(lb) > 1)
+        raise _err("the same cell is listed twice", path, "cells", dup)
+    return out
+
+
+def _seeds(raw, path) -> tuple[int, ...]:
+    if isinstance(raw, bool):
+        raise _err("must be a count > 0 or a list of seeds", path, "seeds", raw)
+    if isinstance(raw, int):
+        if not 0 < raw <= 10_000:
+            raise _err("must be a count in [1, 10000] or a list of seeds", path, "seeds", raw)
+        return tuple(range(raw))
+    if isinstance(raw, list) and raw and all(isinstance(s, int) and not isinstance(s, bool)
+                                             and s >= 0 for s in raw):
+        if len(set(raw)) != len(raw):
+            raise _err("seeds must be distinct", path, "seeds", raw)
+        return tuple(raw)
+    raise _err("must be a count > 0 or a non-empty list of whole numbers >= 0", path, "seeds",
+               raw)
+
+
+def _baseline(raw, cells: list[Cell], path) -> Cell | None:
+    if raw is None:
+        return None
+    if not isinstance(raw, Mapping) or not raw:
+        raise _err("must be a mapping of factor -> level naming one cell", path, "baseline",
+                   raw)
+    want = {k: level_text(k, v) for k, v in raw.items()}
+    match = [c for c in cells if all(c.level_text(k) == v for k, v in want.items())]
+    if len(match) != 1:
+        raise _err("must name exactly one cell of the study" if not match else
+                   f"names {len(match)} cells; fix more factors", path, "baseline",
+                   dict(raw))
+    return match[0]
+
+
+def cell_key(study: Study, cell: Cell, seed: int) -> str:
+    """The identity of one result: the base's and the layout's contents, the levels, the
+    seed and the project version, hashed. A re-run skips what it finds under this key."""
+    from .. import __version__
+
+    levels = {}
+    for k, v in sorted(cell.levels.items()):
+        if k in ("layout", "profile"):
+            levels[k] = file_digest(Path(v))
+        elif k == "speeds" and isinstance(v, Mapping):
+            levels[k] = {**v, "sumocfg": file_digest(Path(v["sumocfg"]))}
+        else:
+            levels[k] = v
+    blob = json.dumps({"kind": study.kind, "base": study.digest, "levels": levels,
+                       "seed": seed, "version": __version__}, sort_keys=True, default=str)
+    return hashlib.sha256(blob.encode()).hexdigest()[:20]

@@ -1,0 +1,206 @@
+"""Studies: the same results serially and on a Dask LocalCluster, resumable without running a
+cell twice, failing cells recorded, paired confidence intervals, validated study files."""
+
+from __future__ import annotations
+
+import math
+import shutil
+from pathlib import Path
+
+import pytest
+import yaml
+
+from ehubsim.cli import main
+from ehubsim.errors import StudyError
+from ehubsim.study import execute, load_study, run_study
+from ehubsim.study.report import ci95, summary_rows
+
+from .conftest import ROOT
+
+DATA = ROOT / "tests" / "data"
+NET = ROOT / "tests" / "nets" / "grid.net.xml"
+SMALL = {"hubs": [
+    {"id": "west", "edge": "x00", "pos": 20, "modes": {"ebike": {"vehicles": 1, "docks": 5}}},
+    {"id": "middle", "edge": "x20", "pos": 100,
+     "modes": {"ebike": {"vehicles": 0, "docks": 4},
+               "escooter": {"vehicles": 2, "docks": 4, "soc": 0.7}}}]}
+
+
+def write_study(tmp: Path, doc: dict, name="study.yaml") -> Path:
+    (tmp / "small.yaml").write_text(yaml.safe_dump(SMALL))
+    shutil.copy(DATA / "grid_hubs.yaml", tmp / "grid_hubs.yaml")
+    path = tmp / name
+    path.write_text(yaml.safe_dump(doc))
+    return path
+
+
+def od_file(tmp: Path) -> Path:
+    """40 walkable pairs on the grid, so that a sample of 10 differs by seed."""
+    edges = ["x00", "x11", "x20", "x31", "-y43", "x12", "x33", "x02"]
+    rows = [f"p{n},{a},{b},5,7" for n, (a, b) in enumerate(
+        (a, b) for a in edges for b in edges if a != b)][:40]
+    path = tmp / "od.csv"
+    path.write_text("id,from_edge,to_edge,from_pos,to_pos\n" + "\n".join(rows) + "\n")
+    return path
+
+
+def static_doc(tmp, **over):
+    return {"kind": "static", "base": {"net": str(NET), "od": str(od_file(tmp)), "sample": 10},
+            "factors": {"layout": ["grid_hubs.yaml", "small.yaml"], "algorithm": ["exact",
+                                                                                    "paper"]},
+            "seeds": 2, "baseline": {"layout": "grid_hubs", "algorithm": "exact"},
+            "output": "out", **over}
+
+
+def closed_doc(**over):
+    return {"kind": "closed-loop", "base": str(ROOT / "tests" / "scenarios" / "grid.yaml"),
+            "factors": {"layout": ["grid_hubs.yaml", "small.yaml"]}, "seeds": [3, 4],
+            "baseline": {"layout": "grid_hubs"}, "output": "out", **over}
+
+
+@pytest.mark.parametrize("kind", ["static", "closed-loop"])
+def test_serial_and_a_two_worker_local_cluster_give_the_same_results(tmp_path, kind):
+    doc = static_doc(tmp_path) if kind == "static" else closed_doc()
+    serial = load_study(write_study(tmp_path, {**doc, "output": "serial"}))
+    dask = load_study(write_study(tmp_path, {**doc, "output": "dask"}, "dask.yaml"))
+    a = run_study(serial, serial=True)
+    b = run_study(dask, workers=2)
+    n = len(serial.cells) * len(serial.seeds)
+    assert not a.failed and not b.failed and a.ran == b.ran == n == (8 if kind == "static" else 4)
+    assert (serial.output / "results.csv").read_text() == (dask.output / "results.csv").read_text()
+    assert len({r["pid"] for r in b.records}) == 2  # both worker processes worked
+    rows = (serial.output / "results.csv").read_text().splitlines()
+    assert len(rows) == n + 1 and all(",ok," in r for r in rows[1:])
+    if kind == "static":  # the seed draws the sample: seeds differ, cells share them
+        costs = {r["seed"]: r["metrics"]["cost_mean"] for r in a.records
+                 if r["cell_index"] == 0}
+        assert costs[0] != costs[1]
+    else:
+        assert all(r["metrics"]["travellers"] == 4 for r in a.records)
+    for name in ("summary.csv", "timings.csv", "report.md", "results.parquet"):
+        assert (serial.output / name).is_file(), name
+    assert list(serial.output.glob("*.png"))
+
+
+def test_a_killed_study_resumes_without_running_a_cell_twice(tmp_path, monkeypatch):
+    study = load_study(write_study(tmp_path, static_doc(tmp_path)))
+    real = execute.run_cell
+    ran: list[tuple] = []
+
+    def counted(kind, base, levels, seed, run_dir):
+        ran.append((Path(levels["layout"]).stem, levels.get("algorithm"), seed))
+        if len(ran) == 4:
+            raise KeyboardInterrupt  # killed while the fourth cell runs
+        return real(kind, base, levels, seed, run_dir)
+
+    monkeypatch.setattr(execute, "run_cell", counted)
+    with pytest.raises(KeyboardInterrupt):
+        run_study(study, serial=True)
+    assert len(list((study.output / "cells").glob("*.json"))) == 3  # what finished is kept
+    first = list(ran)
+    ran.clear()
+    monkeypatch.setattr(execute, "run_cell", lambda *a: (ran.append(
+        (Path(a[2]["layout"]).stem, a[2].get("algorithm"), a[3])), real(*a))[1])
+    done = run_study(study, serial=True)
+    assert done.ran == 5 and done.skipped == 3 and not set(first[:3]) & set(ran)
+    assert len(set(first[:3]) | set(ran)) == 8
+    fresh = load_study(write_study(tmp_path, {**static_doc(tmp_path), "output": "fresh"},
+                                   "fresh.yaml"))
+    run_study(fresh, serial=True)
+    assert (study.output / "results.csv").read_text() == \
+        (fresh.output / "results.csv").read_text()
+
+
+def test_a_failing_cell_is_recorded_and_the_others_go_on(tmp_path, capsys):
+    doc = static_doc(tmp_path)
+    path = write_study(tmp_path, doc)
+    (tmp_path / "broken.yaml").write_text(yaml.safe_dump({"hubs": [
+        {"id": "b", "edge": "no-such-edge", "modes": {"ebike": {"vehicles": 1, "docks": 1}}}]}))
+    doc["factors"]["layout"].append("broken.yaml")
+    path.write_text(yaml.safe_dump(doc))
+    assert main(["study", str(path), "--serial", "--no-progress"]) == 1
+    out = capsys.readouterr().out
+    assert "failed 4" in out and "no-such-edge" in out
+    done = run_study(load_study(path), serial=True)
+    assert done.ran == 0 and len(done.failed) == 4 and len(done.records) == 12
+    assert all("unknown edge" in r["error"] and "broken.yaml" in r["error"]
+               for r in done.failed)
+    report = (tmp_path / "out" / "report.md").read_text()
+    assert "Failed:" in report and "broken" in report
+
+
+def test_paired_confidence_intervals_match_a_hand_computation(tmp_path):
+    study = load_study(write_study(tmp_path, {**static_doc(tmp_path), "seeds": 3}))
+    base, other = study.cells[0], study.cells[2]
+    assert base is study.baseline
+    values = {base.label: [10.0, 12.0, 14.0], other.label: [11.0, 15.0, 16.0]}
+    records = [{"cell": c, "cell_index": i, "seed": s, "status": "ok", "error": "",
+                "metrics": {"cost_mean": v[s]}} for i, (c, v) in enumerate(values.items())
+               for s in range(3)]
+    rows = {(r["cell"], r["metric"]): r for r in summary_rows(study, records)}
+    r = rows[(other.label, "cost_mean")]
+    t = 4.302652729911275  # Student t, 97.5 %, 2 degrees of freedom
+    mean = 14.0
+    sd = math.sqrt(((11 - 14) ** 2 + (15 - 14) ** 2 + (16 - 14) ** 2) / 2)
+    assert r["mean"] == pytest.approx(mean)
+    assert r["ci_low"] == pytest.approx(mean - t * sd / math.sqrt(3))
+    d = [1.0, 3.0, 2.0]  # paired by seed
+    dsd = math.sqrt(sum((x - 2.0) ** 2 for x in d) / 2)
+    assert r["diff"] == pytest.approx(2.0) and r["paired_seeds"] == 3
+    assert r["diff_ci_high"] == pytest.approx(2.0 + t * dsd / math.sqrt(3))
+    assert math.isnan(ci95([5.0])[1]) and ci95([5.0])[0] == 5.0
+
+
+BAD = [
+    ("unknown factor", lambda d: d["factors"].update(colour=["red"]), "factors.colour",
+     "colour"),
+    ("empty levels", lambda d: d["factors"].update(algorithm=[]), "factors.algorithm", "[]"),
+    ("unknown layout", lambda d: d["factors"].update(layout=["nope.yaml"]),
+     "factors.layout[0]", "nope.yaml"),
+    ("glob matching nothing", lambda d: d["factors"].update(layout=["zz_*.yaml"]),
+     "factors.layout[0]", "zz_*.yaml"),
+    ("seeds 0", lambda d: d.update(seeds=0), "seeds", "0"),
+    ("seeds repeated", lambda d: d.update(seeds=[1, 1]), "seeds", "[1, 1]"),
+    ("baseline not a cell", lambda d: d.update(baseline={"layout": "elsewhere"}), "baseline",
+     "elsewhere"),
+    ("baseline naming two cells", lambda d: d.update(baseline={"layout": "small"}),
+     "baseline", "small"),
+    ("unknown algorithm", lambda d: d["factors"].update(algorithm=["guess"]),
+     "factors.algorithm[0]", "guess"),
+    ("fleet scale negative", lambda d: d["factors"].update(fleet_scale=[-1]),
+     "factors.fleet_scale[0]", "-1"),
+    ("soc over 1", lambda d: d["factors"].update(soc=[1.5]), "factors.soc[0]", "1.5"),
+    ("demand_scale in a static study", lambda d: d["factors"].update(demand_scale=[2]),
+     "factors.demand_scale", "demand_scale"),
+    ("unknown kind", lambda d: d.update(kind="dynamic"), "kind", "dynamic"),
+    ("base without od", lambda d: d["base"].pop("od"), "base.od", None),
+    ("unknown top key", lambda d: d.update(colour=1), "colour", "colour"),
+    ("plot of an unknown factor", lambda d: d.update(plots=[{"x": "size", "y": "cost_mean"}]),
+     "plots[0].x", "size"),
+]
+
+
+@pytest.mark.parametrize(("what", "spoil", "field", "value"), BAD, ids=[b[0] for b in BAD])
+def test_bad_study_files_name_file_field_and_value(tmp_path, what, spoil, field, value):
+    doc = static_doc(tmp_path)
+    spoil(doc)
+    path = write_study(tmp_path, doc)
+    with pytest.raises(StudyError) as err:
+        load_study(path)
+    assert err.value.file == str(path) and err.value.field == field
+    if value is not None:
+        assert value in str(err.value.value)
+    assert main(["study", str(path)]) == 2
+
+
+def test_fleet_scale_soc_and_modes_change_the_layout(grid_net):
+    from ehubsim.study.evaluate import layout_doc
+
+    doc = layout_doc(DATA / "grid_hubs.yaml", {"fleet_scale": 2.0, "soc": {"ebike": 0.4},
+                                               "modes": "all"}, grid_net)
+    west = doc["hubs"][0]["modes"]
+    assert west["ebike"] == {"vehicles": 5, "docks": 5, "soc": 0.4}  # 3 x 2, capped at docks
+    assert set(west) == {"ebike", "escooter", "ecar"}  # every mode its street allows
+    assert west["escooter"]["docks"] == 5  # from the hub's largest mode
+    only = layout_doc(DATA / "grid_hubs.yaml", {"modes": ["escooter"]}, grid_net)
+    assert all(set(h["modes"]) == {"escooter"} for h in only["hubs"])

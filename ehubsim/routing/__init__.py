@@ -24,6 +24,7 @@ class Algorithm(str, enum.Enum):
 
     EXACT = "exact"
     MILP = "milp"
+    MILP_UNPRUNED = "milp-unpruned"
     MILP_REDUCED = "milp-reduced"
     PAPER = "paper"
 
@@ -49,6 +50,8 @@ def make_router(network: Network, state: HubState, *,
             return journey.cost if journey.ok else float("inf")
 
         return MilpRouter(network, state, incumbent=incumbent, tables=reduced.tables)
+    if algorithm is Algorithm.MILP_UNPRUNED:  # as the study solved it: every arc, no bound
+        return MilpRouter(network, state, prune=False)
     if algorithm is Algorithm.MILP_REDUCED:
         return ReducedMilpRouter(network, state)
     return PaperRouter(network, state)

@@ -125,12 +125,13 @@ def _flow_path(used, src, dst, origin: int, sink: int) -> list[int]:
 
 def solve_layered(walk: LayerGraph, rides: dict[Mode, LayerGraph], net: Network,
                   prefs: Preferences, *, upper_bound: float = INF, time_limit_s: float = 60.0,
-                  incumbent=None):
+                  incumbent=None, prune: bool = True):
     """Solve the layered MILP; returns (status, cost, legs as arc paths, solve info).
 
     ``legs`` is a list of (LayerGraph, [arc indices in travel order]) in journey order.
     ``incumbent()``, called only when the relaxation's optimum breaks a battery budget, gives
-    the cost of some feasible journey: a tighter upper bound than walking."""
+    the cost of some feasible journey: a tighter upper bound than walking. ``prune=False``
+    keeps every arc (no bound is applied): the model as the study solved it, for timing."""
     L = prefs.max_transitions + 1
     modes = [m for m in VEHICLE_MODES if m in rides and prefs.allows(m)]
     copies: list[tuple[int, LayerGraph]] = []
@@ -201,15 +202,15 @@ def solve_layered(walk: LayerGraph, rides: dict[Mode, LayerGraph], net: Network,
     d_from, pred = dijkstra(g, indices=origin_row, return_predecessors=True)
     d_to = dijkstra(g.T.tocsr(), indices=sink)
     walk_only = d_from[offsets[(0, id(walk))] + walk.dest]
-    ub = min(upper_bound, float(walk_only))
+    ub = min(upper_bound, float(walk_only)) if prune else INF
     arc_copy = np.concatenate(copy_of) if copy_of else np.zeros(0, dtype=np.int64)
     arc_local = np.concatenate(arc_of) if arc_of else np.zeros(0, dtype=np.int64)
-    if np.isfinite(d_from[sink]) and _fits(pred, sink, src, dst, cost, n_arc, arc_copy,
-                                           arc_local, live, walk, t_kind):
+    if prune and np.isfinite(d_from[sink]) and _fits(pred, sink, src, dst, cost, n_arc,
+                                                     arc_copy, arc_local, live, walk, t_kind):
         # the relaxation's own optimum keeps every battery budget: it is an optimal journey,
         # so its cost bounds the MILP from above as tightly as from below
         ub = min(ub, float(d_from[sink]))
-    elif incumbent is not None and np.isfinite(d_from[sink]):
+    elif prune and incumbent is not None and np.isfinite(d_from[sink]):
         ub = min(ub, float(incumbent()))
     keep = d_from[src] + cost + d_to[dst] <= ub * (1 + 1e-9) + 1e-6
     cols = np.flatnonzero(keep)

@@ -68,11 +68,15 @@ class MilpRouter:
     exact = True
 
     def __init__(self, network: Network, state: HubState, *, time_limit_s: float = 60.0,
-                 incumbent: Incumbent | None = None, tables: HubTables | None = None):
+                 incumbent: Incumbent | None = None, tables: HubTables | None = None,
+                 prune: bool = True):
         self.net = network
         self.state = state
         self.time_limit_s = time_limit_s
         self.incumbent = incumbent
+        self.prune = prune
+        if not prune:
+            self.name = "milp-unpruned"
         self.incumbent_calls = 0
         self._tables = tables  # for the closed loop's docks; built on the first ask if None
         self.k = len(state.hubs)
@@ -189,7 +193,7 @@ class MilpRouter:
         rides = {m: g for m in VEHICLE_MODES if prefs.allows(m)
                  and (g := self.ride_graph(m)) is not None}
         status, cost, legs, _ = solve_layered(walk, rides, self.net, prefs,
-                                              upper_bound=upper_bound,
+                                              upper_bound=upper_bound, prune=self.prune,
                                               time_limit_s=self.time_limit_s,
                                               incumbent=None if self.incumbent is None else
                                               lambda: self._incumbent(origin, destination,

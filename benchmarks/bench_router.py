@@ -29,7 +29,13 @@ from ehubsim.hubs import HubState, load_layout
 from ehubsim.journey import Place
 from ehubsim.network import Network
 from ehubsim.preferences import Preferences
-from ehubsim.routing import MilpRouter, PaperRouter, ReducedMilpRouter, make_router
+from ehubsim.routing import (
+    MilpRouter,
+    PaperRouter,
+    ReducedMilpRouter,
+    ReducedPaperRouter,
+    make_router,
+)
 
 ROOT = Path(__file__).resolve().parent.parent
 DUBLIN = ROOT / "sumo_scenarios" / "dublin_cc"
@@ -60,14 +66,15 @@ def compare(net, od, sizes, prefs) -> None:
     """Every algorithm on the same pairs; heuristics' misses and gaps against the MILP."""
     print(f"\nall algorithms on {len(od)} pairs (median / p90 ms; heuristics: share of pairs "
           "above the MILP optimum, mean gap of those)")
-    print(f"{'hubs':>5} {'exact':>15} {'milp':>17} {'milp-reduced':>30} {'paper':>30} "
-          f"{'paper/exact':>11}")
+    print(f"{'hubs':>5} {'exact':>15} {'milp':>17} {'milp-reduced':>30} {'paper-reduced':>30} "
+          f"{'paper':>30} {'paper/exact':>11}")
     for k in sizes:
         state = HubState(load_layout(ROOT / "hub_layouts" / f"dublin_bikes_{k:03d}.yaml", net),
                          net.params)
         exact = make_router(net, state)
         routers = {"exact": exact, "milp": MilpRouter(net, state),
                    "milp-reduced": ReducedMilpRouter(net, state, tables=exact),
+                   "paper-reduced": ReducedPaperRouter(net, state, tables=exact),
                    "paper": PaperRouter(net, state, tables=exact)}
         ms = {n: [] for n in routers}
         cost = {n: [] for n in routers}
@@ -84,7 +91,7 @@ def compare(net, od, sizes, prefs) -> None:
         for name in routers:
             t = np.array(ms[name])
             cell = f"{np.median(t):.2f} / {np.percentile(t, 90):.2f}"
-            if name in ("milp-reduced", "paper"):
+            if name in ("milp-reduced", "paper-reduced", "paper"):
                 c = np.array(cost[name])
                 miss = c > opt * (1 + 1e-6)
                 gap = float(np.mean(c[miss] / opt[miss] - 1)) if miss.any() else 0.0
@@ -92,7 +99,7 @@ def compare(net, od, sizes, prefs) -> None:
             cells.append(cell)
         ratio = np.median(ms["paper"]) / np.median(ms["exact"])
         print(f"{k:>5} {cells[0]:>15} {cells[1]:>17} {cells[2]:>30} {cells[3]:>30} "
-              f"{ratio:>10.0f}x")
+              f"{cells[4]:>30} {ratio:>10.0f}x")
 
 
 def main(argv=None) -> int:

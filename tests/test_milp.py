@@ -13,7 +13,13 @@ from ehubsim.hubs import HubState, load_layout
 from ehubsim.journey import Place, Status
 from ehubsim.modes import Mode
 from ehubsim.preferences import Preferences
-from ehubsim.routing import MilpRouter, PaperRouter, ReducedMilpRouter, make_router
+from ehubsim.routing import (
+    MilpRouter,
+    PaperRouter,
+    ReducedMilpRouter,
+    ReducedPaperRouter,
+    make_router,
+)
 
 from .conftest import ROOT, build
 from .test_properties import instances
@@ -35,7 +41,7 @@ def cross_check(net, hubs, state, exact, o, d, prefs, oracle=None):
     if oracle is not None:
         oracle.recompute(want, prefs, {h.id: h for h in hubs})
     heuristics = []
-    for cls in (PaperRouter, ReducedMilpRouter):
+    for cls in (ReducedPaperRouter, ReducedMilpRouter, PaperRouter):
         j = cls(net, state, tables=exact).route(o, d, prefs)
         assert not j.exact
         if j.ok:
@@ -85,7 +91,7 @@ def test_the_range_cases_cover_the_band_where_only_the_slow_ride_fits(range_net,
 @pytest.mark.parametrize("soc", SOCS)
 def test_range_net_where_the_heuristic_reduction_fails(range_net, range_oracle, soc):
     hubs, state, exact = build(range_net, range_layout(soc))
-    want, (paper, reduced) = cross_check(range_net, hubs, state, exact, ORIG, DEST,
+    want, (paper, reduced, _) = cross_check(range_net, hubs, state, exact, ORIG, DEST,
                                          Preferences(), range_oracle)
     budget = range_net.params[Mode.EBIKE].range_m(soc)
     lo, hi = only_slow_ride_fits(range_net, range_oracle)

@@ -14,9 +14,10 @@ import enum
 from ..hubs import HubState
 from ..network import Network
 from .base import Router
+from .dijkstra import PaperRouter
 from .exact import ExactRouter
 from .milp import MilpRouter
-from .reduction import PaperRouter, ReducedMilpRouter
+from .reduction import ReducedMilpRouter, ReducedPaperRouter
 
 
 class Algorithm(str, enum.Enum):
@@ -27,6 +28,7 @@ class Algorithm(str, enum.Enum):
     MILP_UNPRUNED = "milp-unpruned"
     MILP_REDUCED = "milp-reduced"
     PAPER = "paper"
+    PAPER_REDUCED = "paper-reduced"
 
     def __str__(self) -> str:
         return self.value
@@ -54,8 +56,10 @@ def make_router(network: Network, state: HubState, *,
         return MilpRouter(network, state, prune=False)
     if algorithm is Algorithm.MILP_REDUCED:
         return ReducedMilpRouter(network, state)
+    if algorithm is Algorithm.PAPER_REDUCED:
+        return ReducedPaperRouter(network, state)
     return PaperRouter(network, state)
 
 
 __all__ = ["Algorithm", "ExactRouter", "MilpRouter", "PaperRouter", "ReducedMilpRouter",
-           "Router", "make_router"]
+           "ReducedPaperRouter", "Router", "make_router"]

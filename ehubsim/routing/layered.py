@@ -22,7 +22,8 @@ import scipy.sparse as sp
 from scipy.sparse.csgraph import dijkstra
 
 from ..errors import SolverError
-from ..journey import Status
+from ..hubs import HubState
+from ..journey import Leg, Place, Status
 from ..modes import VEHICLE_MODES, Mode
 from ..network import Network
 from ..preferences import Preferences
@@ -333,3 +334,145 @@ def new_highs() -> highspy.Highs:
             os.close(null)
     h.setOptionValue("output_flag", verbose)
     return h
+
+
+class FullGraphs:
+    """The leg graphs of the full network for one layout: one walking graph per query (with
+    its origin and destination) and one riding graph per vehicle mode (with the live stock,
+    docks and budgets), and the legs of a path through them. The MILP (``milp``) layers them;
+    the study's modified Dijkstra (``paper``) searches them as one graph."""
+
+    def __init__(self, network: Network, state: HubState):
+        self.net = network
+        self.state = state
+        self.k = len(state.hubs)
+        self.h_edge = np.array([network.edge_index[h.edge] for h in state.hubs], dtype=np.int64)
+        self.h_pos = np.array([h.pos_m for h in state.hubs], dtype=float)
+        u, v, length = network.walk_arcs()
+        pair_edge = np.array([network.walk_pair_edge[(int(a), int(b))]
+                              for a, b in zip(u, v, strict=True)], dtype=np.int64)
+        self._walk_base = (u, v, length, pair_edge)
+
+    def walk_graph(self, o: Place, d: Place) -> LayerGraph:
+        net, k = self.net, self.k
+        J = net.n_nodes
+        u, v, length, pair_edge = self._walk_base
+        hub = J + np.arange(k)
+        origin, dest = J + k, J + k + 1
+        src, dst, lens, edges = [u, v], [v, u], [length, length], [pair_edge, pair_edge]
+        he, hp = self.h_edge, self.h_pos
+        hl = net.length_m[he]
+        for a, b in ((hub, net.from_node[he]), (net.from_node[he], hub)):
+            src.append(a)
+            dst.append(b)
+            lens.append(hp)
+            edges.append(he)
+        for a, b in ((hub, net.to_node[he]), (net.to_node[he], hub)):
+            src.append(a)
+            dst.append(b)
+            lens.append(hl - hp)
+            edges.append(he)
+        extra = []  # (src, dst, length, edge) along one edge
+        for i in range(k):
+            for j in range(k):
+                if i != j and he[i] == he[j]:
+                    extra.append((hub[i], hub[j], abs(hp[i] - hp[j]), he[i]))
+        eo, ed = net.edge_index[o.edge], net.edge_index[d.edge]
+        extra += [(origin, int(net.from_node[eo]), o.pos_m, eo),
+                  (origin, int(net.to_node[eo]), net.length_m[eo] - o.pos_m, eo),
+                  (int(net.from_node[ed]), dest, d.pos_m, ed),
+                  (int(net.to_node[ed]), dest, net.length_m[ed] - d.pos_m, ed)]
+        for i in range(k):
+            if he[i] == eo:
+                extra.append((origin, hub[i], abs(hp[i] - o.pos_m), eo))
+            if he[i] == ed:
+                extra.append((hub[i], dest, abs(hp[i] - d.pos_m), ed))
+        if eo == ed:
+            extra.append((origin, dest, abs(d.pos_m - o.pos_m), eo))
+        ex = np.array(extra, dtype=float).reshape(-1, 4)
+        src.append(ex[:, 0].astype(np.int64))
+        dst.append(ex[:, 1].astype(np.int64))
+        lens.append(ex[:, 2])
+        edges.append(ex[:, 3].astype(np.int64))
+        length_all = np.concatenate(lens)
+        return LayerGraph(Mode.WALK, J + k + 2, np.concatenate(src).astype(np.int64),
+                          np.concatenate(dst).astype(np.int64),
+                          length_all / net.params[Mode.WALK].speed_mps, length_all,
+                          np.concatenate(edges).astype(np.int64), hub=hub, origin=origin,
+                          dest=dest)
+
+    def ride_graph(self, mode: Mode) -> LayerGraph | None:
+        net, k, state = self.net, self.k, self.state
+        offered = np.array([state.offers(i, mode) for i in range(k)], dtype=bool)
+        if not offered.any():
+            return None
+        E = net.n_edges
+        graph, lgraph = net.ride_graph(mode), net.ride_length_graph(mode)
+        coo = graph.tocoo()  # row-major: the data stay in arc order
+        speed = net.ride_speed_mps(mode)
+        via_m, via_s = net.via(mode)
+        indptr, pred, arc = net.in_arcs(mode)
+        budget = np.array([net.params[mode].range_m(s) if s >= 0 else 0.0
+                           for s in state.best_soc[mode]])
+        pick = offered & (state.best_soc[mode] >= 0) & (budget > 0)
+        drop = offered & (state.free_docks[mode] > 0)
+        dep = np.where(pick, E + np.arange(k), -1)
+        arr = np.where(drop, E + k + np.arange(k), -1)
+        src, dst, tim, lens, edges = [coo.row], [coo.col], [coo.data], [lgraph.data], \
+            [coo.col]
+        he, hp = self.h_edge, self.h_pos
+        extra = []
+        for a in np.flatnonzero(pick):
+            ea = int(he[a])
+            rest = net.length_m[ea] - hp[a]
+            extra.append((dep[a], ea, rest / speed[ea], rest, ea))
+        for b in np.flatnonzero(drop):  # across the junction and on to the hub's position
+            eb = int(he[b])
+            for n in range(indptr[eb], indptr[eb + 1]):
+                extra.append((int(pred[n]), arr[b], via_s[arc[n]] + hp[b] / speed[eb],
+                              via_m[arc[n]] + hp[b], eb))
+        for a in np.flatnonzero(pick):
+            for b in np.flatnonzero(drop):
+                if a != b and he[a] == he[b] and hp[b] >= hp[a]:
+                    d = hp[b] - hp[a]
+                    extra.append((dep[a], arr[b], d / speed[he[a]], d, he[a]))
+        ex = np.array(extra, dtype=float).reshape(-1, 5)
+        src.append(ex[:, 0].astype(np.int64))
+        dst.append(ex[:, 1].astype(np.int64))
+        tim.append(ex[:, 2])
+        lens.append(ex[:, 3])
+        edges.append(ex[:, 4].astype(np.int64))
+        return LayerGraph(mode, E + 2 * k, np.concatenate(src).astype(np.int64),
+                          np.concatenate(dst).astype(np.int64), np.concatenate(tim),
+                          np.concatenate(lens), np.concatenate(edges).astype(np.int64),
+                          dep=dep, arr=arr, budget_m=budget)
+
+    def legs(self, legs, origin: Place, destination: Place) -> list[Leg]:
+        """Legs from [(LayerGraph, [arc indices in travel order])] in journey order."""
+        out = []
+        ids = self.net.edge_ids
+        hub_ids = [h.id for h in self.state.hubs]
+        k = self.k
+        for graph, arcs in legs:
+            arcs = np.array(arcs)
+            seq = [int(e) for e in graph.edge[arcs]]
+            edges = [e for n, e in enumerate(seq) if n == 0 or e != seq[n - 1]]
+            dist = float(graph.length_m[arcs].sum())
+            secs = float(graph.time_s[arcs].sum())
+            first, last = int(graph.src[arcs[0]]), int(graph.dst[arcs[-1]])
+            if graph.mode is Mode.WALK:
+                base = graph.hub[0] if k else graph.origin
+                fh = None if first == graph.origin else hub_ids[first - base]
+                th = None if last == graph.dest else hub_ids[last - base]
+                fp = origin.pos_m if fh is None else self.h_pos[first - base]
+                tp = destination.pos_m if th is None else self.h_pos[last - base]
+                out.append(Leg(Mode.WALK, tuple(ids[e] for e in edges), float(fp), float(tp),
+                               dist, secs, 0.0, fh, th))
+            else:
+                a = int(np.flatnonzero(graph.dep == first)[0])
+                b = int(np.flatnonzero(graph.arr == last)[0])
+                out.append(Leg(graph.mode, tuple(ids[e] for e in edges), float(self.h_pos[a]),
+                               float(self.h_pos[b]), dist, secs,
+                               self.net.params[graph.mode].energy_wh(dist), hub_ids[a],
+                               hub_ids[b]))
+        return out

@@ -7,7 +7,8 @@ where a hub is passed by a leg that does not stop there.
 
 * :class:`ReducedMilpRouter` (``--algorithm milp-reduced``): the MILP of :mod:`.milp` on the
   reduced graph.
-* :class:`PaperRouter` (``--algorithm paper``): the study's modified Dijkstra, as published: a
+* :class:`ReducedPaperRouter` (``--algorithm paper-reduced``): the study's modified Dijkstra
+  (published on the full graph: ``paper``, :mod:`.dijkstra`) run on the reduced graph: a
   heap of (cost, node, mode, transitions, energy per mode, path) starting at (0, origin, walk,
   0, -); pop the cheapest; at the destination return; skip a node already visited, else mark
   the node (the node alone, not node and mode) visited; for every neighbour and every mode
@@ -219,10 +220,11 @@ class ReducedMilpRouter(_OnTables):
         return _journey(self.name, g.legs(pieces), self.net, prefs, t0)
 
 
-class PaperRouter(_OnTables):
-    """The study's modified Dijkstra on its reduced graph. A heuristic: see the module."""
+class ReducedPaperRouter(_OnTables):
+    """The study's modified Dijkstra on its reduced graph (``paper-reduced``; the published
+    algorithm on the full graph is ``paper``, :mod:`.dijkstra`). A heuristic: see the module."""
 
-    name = "paper"
+    name = "paper-reduced"
 
     def route(self, origin: Place, destination: Place, prefs: Preferences) -> Journey:
         t0 = time.perf_counter()

@@ -13,6 +13,7 @@ charge changes; e-car tables when live speeds change. Legs are rebuilt from the 
 
 from __future__ import annotations
 
+import contextlib
 import heapq
 import itertools
 import math
@@ -377,25 +378,34 @@ class HubTables:
                 or multiprocessing.current_process().daemon:
             return  # without fork (Windows), or in a daemonic process, it stays here
         if self._pool is None:
-            # fork: the worker only runs scipy on the arrays it is sent (never SUMO)
-            self._pool = multiprocessing.get_context("fork").Pool(1, initializer=_as_worker)
+            self._pool = _Prefetcher()
+        if self._prefetched is not None:  # an answer nobody took: drain it, keep in step
+            self._take_prefetched(None, None)
         graph = self.net.ride_graph(Mode.ECAR)
-        job = self._pool.apply_async(_distances, (graph.indptr, graph.indices, arc_times,
-                                                  table.src_edges))
-        self._prefetched = (np.array(arc_times, dtype=float), table.src_edges, job)
+        if not self._pool.submit(graph.indptr, graph.indices, arc_times, table.src_edges):
+            self.close()  # the worker is gone: grow them here from now on
+            return
+        self._prefetched = (np.array(arc_times, dtype=float), table.src_edges)
 
     def _take_prefetched(self, graph, src_edges):
         pre, self._prefetched = self._prefetched, None
-        if pre is None or not np.array_equal(pre[0], graph.data) \
+        if pre is None or self._pool is None:
+            return None
+        grown = self._pool.result()
+        if grown is None:
+            self.close()
+            return None
+        if graph is None or not np.array_equal(pre[0], graph.data) \
                 or not np.array_equal(pre[1], src_edges):
             return None
-        return pre[2].get()
+        return grown
 
     def close(self) -> None:
         """Stop the prefetch worker, if one was started."""
         if self._pool is not None:
-            self._pool.terminate()
+            self._pool.close()
             self._pool = None
+        self._prefetched = None
 
     # ---------------------------------------------------------------- freshness
     def refresh(self) -> None:
@@ -445,6 +455,53 @@ class HubTables:
         return Leg(mode, tuple(net.edge_ids[e] for e in path), float(self.h_pos[a]),
                    float(self.h_pos[b]), metres, float(time_s),
                    net.params[mode].energy_wh(metres), self.hub_ids[a], self.hub_ids[b])
+
+
+class _Prefetcher:
+    """One forked process that runs scipy's Dijkstra on the arrays it is sent, answering in
+    order over a pipe (no Pool: its handler threads can deadlock a terminate when the worker
+    has died). The worker never touches SUMO. A worker that died or does not answer within
+    ``timeout_s`` is reported as None, and the tables grow their trees in this process."""
+
+    def __init__(self, timeout_s: float = 120.0):
+        ctx = multiprocessing.get_context("fork")
+        self.timeout_s = timeout_s
+        self.conn, child = ctx.Pipe()
+        self.proc = ctx.Process(target=_serve, args=(child,), daemon=True)
+        self.proc.start()
+        child.close()
+
+    def submit(self, *args) -> bool:
+        try:
+            self.conn.send(args)
+            return True
+        except (OSError, EOFError):
+            return False
+
+    def result(self):
+        try:
+            if self.conn.poll(self.timeout_s):
+                return self.conn.recv()
+        except (OSError, EOFError):
+            pass
+        return None
+
+    def close(self) -> None:
+        with contextlib.suppress(OSError):
+            self.conn.close()
+        if self.proc.is_alive():
+            self.proc.kill()
+        self.proc.join(5)
+
+
+def _serve(conn) -> None:
+    _as_worker()
+    while True:
+        try:
+            args = conn.recv()
+        except (EOFError, OSError):
+            return
+        conn.send(_distances(*args))
 
 
 def _as_worker() -> None:

@@ -163,3 +163,20 @@ def test_walking_on_through_a_hub_at_an_edge_end_is_one_valid_walk(grid_net, gri
     prefs = Preferences(max_transitions=0)
     cross_check(grid_net, hubs, state, exact, Place("-x00", 0.0), Place("-x02", 0.0), prefs,
                 grid_oracle)
+
+
+@pytest.mark.parametrize("algorithm", ["milp-unpruned", "milp-cbc", "milp-unpruned-cbc"])
+def test_the_unpruned_model_and_cbc_find_the_same_optimum(grid_net, grid_oracle, algorithm):
+    """The study's set-up (every arc kept; CBC as its open solver) solves the same model."""
+    rng = np.random.default_rng(7)
+    hubs, state, exact = build(grid_net, random_layout(grid_net, rng, 4))
+    router = make_router(grid_net, state, algorithm=algorithm)
+    assert router.name == algorithm
+    for _ in range(3):
+        o, d = random_place(grid_net, rng), random_place(grid_net, rng)
+        prefs = Preferences(max_transitions=2)
+        want, got = exact.route(o, d, prefs), router.route(o, d, prefs)
+        assert got.status is want.status
+        if want.ok:
+            assert math.isclose(got.cost, want.cost, rel_tol=REL, abs_tol=ABS)
+            grid_oracle.recompute(got, prefs, {h.id: h for h in hubs})

@@ -204,3 +204,16 @@ def test_fleet_scale_soc_and_modes_change_the_layout(grid_net):
     assert west["escooter"]["docks"] == 5  # from the hub's largest mode
     only = layout_doc(DATA / "grid_hubs.yaml", {"modes": ["escooter"]}, grid_net)
     assert all(set(h["modes"]) == {"escooter"} for h in only["hubs"])
+
+
+def test_a_speed_snapshot_from_sumo_feeds_the_static_routing(tmp_path):
+    """speeds: {sumocfg, at_s} runs that configuration's traffic in SUMO to at_s and routes on
+    its edge speeds (the grid has no traffic: every edge at its limit, as free flow)."""
+    cfg = ROOT / "tests" / "scenarios" / "grid.sumocfg"
+    doc = static_doc(tmp_path, factors={"layout": ["grid_hubs.yaml"],
+                                        "speeds": ["free", {"sumocfg": str(cfg), "at_s": 30}]},
+                     baseline={"speeds": "free"}, seeds=1)
+    done = run_study(load_study(write_study(tmp_path, doc)), serial=True)
+    assert not done.failed and len(done.records) == 2
+    free, snap = (r["metrics"] for r in done.records)
+    assert free["cost_mean"] == pytest.approx(snap["cost_mean"])

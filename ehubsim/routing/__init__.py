@@ -26,6 +26,8 @@ class Algorithm(str, enum.Enum):
     EXACT = "exact"
     MILP = "milp"
     MILP_UNPRUNED = "milp-unpruned"
+    MILP_CBC = "milp-cbc"
+    MILP_UNPRUNED_CBC = "milp-unpruned-cbc"
     MILP_REDUCED = "milp-reduced"
     PAPER = "paper"
     PAPER_REDUCED = "paper-reduced"
@@ -54,6 +56,9 @@ def make_router(network: Network, state: HubState, *,
         return MilpRouter(network, state, incumbent=incumbent, tables=reduced.tables)
     if algorithm is Algorithm.MILP_UNPRUNED:  # as the study solved it: every arc, no bound
         return MilpRouter(network, state, prune=False)
+    if algorithm in (Algorithm.MILP_CBC, Algorithm.MILP_UNPRUNED_CBC):  # the study's CBC
+        return MilpRouter(network, state, prune=algorithm is Algorithm.MILP_CBC,
+                          solver="cbc")
     if algorithm is Algorithm.MILP_REDUCED:
         return ReducedMilpRouter(network, state)
     if algorithm is Algorithm.PAPER_REDUCED:

@@ -126,13 +126,15 @@ def _flow_path(used, src, dst, origin: int, sink: int) -> list[int]:
 
 def solve_layered(walk: LayerGraph, rides: dict[Mode, LayerGraph], net: Network,
                   prefs: Preferences, *, upper_bound: float = INF, time_limit_s: float = 60.0,
-                  incumbent=None, prune: bool = True):
+                  incumbent=None, prune: bool = True, solver: str = "highs"):
     """Solve the layered MILP; returns (status, cost, legs as arc paths, solve info).
 
     ``legs`` is a list of (LayerGraph, [arc indices in travel order]) in journey order.
     ``incumbent()``, called only when the relaxation's optimum breaks a battery budget, gives
     the cost of some feasible journey: a tighter upper bound than walking. ``prune=False``
-    keeps every arc (no bound is applied): the model as the study solved it, for timing."""
+    keeps every arc (no bound is applied): the model as the study solved it, for timing.
+    ``solver="cbc"`` solves the same model with COIN-OR CBC (the binary PuLP ships), read from
+    the MPS file HiGHS writes, for the study's solver comparison."""
     L = prefs.max_transitions + 1
     modes = [m for m in VEHICLE_MODES if m in rides and prefs.allows(m)]
     copies: list[tuple[int, LayerGraph]] = []
@@ -289,17 +291,22 @@ def solve_layered(walk: LayerGraph, rides: dict[Mode, LayerGraph], net: Network,
     h.setOptionValue("threads", 1)
     if h.passModel(lp) != highspy.HighsStatus.kOk:
         raise SolverError("HiGHS rejected the model")
-    h.run()
-    model_status = h.getModelStatus()
-    status = _STATUS.get(model_status)
     info = {"columns": n_cols, "columns_before_bounds": int(keep.size), "rows": r,
-            "upper_bound": ub, "relaxed_lower_bound": float(d_from[sink])}
-    if status is None:
-        raise SolverError(f"HiGHS: {h.modelStatusToString(model_status)}")
-    if status is not Status.OK:
-        return status, INF, [], info
-    x = np.asarray(h.getSolution().col_value) > 0.5
-    objective = float(h.getInfo().objective_function_value)
+            "upper_bound": ub, "relaxed_lower_bound": float(d_from[sink]), "solver": solver}
+    if solver == "cbc":
+        status, objective, x = _solve_cbc(h, n_cols, time_limit_s)
+        if status is not Status.OK:
+            return status, INF, [], info
+    else:
+        h.run()
+        model_status = h.getModelStatus()
+        status = _STATUS.get(model_status)
+        if status is None:
+            raise SolverError(f"HiGHS: {h.modelStatusToString(model_status)}")
+        if status is not Status.OK:
+            return status, INF, [], info
+        x = np.asarray(h.getSolution().col_value) > 0.5
+        objective = float(h.getInfo().objective_function_value)
     path = _flow_path(np.flatnonzero(x), src, dst, origin_row, sink)
     legs, current = [], None
     for c in path:
@@ -314,6 +321,42 @@ def solve_layered(walk: LayerGraph, rides: dict[Mode, LayerGraph], net: Network,
             legs.append(current)
         current[2].append(arc)
     return status, objective, [(g, arcs) for _, g, arcs in legs], info
+
+
+def _solve_cbc(h: highspy.Highs, n_cols: int, time_limit_s: float):
+    """(status, objective, x > 0.5) of the model in ``h`` solved by CBC."""
+    import subprocess
+    import tempfile
+
+    try:  # the CBC binary PuLP installs with its "cbc" extra
+        import cbcbox
+    except ImportError:
+        raise SolverError("CBC needs pulp[cbc] (pip install 'pulp[cbc]')") from None
+    cbc = cbcbox.cbc_bin_path()
+    with tempfile.TemporaryDirectory() as tmp:
+        mps, sol = os.path.join(tmp, "model.mps"), os.path.join(tmp, "model.sol")
+        h.writeModel(mps)
+        try:
+            subprocess.run([cbc, mps, "-sec", str(time_limit_s), "-ratio", "1e-9", "-solve",
+                            "-solution", sol], capture_output=True, check=False,
+                           timeout=time_limit_s + 60)
+        except (OSError, subprocess.TimeoutExpired) as exc:
+            raise SolverError(f"CBC did not run: {exc}") from None
+        if not os.path.isfile(sol):
+            raise SolverError("CBC wrote no solution")
+        with open(sol) as fh:
+            head = fh.readline()
+            values = np.zeros(n_cols)
+            for line in fh:
+                parts = line.split()
+                if len(parts) >= 3 and parts[1].startswith("c"):
+                    values[int(parts[1][1:])] = float(parts[2])
+    first = head.lower()
+    if first.startswith("optimal"):
+        return Status.OK, float(head.rsplit(maxsplit=1)[-1]), values > 0.5
+    if "infeasible" in first:
+        return Status.NO_JOURNEY, INF, None
+    return Status.TIME_LIMIT, INF, None
 
 
 def new_highs() -> highspy.Highs:

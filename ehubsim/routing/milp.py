@@ -69,14 +69,15 @@ class MilpRouter:
 
     def __init__(self, network: Network, state: HubState, *, time_limit_s: float = 60.0,
                  incumbent: Incumbent | None = None, tables: HubTables | None = None,
-                 prune: bool = True):
+                 prune: bool = True, solver: str = "highs"):
         self.net = network
         self.state = state
         self.time_limit_s = time_limit_s
         self.incumbent = incumbent
         self.prune = prune
-        if not prune:
-            self.name = "milp-unpruned"
+        self.solver = solver
+        self.name = "milp" + ("" if prune else "-unpruned") + ("" if solver == "highs" else
+                                                                f"-{solver}")
         self.incumbent_calls = 0
         self._tables = tables  # for the closed loop's docks; built on the first ask if None
         self.graphs = FullGraphs(network, state)
@@ -93,6 +94,7 @@ class MilpRouter:
                  and (g := self.graphs.ride_graph(m)) is not None}
         status, cost, legs, _ = solve_layered(walk, rides, self.net, prefs,
                                               upper_bound=upper_bound, prune=self.prune,
+                                              solver=self.solver,
                                               time_limit_s=self.time_limit_s,
                                               incumbent=None if self.incumbent is None else
                                               lambda: self._incumbent(origin, destination,
@@ -100,6 +102,7 @@ class MilpRouter:
         if status is Status.NO_JOURNEY:
             # a bound below the optimum (a wrong incumbent) would make it infeasible: re-solve
             status, cost, legs, _ = solve_layered(walk, rides, self.net, prefs,
+                                                  solver=self.solver,
                                                   time_limit_s=self.time_limit_s)
         ms = (time.perf_counter() - t0) * 1e3
         if status is not Status.OK:

@@ -1,19 +1,20 @@
 # The study's MILP timing experiment (paper Fig. "execution times ... OG and RG, 20 and 50
 # hubs"): the MILP on the original graph as the study solved it (every arc, no bound), the same
-# MILP with ehubsim's exact bound-based pruning, and the MILP on the reduced graph. A sample of
-# the O-D pairs: the unpruned model takes up to HiGHS's 60 s limit per pair. T_max = 2 (walk,
+# MILP with ehubsim's exact bound-based pruning, and the MILP on the reduced graph, with HiGHS
+# and (unpruned) with COIN-OR CBC, the study's open solver (bundled with PuLP). A sample of
+# the O-D pairs: the unpruned model takes tens of seconds per pair, up to the 60 s limit. T_max = 2 (walk,
 # one ride, walk) keeps the unpruned model small enough to solve.
 name: milp_time
 kind: static
 base:
   net: ../../sumo_scenarios/dublin_cc/dcc.net.xml.gz
   od: ../../sumo_scenarios/dublin_cc/od_pairs.csv
-  sample: 20
+  sample: 10
 factors:
   layout: [../../hub_layouts/dublin_bikes_020.yaml, ../../hub_layouts/dublin_bikes_050.yaml]
   modes: [all]
   max_transitions: [2]
-  algorithm: [milp-unpruned, milp, milp-reduced]
+  algorithm: [milp-unpruned, milp-unpruned-cbc, milp, milp-reduced]
 seeds: 1
 baseline: {layout: dublin_bikes_020, algorithm: milp}
 output: ../../out/studies/milp_time

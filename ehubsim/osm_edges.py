@@ -1,6 +1,6 @@
 """Convert an osmnx edge list (CSV with WKT geometry) into a SUMO network with netconvert.
 
-    ehubsim build-net ../shared/data/dublin/dcc_osm_edges.csv \
+    ehubsim build-net sumo_scenarios/dublin_cc/source/dcc_osm_edges.csv \
         sumo_scenarios/dublin_cc/dcc.net.xml.gz
 
 Each CSV row is one directed edge u -> v (osmnx writes both directions of a two-way street, with

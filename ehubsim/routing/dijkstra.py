@@ -34,7 +34,7 @@ from ..preferences import Preferences
 from ._legs import change_time_s
 from .base import invalid_query
 from .layered import FullGraphs, LayerGraph
-from .tables import HubTables
+from .tables import HubTables, TablesOnDemand
 
 
 def _walk_only(walk: LayerGraph, alpha: float):
@@ -68,7 +68,7 @@ def _adjacency(g: LayerGraph):
         g.length_m.tolist()
 
 
-class PaperRouter:
+class PaperRouter(TablesOnDemand):
     """The study's modified Dijkstra on the full graph. A heuristic: see the module."""
 
     name = "paper"
@@ -209,16 +209,3 @@ class PaperRouter:
             change_time_s(net, x.mode, y.mode) for x, y in itertools.pairwise(out))
         return Journey(Status.OK, tuple(out), cost, travel, self.name, False,
                        (time.perf_counter() - t0) * 1e3, reason="heuristic: may miss the optimum")
-
-    # ------------------------------------------------------------ closed loop
-    def nearest_dock(self, mode: Mode, hub: int, soc: float) -> Leg | None:
-        if self._tables is None:
-            self._tables = HubTables(self.net, self.state)
-        return self._tables.nearest_dock(mode, hub, soc)
-
-    def prefetch_car_times(self, arc_times: np.ndarray) -> None:
-        """Nothing to grow ahead."""
-
-    def close(self) -> None:
-        if self._tables is not None:
-            self._tables.close()

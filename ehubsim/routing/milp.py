@@ -43,24 +43,22 @@ import math
 import time
 from collections.abc import Callable
 
-import numpy as np
-
 from ..hubs import HubState
-from ..journey import Journey, Leg, Place, Status
-from ..modes import VEHICLE_MODES, Mode
+from ..journey import Journey, Place, Status
+from ..modes import VEHICLE_MODES
 from ..network import Network
 from ..preferences import Preferences
 from ._legs import change_time_s
 from .base import invalid_query
 from .layered import FullGraphs, solve_layered
-from .tables import HubTables
+from .tables import HubTables, TablesOnDemand
 
 INF = math.inf
 #: an incumbent: the cost of some feasible journey for (origin, destination, prefs), or inf
 Incumbent = Callable[[Place, Place, Preferences], float]
 
 
-class MilpRouter:
+class MilpRouter(TablesOnDemand):
     """The model solved as a MILP with HiGHS on the full network: an exact, independent check
     of the exact router, and the place to add constraints (money, energy objectives)."""
 
@@ -117,18 +115,3 @@ class MilpRouter:
     def _incumbent(self, origin: Place, destination: Place, prefs: Preferences) -> float:
         self.incumbent_calls += 1
         return self.incumbent(origin, destination, prefs)
-
-    # ------------------------------------------------------- closed loop
-    def nearest_dock(self, mode: Mode, hub: int, soc: float) -> Leg | None:
-        """As :meth:`HubTables.nearest_dock` (the fastest ride to a free dock in range); the
-        tables are built on the first call."""
-        if self._tables is None:
-            self._tables = HubTables(self.net, self.state)
-        return self._tables.nearest_dock(mode, hub, soc)
-
-    def prefetch_car_times(self, arc_times: np.ndarray) -> None:
-        """Nothing to grow ahead: each query builds its own graphs."""
-
-    def close(self) -> None:
-        if self._tables is not None:
-            self._tables.close()

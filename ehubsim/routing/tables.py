@@ -457,6 +457,28 @@ class HubTables:
                    net.params[mode].energy_wh(metres), self.hub_ids[a], self.hub_ids[b])
 
 
+class TablesOnDemand:
+    """The closed loop's calls for a router that does not use the hub tables itself (the
+    MILP, the full-graph Dijkstra): ``nearest_dock`` builds them on its first call."""
+
+    net: Network
+    state: HubState
+    _tables: HubTables | None = None
+
+    def nearest_dock(self, mode: Mode, hub: int, soc: float) -> Leg | None:
+        """As :meth:`HubTables.nearest_dock`: the fastest ride to a free dock in range."""
+        if self._tables is None:
+            self._tables = HubTables(self.net, self.state)
+        return self._tables.nearest_dock(mode, hub, soc)
+
+    def prefetch_car_times(self, arc_times: np.ndarray) -> None:
+        """Nothing to grow ahead: each query builds its own graphs."""
+
+    def close(self) -> None:
+        if self._tables is not None:
+            self._tables.close()
+
+
 class _Prefetcher:
     """One forked process that runs scipy's Dijkstra on the arrays it is sent, answering in
     order over a pipe (no Pool: its handler threads can deadlock a terminate when the worker

@@ -196,7 +196,7 @@ def _plots(study: Study, summ: list[dict], records: list[dict]) -> list[Path]:
         files.append(path)
     shares = [m for m in dict.fromkeys(r["metric"] for r in summ) if m.startswith("share_")]
     if shares:
-        fig, ax = plt.subplots(figsize=(max(6.4, 0.5 * len(study.cells) + 2), 4.4), dpi=110)
+        fig, ax = plt.subplots(figsize=(max(6.4, 0.35 * len(study.cells) + 3), 5.0), dpi=110)
         bottom = np.zeros(len(study.cells))
         for m in shares:
             vals = np.array([next((r["mean"] for r in summ if r["cell"] == c.label
@@ -207,8 +207,11 @@ def _plots(study: Study, summ: list[dict], records: list[dict]) -> list[Path]:
                    label=m.removeprefix("share_").replace("_", " + ").replace(
                        "walk + only", "walk only"))
             bottom += vals
+        varying = [f for f in study.factors
+                   if len({c.level_text(f) for c in study.cells}) > 1] or list(study.factors)
         ax.set_xticks(range(len(study.cells)),
-                      [c.label.replace(" ", "\n") for c in study.cells], fontsize=6)
+                      [" ".join(c.level_text(f) for f in varying) for c in study.cells],
+                      fontsize=7, rotation=90)
         ax.set_ylabel("share of journeys")
         ax.set_ylim(0, 1.0)
         ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.0, 1.0))

@@ -181,12 +181,12 @@ def cmd_study(args) -> int:
 
 def _print_summary(scenario, s: dict) -> None:
     outcome = s.get("outcome", "error")
-    print(f"{scenario.path.name}: {outcome}; {s['travellers']} travellers, {s['completed']} "
+    print(f"{scenario.path.name} (run {outcome}): {s['travellers']} travellers, {s['completed']} "
           f"completed ({(s['completion_rate'] or 0):.1%}), {s['failed']} failed, "
           f"{s['teleported']} teleported; {s.get('replans', 0)} replans, "
           f"{s.get('stockouts', 0)} stock-outs, {s.get('full_dock_events', 0)} full docks")
-    if outcome != "completed":
-        print(f"  {s.get('reason', '')}")
+    if s.get("reason"):
+        print(f"  {s['reason']}")
     p, r = s["planned_travel_time_s"]["median"], s["realised_travel_time_s"]["median"]
     if p and r:
         print(f"  median travel time planned {p / 60:.1f} min, realised {r / 60:.1f} min")

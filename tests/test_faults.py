@@ -178,4 +178,4 @@ def test_a_default_scenario_run_is_a_subprocess_that_prints_its_outcome(tmp_path
                            str(scenario(tmp_path).path), "--no-progress"],
                           capture_output=True, text=True, timeout=300, check=False)
     assert done.returncode == 0, done.stderr
-    assert "completed; 4 travellers" in done.stdout
+    assert "(run completed): 4 travellers, 4 completed" in done.stdout

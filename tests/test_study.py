@@ -217,3 +217,22 @@ def test_a_speed_snapshot_from_sumo_feeds_the_static_routing(tmp_path):
     assert not done.failed and len(done.records) == 2
     free, snap = (r["metrics"] for r in done.records)
     assert free["cost_mean"] == pytest.approx(snap["cost_mean"])
+
+
+def test_a_study_sent_to_an_existing_scheduler_gives_the_same_results(tmp_path):
+    """--scheduler ADDRESS: the study goes to a scheduler it did not start (here one of this
+    process's own, with two worker processes)."""
+    import dask
+    from dask.distributed import LocalCluster
+
+    doc = static_doc(tmp_path)
+    serial = load_study(write_study(tmp_path, {**doc, "output": "serial"}))
+    remote = load_study(write_study(tmp_path, {**doc, "output": "remote"}, "remote.yaml"))
+    run_study(serial, serial=True)
+    with dask.config.set({"distributed.worker.daemon": False}), \
+            LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
+                         dashboard_address=None) as cluster:
+        assert main(["study", str(remote.path), "--scheduler", cluster.scheduler_address,
+                     "--no-progress"]) == 0
+    assert (serial.output / "results.csv").read_text() == \
+        (remote.output / "results.csv").read_text()

@@ -67,6 +67,23 @@ def _parser() -> argparse.ArgumentParser:
                     help="LocalCluster worker processes (default: one per core)")
     st.add_argument("--serial", action="store_true", help="run in this process, no Dask")
     st.add_argument("--no-progress", action="store_true", help="no progress bar")
+    od = sub.add_parser("od", help="draw O-D pairs on a net, or check an O-D file against it")
+    odsub = od.add_subparsers(dest="od_command", required=True)
+    sample = odsub.add_parser("sample", help="walkable O-D pairs, as many per distance band")
+    sample.add_argument("net")
+    sample.add_argument("-n", type=int, default=500, help="pairs (default 500)")
+    sample.add_argument("--seed", type=int, default=0)
+    sample.add_argument("--bands", help="straight-line bands in metres, e.g. 0-500,500-1500,"
+                        "1500- (default: the Dublin scenario's 300-1000,...,3500-)")
+    sample.add_argument("-o", "--out", required=True, help="O-D CSV to write")
+    check = odsub.add_parser("check", help="list the rows of an O-D file that cannot be walked")
+    check.add_argument("net")
+    check.add_argument("od")
+    si = sub.add_parser("sites", help="the edges where a hub with these modes may stand")
+    si.add_argument("net")
+    si.add_argument("--modes", default="", help="vehicle modes, comma-separated (ebike,ecar)")
+    si.add_argument("-o", "--out", help="CSV of the edges (edge, length, x, y, lon, lat)")
+    si.add_argument("--geojson", help="GeoJSON of the edges' shapes, in lon/lat")
     b = sub.add_parser("build-net", help="convert an osmnx edge-list CSV into a SUMO network")
     b.add_argument("csv", help="edge list (u, v, key, highway, lanes, maxspeed, geometry, ...)")
     b.add_argument("out", help="output .net.xml or .net.xml.gz")
@@ -163,6 +180,45 @@ def cmd_run(args) -> int:
     return 0
 
 
+def cmd_od(args) -> int:
+    import numpy as np
+
+    from . import tools
+
+    net = Network(args.net)
+    if args.od_command == "sample":
+        bands = tools.parse_bands(args.bands) if args.bands else tools.DEFAULT_BANDS
+        rows = tools.sample_od(net, args.n, np.random.default_rng(args.seed), bands)
+        out = _output_file(args.out, [args.net])
+        out.close()
+        tools.write_od(Path(args.out), rows)
+        print(f"wrote {len(rows)} O-D pairs ({len(bands)} bands, seed {args.seed}) to "
+              f"{args.out}")
+        return 0
+    bad = tools.check_od(net, args.od)
+    for rid, reason in bad:
+        print(f"{rid}: {reason}")
+    print(f"{args.od}: {len(bad)} rows cannot be walked" if bad else
+          f"{args.od}: every row can be walked")
+    return 1 if bad else 0
+
+
+def cmd_sites(args) -> int:
+    from . import tools
+    from .modes import Mode
+
+    net = Network(args.net)
+    modes = [Mode.parse(m.strip(), field="--modes") for m in args.modes.split(",")
+             if m.strip()]
+    edges = tools.sites(net, modes)
+    tools.write_sites(net, edges, args.out, args.geojson)
+    what = ", ".join(str(m) for m in modes) or "walking"
+    print(f"{len(edges)} of {net.n_edges} edges may hold a hub with {what}"
+          + (f" -> {args.out}" if args.out else "")
+          + (f", {args.geojson}" if args.geojson else ""))
+    return 0
+
+
 def cmd_study(args) -> int:
     from .study import load_study, run_study
 
@@ -218,6 +274,10 @@ def main(argv: list[str] | None = None) -> int:
             return cmd_run(args)
         if args.command == "study":
             return cmd_study(args)
+        if args.command == "od":
+            return cmd_od(args)
+        if args.command == "sites":
+            return cmd_sites(args)
         if args.command == "build-net":
             from .osm_edges import build_net
 

@@ -318,6 +318,18 @@ class Network:
         x, y = self._net.convertLonLat2XY(lon, lat)
         return float(x), float(y)
 
+    def xy_to_lonlat(self, x: float, y: float) -> tuple[float, float]:
+        """Longitude and latitude of a network point (the net must have a projection)."""
+        if not self.has_geo:
+            raise NetworkError("the network has no geo projection", file=self.path,
+                               field="location.projParameter", value="!")
+        lon, lat = self._net.convertXY2LonLat(x, y)
+        return float(lon), float(lat)
+
+    def edge_shape(self, edge: int) -> np.ndarray:
+        """(n, 2) network coordinates of an edge's shape."""
+        return np.asarray(self._net.getEdge(self.edge_ids[edge]).getShape(), dtype=float)[:, :2]
+
     def _segment_table(self):
         if self._segments is None:
             rows = []

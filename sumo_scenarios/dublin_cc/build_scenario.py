@@ -25,6 +25,7 @@ import yaml
 from ehubsim.modes import Mode
 from ehubsim.network import Network
 from ehubsim.osm_edges import build_net, strip_header
+from ehubsim.tools import DEFAULT_BANDS, sample_od
 
 HERE = Path(__file__).resolve().parent
 ROOT = HERE.parent.parent
@@ -108,22 +109,7 @@ def write_layout(path: Path, hubs: list[dict], header: str) -> None:
 def od_pairs(net: Network, rng, n=500) -> list[tuple]:
     """n O-D pairs on walkable edges, 100 in each straight-line band 0.3-1, 1-1.5, 1.5-2.5,
     2.5-3.5 and over 3.5 km, so that trip lengths vary as in the study."""
-    bands = [(300, 1000), (1000, 1500), (1500, 2500), (2500, 3500), (3500, 1e9)]
-    idx = np.flatnonzero(net.main_component[Mode.WALK])
-    a, b = net.edge_endpoints_xy()
-    mid = (a + b) / 2
-    need = {i: n // len(bands) for i in range(len(bands))}
-    out = []
-    while any(need.values()):
-        o, d = (int(x) for x in rng.choice(idx, 2, replace=False))
-        dist = math.dist(mid[o], mid[d])
-        band = next((i for i, (lo, hi) in enumerate(bands) if lo <= dist < hi), None)
-        if band is None or not need[band]:
-            continue
-        need[band] -= 1
-        out.append((net.edge_ids[o], net.edge_ids[d], round(net.length_m[o] / 2, 2),
-                    round(net.length_m[d] / 2, 2)))
-    return [(f"od{i:03d}", *row) for i, row in enumerate(out)]
+    return sample_od(net, n, rng, DEFAULT_BANDS)
 
 
 def main(argv=None) -> int:

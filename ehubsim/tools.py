@@ -1,0 +1,125 @@
+"""Preparing inputs: O-D pairs drawn on a net's walking network, checked against it, and the
+edges where a hub with given modes may stand (``ehubsim od sample | od check``, ``ehubsim
+sites``)."""
+
+from __future__ import annotations
+
+import csv
+import json
+import math
+from collections.abc import Sequence
+from pathlib import Path
+
+import numpy as np
+
+from .demand import read_od
+from .errors import InputError
+from .modes import Mode
+from .network import Network
+
+#: the Dublin scenario's straight-line bands (m): trip lengths vary as in the study
+DEFAULT_BANDS = ((300.0, 1000.0), (1000.0, 1500.0), (1500.0, 2500.0), (2500.0, 3500.0),
+                 (3500.0, math.inf))
+
+
+def parse_bands(text: str) -> tuple[tuple[float, float], ...]:
+    """``0-500,500-1500,1500-`` -> ((0, 500), (500, 1500), (1500, inf)), metres."""
+    out = []
+    for part in text.split(","):
+        lo, sep, hi = part.strip().partition("-")
+        try:
+            a, b = float(lo), (float(hi) if hi.strip() else math.inf)
+        except ValueError:
+            a = b = math.nan
+        if not sep or not (0 <= a < b):
+            raise InputError("bands are LOW-HIGH metres, comma-separated (HIGH may be empty)",
+                             field="--bands", value=part)
+        out.append((a, b))
+    return tuple(out)
+
+
+def sample_od(net: Network, n: int, rng, bands: Sequence[tuple[float, float]] = DEFAULT_BANDS,
+              *, max_tries: int = 200) -> list[tuple]:
+    """``n`` O-D pairs on edges of the walking network's connected part, as many in each
+    straight-line band (between the edges' midpoints) as the others, each at the middle of
+    its edge: rows (id, from_edge, to_edge, from_pos, to_pos). Raises :class:`InputError` for
+    a band the net cannot fill."""
+    if n <= 0:
+        raise InputError("must be > 0", field="-n", value=n)
+    idx = np.flatnonzero(net.main_component[Mode.WALK])
+    if idx.size < 2:
+        raise InputError("the net has fewer than two walkable edges", file=net.path,
+                         field="edges", value=int(idx.size))
+    a, b = net.edge_endpoints_xy()
+    mid = (a + b) / 2
+    need = {i: n // len(bands) + (i < n % len(bands)) for i in range(len(bands))}
+    out = []
+    tries = 0
+    while any(need.values()):
+        tries += 1
+        if tries > max_tries * n:
+            band = next(bands[i] for i, k in need.items() if k)
+            raise InputError(f"could not fill this straight-line band on the net ({need} "
+                             "pairs missing per band)", file=net.path, field="--bands",
+                             value=f"{band[0]:g}-{band[1]:g}")
+        o, d = (int(x) for x in rng.choice(idx, 2, replace=False))
+        dist = math.dist(mid[o], mid[d])
+        band = next((i for i, (lo, hi) in enumerate(bands) if lo <= dist < hi), None)
+        if band is None or not need[band]:
+            continue
+        need[band] -= 1
+        out.append((net.edge_ids[o], net.edge_ids[d], round(net.length_m[o] / 2, 2),
+                    round(net.length_m[d] / 2, 2)))
+    return [(f"od{i:03d}", *row) for i, row in enumerate(out)]
+
+
+def write_od(path: Path, rows) -> Path:
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    with path.open("w", newline="") as fh:
+        w = csv.writer(fh)
+        w.writerow(["id", "from_edge", "to_edge", "from_pos", "to_pos"])
+        w.writerows(rows)
+    return path
+
+
+def check_od(net: Network, path) -> list[tuple[str, str]]:
+    """The (id, reason) of every row of an O-D file that cannot be walked."""
+    return [(p.id, p.reason) for p in read_od(path, net) if not p.valid]
+
+
+def sites(net: Network, modes: Sequence[Mode] = ()) -> list[int]:
+    """Edge indices where a hub offering ``modes`` may stand: the edge takes walking and every
+    mode, in each one's connected part (as a layout's hub must)."""
+    ok = net.main_component[Mode.WALK].copy()
+    for m in modes:
+        ok &= net.main_component[m]
+    return np.flatnonzero(ok).tolist()
+
+
+def write_sites(net: Network, edges: list[int], csv_path=None, geojson=None) -> None:
+    """A CSV (edge, length, midpoint x/y and lon/lat) and/or a GeoJSON of the edges' shapes in
+    lon/lat (which needs a net with a projection)."""
+    if geojson is not None and not net.has_geo:
+        raise InputError("GeoJSON is in lon/lat, and the network has no geo projection",
+                         file=net.path, field="--geojson", value=str(geojson))
+    a, b = net.edge_endpoints_xy()
+    if csv_path is not None:
+        with Path(csv_path).open("w", newline="") as fh:
+            w = csv.writer(fh)
+            w.writerow(["edge", "length_m", "x", "y", "lon", "lat"])
+            for e in edges:
+                x, y = (a[e] + b[e]) / 2
+                lon, lat = net.xy_to_lonlat(x, y) if net.has_geo else ("", "")
+                w.writerow([net.edge_ids[e], round(float(net.length_m[e]), 2), round(x, 2),
+                            round(y, 2), lon if lon == "" else round(lon, 7),
+                            lat if lat == "" else round(lat, 7)])
+    if geojson is not None:
+        features = [{"type": "Feature",
+                     "properties": {"edge": net.edge_ids[e],
+                                    "length_m": round(float(net.length_m[e]), 2)},
+                     "geometry": {"type": "LineString", "coordinates": [
+                         [round(c, 7) for c in net.xy_to_lonlat(x, y)]
+                         for x, y in net.edge_shape(e)]}} for e in edges]
+        Path(geojson).write_text(json.dumps({"type": "FeatureCollection",
+                                             "features": features}) + "\n")

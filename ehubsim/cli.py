@@ -20,7 +20,7 @@ from .errors import (
 from .hubs import HubState, load_layout
 from .journey import Journey, Status
 from .network import Network
-from .preferences import Preferences, load_profile
+from .preferences import MAX_TRANSITIONS, Preferences, load_profile
 from .routing import Algorithm, make_router
 
 log = logging.getLogger("ehubsim")
@@ -98,6 +98,9 @@ def _preferences(args) -> Preferences:
     tmax = base.max_transitions if args.max_transitions is None else args.max_transitions
     if tmax < 0:
         raise ProfileError("must be >= 0", field="--max-transitions", value=tmax)
+    if tmax > MAX_TRANSITIONS:
+        raise ProfileError(f"must be <= {MAX_TRANSITIONS}", field="--max-transitions",
+                           value=tmax)
     return Preferences.build(alpha=alpha, ban=sorted(ban), max_transitions=tmax)
 
 
@@ -223,8 +226,9 @@ def cmd_study(args) -> int:
     from .study import load_study, run_study
 
     study = load_study(args.study)
-    if args.workers is not None and args.workers < 1:
-        raise InputError("must be >= 1", field="--workers", value=args.workers)
+    if args.workers is not None and not 1 <= args.workers <= 256:
+        raise InputError("must be in [1, 256] worker processes", field="--workers",
+                         value=args.workers)
     done = run_study(study, scheduler=args.scheduler, workers=args.workers,
                      serial=args.serial, progress=not args.no_progress)
     print(f"{study.name}: {len(study.cells)} cells x {len(study.seeds)} seeds; ran "

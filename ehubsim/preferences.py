@@ -15,6 +15,9 @@ from .modes import Mode
 NOT_PREFERRED = 1e5
 
 
+MAX_TRANSITIONS = 20  #: ten rentals in one journey; the MILP grows with each layer
+
+
 @dataclass(frozen=True)
 class Preferences:
     """Preferences of one traveller.
@@ -38,9 +41,11 @@ class Preferences:
         if Mode.WALK in self.banned:
             raise ProfileError("walking cannot be banned: every journey starts and ends on foot",
                                field="ban", value="walk")
-        if not isinstance(self.max_transitions, int) or self.max_transitions < 0:
-            raise ProfileError("max_transitions must be a whole number >= 0",
-                               field="max_transitions", value=self.max_transitions)
+        if not isinstance(self.max_transitions, int) or not 0 <= self.max_transitions <= \
+                MAX_TRANSITIONS:
+            raise ProfileError(f"max_transitions must be a whole number in [0, "
+                               f"{MAX_TRANSITIONS}]", field="max_transitions",
+                               value=self.max_transitions)
 
     def factor(self, mode: Mode) -> float:
         return float(self.alpha.get(mode, 1.0))
@@ -92,9 +97,9 @@ def profile_from_mapping(doc, *, file=None, where: str = "") -> Preferences:
         raise ProfileError("ban must be a list of modes", file=file, field=prefix + "ban",
                            value=ban)
     tmax = doc.get("max_transitions", 4)
-    if isinstance(tmax, bool) or not isinstance(tmax, int) or tmax < 0:
-        raise ProfileError("max_transitions must be a whole number >= 0", file=file,
-                           field=prefix + "max_transitions", value=tmax)
+    if isinstance(tmax, bool) or not isinstance(tmax, int) or not 0 <= tmax <= MAX_TRANSITIONS:
+        raise ProfileError(f"max_transitions must be a whole number in [0, {MAX_TRANSITIONS}]",
+                           file=file, field=prefix + "max_transitions", value=tmax)
     return Preferences.build(alpha=alpha, ban=ban, max_transitions=tmax, file=file)
 
 

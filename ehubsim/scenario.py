@@ -243,8 +243,8 @@ def load_scenario(path: str | Path) -> Scenario:
         raise ScenarioError(str(exc).split(" (file")[0], file=path, field=exc.field,
                             value=exc.value) from None
     seed = doc.get("seed", 0)
-    if isinstance(seed, bool) or not isinstance(seed, int) or seed < 0:
-        raise _err("must be a whole number >= 0", path, "seed", seed)
+    if isinstance(seed, bool) or not isinstance(seed, int) or not 0 <= seed < 2**31:
+        raise _err("must be a whole number in [0, 2^31) (SUMO's --seed)", path, "seed", seed)
     out = doc.get("output")
     if out is not None and (not isinstance(out, str) or not out):
         raise _err("must be a folder path", path, "output", out)

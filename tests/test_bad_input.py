@@ -158,6 +158,10 @@ CASES = [
     ("end_s NaN", _set(sumo={"config": "grid.sumocfg", "end_s": float("nan")}), ScenarioError,
      "sumo.end_s", "nan"),
     ("strict not a bool", _set(strict="yes"), ScenarioError, "strict", "yes"),
+    ("seed beyond SUMO's", _set(seed=2**40), ScenarioError, "seed", "1099511627776"),
+    ("max_transitions 1000", _set(profiles=[{"name": "n", "share": 1.0,
+                                             "max_transitions": 1000}]), ScenarioError,
+     "profiles[0].max_transitions", "1000"),
     ("output is a file", lambda tmp, doc: (write(tmp / "taken", "x"), doc.update(
         output="taken")), ScenarioError, "output", "taken"),
     ("output under a file", lambda tmp, doc: (write(tmp / "taken", "x"), doc.update(

@@ -154,6 +154,9 @@ def load_study(path: str | Path) -> Study:
     if len(cells) > MAX_CELLS:
         raise _err(f"more than {MAX_CELLS:,} cells", path, "factors", len(cells))
     seeds = _seeds(doc.get("seeds", 1), path)
+    if len(cells) * len(seeds) > MAX_CELLS * 10:
+        raise _err(f"more than {MAX_CELLS * 10:,} results (cells x seeds)", path, "seeds",
+                   len(cells) * len(seeds))
     order = list(factors) or sorted({k for c in cells for k in c.levels})
     baseline = _baseline(doc.get("baseline"), cells, path)
     metrics = doc.get("metrics")

@@ -84,3 +84,14 @@ def read_yaml(path: str | Path, error: type[InputError], what: str):
     if doc is None:
         raise error(f"{what} file is empty", file=path, field="(contents)", value="")
     return doc
+
+
+def input_file(value, base: Path, error: type[InputError], file, field) -> Path:
+    """The absolute path of an input file named in ``file`` at ``field`` (relative to
+    ``base``); ``error`` if it is no path or no file."""
+    if not isinstance(value, str) or not value:
+        raise error("must be a file path", file=file, field=field, value=value)
+    p = (Path(base) / value).resolve()
+    if not p.is_file():
+        raise error("file not found", file=file, field=field, value=value)
+    return p

@@ -42,7 +42,7 @@ from collections.abc import Mapping
 from dataclasses import dataclass
 from pathlib import Path
 
-from ._files import read_csv, read_text, read_yaml
+from ._files import input_file, read_csv, read_text, read_yaml
 from .errors import InputError, ScenarioError
 from .modes import VEHICLE_MODES, Mode, ModeParams, mode_params
 from .preferences import Preferences, profile_from_mapping
@@ -113,13 +113,7 @@ def _keys(doc, allowed, path, where):
 
 
 def _file(doc, key, base, path, where) -> Path:
-    value = doc.get(key)
-    if not isinstance(value, str) or not value:
-        raise _err("must be a file path", path, where, value)
-    p = (base / value).resolve()
-    if not p.is_file():
-        raise _err("file not found", path, where, value)
-    return p
+    return input_file(doc.get(key), base, ScenarioError, path, where)
 
 
 def _number(value, path, where, *, positive=False, minimum=0.0):

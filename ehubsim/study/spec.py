@@ -38,7 +38,7 @@ from collections.abc import Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from .._files import read_yaml
+from .._files import input_file, read_yaml
 from ..errors import InputError, StudyError
 from ..modes import VEHICLE_MODES, Mode
 from ..routing import Algorithm
@@ -100,12 +100,7 @@ def _err(msg, path, fld, value=None):
 
 
 def _file(value, base: Path, path, where) -> Path:
-    if not isinstance(value, str) or not value:
-        raise _err("must be a file path", path, where, value)
-    p = (base / value).resolve()
-    if not p.is_file():
-        raise _err("file not found", path, where, value)
-    return p
+    return input_file(value, base, StudyError, path, where)
 
 
 def file_digest(path: Path) -> str:

@@ -155,6 +155,8 @@ class Ledger:
         self.closed = True
         if self.failure is not None:
             summary["output_error"] = str(self.failure)
+            if summary.get("outcome") == "completed":  # the run ended, its ledger did not
+                summary["outcome"], summary["reason"] = "error", str(self.failure)
         for fh in (self._trips_fh, self._series_fh):
             with contextlib.suppress(OSError):  # already reported as the failure
                 fh.close()

@@ -132,9 +132,16 @@ def test_a_new_run_replaces_the_old_ledger_before_it_starts(tmp_path):
 
 def test_the_command_line_exits_143_on_sigterm_with_the_ledger_closed(tmp_path):
     sc = busy(tmp_path)
-    proc = subprocess.Popen([sys.executable, "-m", "ehubsim.cli", "run", str(sc.path),
-                             "--no-progress"], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                            text=True)
+    # the command line as installed, each step slowed a little so the signal finds it running
+    slow = tmp_path / "slow_cli.py"
+    slow.write_text("import sys, time\n"
+                    "from ehubsim.cli import main\n"
+                    "from ehubsim.plugin import EhubPlugin\n"
+                    "step = EhubPlugin.step\n"
+                    "EhubPlugin.step = lambda self, t=0: (time.sleep(0.01), step(self, t))[1]\n"
+                    "raise SystemExit(main(sys.argv[1:]))\n")
+    proc = subprocess.Popen([sys.executable, str(slow), "run", str(sc.path), "--no-progress"],
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     deadline = time.time() + 120
     while time.time() < deadline and proc.poll() is None:
         if (sc.output / "trips.csv").is_file() and len(records(sc)) >= 20:

@@ -5,7 +5,7 @@ Defaults for the e-bike and e-scooter are the medians of measured trips in Dubli
 e-bike 9.29 Wh/km at 15.7 km/h (4.36 m/s), Eleglide T1 with a 450 Wh battery;
 e-scooter 19.87 Wh/km at 3.975 m/s, Xiaomi Mi Pro 2 with a 446 Wh battery.
 The e-car figures (150 Wh/km, 40 kWh) are those of a small battery-electric car
-(e.g. Nissan Leaf 40 kWh), as in ``shared/MODEL.md``.
+(e.g. Nissan Leaf 40 kWh), as in ``docs/MODEL.md``.
 """
 
 from __future__ import annotations

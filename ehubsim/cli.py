@@ -84,6 +84,13 @@ def _parser() -> argparse.ArgumentParser:
     si.add_argument("--modes", default="", help="vehicle modes, comma-separated (ebike,ecar)")
     si.add_argument("-o", "--out", help="CSV of the edges (edge, length, x, y, lon, lat)")
     si.add_argument("--geojson", help="GeoJSON of the edges' shapes, in lon/lat")
+    gi = sub.add_parser("gbfs-import", help="a GBFS feed (or a station list) as a hub layout")
+    gi.add_argument("feed", help="gbfs.json (v2.3 / v3.0) with its files, their folder, or a "
+                    "JSON station list")
+    gi.add_argument("--net", required=True, help="SUMO network the stations snap onto")
+    gi.add_argument("-o", "--out", required=True, help="layout YAML to write")
+    gi.add_argument("--snap-limit", type=float, default=50.0, metavar="M",
+                    help="farthest a station may lie from a usable edge (default 50 m)")
     b = sub.add_parser("build-net", help="convert an osmnx edge-list CSV into a SUMO network")
     b.add_argument("csv", help="edge list (u, v, key, highway, lanes, maxspeed, geometry, ...)")
     b.add_argument("out", help="output .net.xml or .net.xml.gz")
@@ -222,6 +229,23 @@ def cmd_sites(args) -> int:
     return 0
 
 
+def cmd_gbfs_import(args) -> int:
+    from .gbfs import import_feed, write_layout
+
+    net = Network(args.net)
+    out = _output_file(args.out, [args.net, args.feed])
+    out.close()
+    imported = import_feed(args.feed, net, snap_limit_m=args.snap_limit)
+    write_layout(imported, Path(args.out), Path(args.feed).name)
+    for sid, why in imported.skipped_stations:
+        print(f"  skipped station {sid}: {why}")
+    for tid, why in imported.skipped_types:
+        print(f"  skipped vehicle type {tid}: {why}")
+    print(f"imported {len(imported.hubs)} hubs ({len(imported.skipped_stations)} stations "
+          f"skipped) -> {args.out}")
+    return 0 if imported.hubs else 1
+
+
 def cmd_study(args) -> int:
     from .study import load_study, run_study
 
@@ -282,6 +306,8 @@ def main(argv: list[str] | None = None) -> int:
             return cmd_od(args)
         if args.command == "sites":
             return cmd_sites(args)
+        if args.command == "gbfs-import":
+            return cmd_gbfs_import(args)
         if args.command == "build-net":
             from .osm_edges import build_net
 

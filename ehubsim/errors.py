@@ -54,6 +54,11 @@ class ScenarioError(InputError):
     """A scenario file is invalid."""
 
 
+class GBFSError(InputError):
+    """A GBFS feed cannot be read (a missing or non-JSON file, an unknown version, a field of
+    the wrong type)."""
+
+
 class StudyError(InputError):
     """A study file is invalid."""
 

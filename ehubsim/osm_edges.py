@@ -123,7 +123,10 @@ def build_net(csv_path: str | Path, out: str | Path) -> Path:
         nod.write_text(node_xml)
         edg.write_text(edge_xml)
         plain_out = Path(tmp, "net.net.xml")
-        subprocess.run(["netconvert", "-n", str(nod), "-e", str(edg), "-o", str(plain_out),
+        import sumolib  # netconvert found the way sumolib finds it (SUMO_HOME, the wheel)
+
+        subprocess.run([sumolib.checkBinary("netconvert"), "-n", str(nod), "-e", str(edg),
+                        "-o", str(plain_out),
                         *NETCONVERT_OPTIONS], check=True, capture_output=True, text=True)
         text = strip_header(plain_out.read_text())
     out.parent.mkdir(parents=True, exist_ok=True)

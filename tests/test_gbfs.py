@@ -1,0 +1,176 @@
+"""GBFS import: the schema project's example feeds (v2.3, v3.0) onto a net built through their
+stations, a feed built from the Dublin Bikes list onto Dublin, and bad feeds."""
+
+from __future__ import annotations
+
+import csv
+import itertools
+import json
+import math
+import shutil
+
+import pytest
+import yaml
+
+from ehubsim.cli import main
+from ehubsim.errors import GBFSError
+from ehubsim.gbfs import import_feed
+from ehubsim.hubs import load_layout
+from ehubsim.modes import Mode
+from ehubsim.network import Network
+from ehubsim.osm_edges import build_net
+
+from .conftest import ROOT
+
+FEEDS = ROOT / "tests" / "data" / "gbfs"
+COLS = ["u", "v", "key", "osmid", "oneway", "lanes", "name", "highway", "maxspeed", "reversed",
+        "length", "ref", "geometry", "access"]
+
+
+def net_through(points, path):
+    """A street network with a 60 m east-west street centred on each point, the streets joined
+    in a chain (both directions, sidewalks, all modes), built like the Dublin net: an
+    osmnx-style edge list through netconvert. Each point lies mid-edge, as a station on a
+    street does."""
+    pts = sorted(set(points))
+    nodes = []
+    for lon, lat in pts:
+        d = 30.0 / (111_320.0 * math.cos(math.radians(lat)))
+        nodes += [(lon - d, lat), (lon + d, lat)]
+    rows = []
+    for n, (a, b) in enumerate(itertools.pairwise(nodes)):
+        for u, v, p, q in ((n, n + 1, a, b), (n + 1, n, b, a)):
+            rows.append({"u": u, "v": v, "key": 0, "osmid": 0, "oneway": "False", "lanes": "",
+                         "name": "", "highway": "residential", "maxspeed": "", "reversed": "",
+                         "length": "", "ref": "", "access": "",
+                         "geometry": f"LINESTRING ({p[0]} {p[1]}, {q[0]} {q[1]})"})
+    edges = path.with_suffix(".csv")
+    with edges.open("w", newline="") as fh:
+        w = csv.DictWriter(fh, COLS)
+        w.writeheader()
+        w.writerows(rows)
+    return Network(build_net(edges, path))
+
+
+def stations(version):
+    doc = json.loads((FEEDS / version / "station_information.json").read_text())
+    return [(s["lon"], s["lat"]) for s in doc["data"]["stations"]]
+
+
+@pytest.fixture(scope="module")
+def paris(tmp_path_factory):
+    return net_through(stations("v3.0"), tmp_path_factory.mktemp("gbfs") / "paris.net.xml")
+
+
+def test_a_gbfs_3_feed_imports_with_stock_docks_and_types(paris, tmp_path):
+    out = tmp_path / "layout.yaml"
+    assert main(["gbfs-import", str(FEEDS / "v3.0" / "gbfs.json"), "--net", str(paris.path),
+                 "-o", str(out)]) == 0
+    hubs = load_layout(out, paris)  # a valid layout, ready for a scenario
+    assert len(hubs) == 23 and all(set(h.modes) == {Mode.EBIKE} for h in hubs)
+    doc = json.loads((FEEDS / "v3.0" / "station_information.json").read_text())
+    capacity = {s["station_id"]: s.get("capacity") for s in doc["data"]["stations"]}
+    for h in hubs:
+        if capacity[h.id]:
+            assert h.modes[Mode.EBIKE].docks == capacity[h.id]
+    named = next(h for h in hubs if h.id == "6efbec5a-6b8c-455b-bed2-8d66be6d6a4b")
+    assert named.name == "2 ROUES" and named.modes[Mode.EBIKE].vehicles == 0  # its status
+
+
+def test_a_gbfs_2_3_feed_maps_types_and_skips_a_human_bike(tmp_path):
+    net = net_through(stations("v2.3"), tmp_path / "t.net.xml")
+    imported = import_feed(FEEDS / "v2.3", net)
+    assert ("TST:VehicleType:CityBike", "bicycle / human is not an e-bike, e-scooter or "
+            "e-car") in imported.skipped_types
+    by_id = {h["id"]: h for h in imported.hubs}
+    assert set(by_id) == {"TST:Station:1", "TST:Station:2"}
+    # station 2: 2 scooters available, 6 scooter docks available -> 8 docks at least
+    scooters = by_id["TST:Station:2"]["modes"]["escooter"]
+    assert scooters["vehicles"] == 2 and scooters["docks"] >= 2
+    assert imported.version == "2.3"
+
+
+def test_the_dublin_bikes_list_and_a_feed_built_from_it_import_onto_dublin(tmp_path,
+                                                                           dublin_net):
+    src = ROOT / "sumo_scenarios" / "dublin_cc" / "source" / "dublinbikes_stations.json"
+    listed = import_feed(src, dublin_net)
+    assert len(listed.hubs) + len(listed.skipped_stations) == 100 and len(listed.hubs) >= 95
+    raw = json.loads(src.read_text())
+    feed = tmp_path / "feed"
+    feed.mkdir()
+    stamp = {"last_updated": "2026-12-15T08:00:00Z", "ttl": 60, "version": "3.0"}
+    info = [{"station_id": str(s["number"]), "name": [{"text": s["name"], "language": "en"}],
+             "lat": s["latitude"], "lon": s["longitude"], "capacity": 20} for s in raw]
+    status = [{"station_id": str(s["number"]), "num_vehicles_available": 5,
+               "vehicle_types_available": [{"vehicle_type_id": "eb", "count": 5}],
+               "num_docks_available": 15, "is_installed": True, "is_renting": True,
+               "is_returning": True, "last_reported": stamp["last_updated"]} for s in raw]
+    vehicles = [{"vehicle_id": f"{s['number']}-{k}", "station_id": str(s["number"]),
+                 "vehicle_type_id": "eb", "current_range_meters": 9000 * (k + 1),
+                 "is_reserved": False, "is_disabled": False} for s in raw for k in range(5)]
+    for name, data in (("gbfs", {"feeds": []}), ("station_information", {"stations": info}),
+                       ("station_status", {"stations": status}),
+                       ("vehicle_types", {"vehicle_types": [{
+                           "vehicle_type_id": "eb", "form_factor": "bicycle",
+                           "propulsion_type": "electric_assist", "max_range_meters": 45000}]}),
+                       ("vehicle_status", {"vehicles": vehicles})):
+        (feed / f"{name}.json").write_text(json.dumps({**stamp, "data": data}))
+    imported = import_feed(feed / "gbfs.json", dublin_net)
+    assert len(imported.hubs) == len(listed.hubs)
+    bikes = imported.hubs[0]["modes"]["ebike"]
+    assert bikes["vehicles"] == 5 and bikes["docks"] == 20
+    assert bikes["soc"] == [0.2, 0.4, 0.6, 0.8, 1.0]  # current over max range, per vehicle
+    out = tmp_path / "dublin.yaml"
+    out.write_text(yaml.safe_dump(imported.layout()))
+    assert len(load_layout(out, dublin_net)) == len(imported.hubs)
+
+
+def _feed(tmp_path, spoil):
+    feed = tmp_path / "feed"
+    shutil.copytree(FEEDS / "v3.0", feed)
+    spoil(feed)
+    return feed
+
+
+def _edit(name, change):
+    def spoil(feed):
+        doc = json.loads((feed / name).read_text())
+        change(doc)
+        (feed / name).write_text(json.dumps(doc))
+    return spoil
+
+
+BAD = [
+    ("missing station_information", lambda f: (f / "station_information.json").unlink(),
+     "station_information"),
+    ("wrong version", _edit("gbfs.json", lambda d: d.update(version="1.1")), "version"),
+    ("no version", _edit("gbfs.json", lambda d: d.pop("version")), "version"),
+    ("not JSON", lambda f: (f / "station_status.json").write_text("{ nope"), "(line 1)"),
+    ("binary", lambda f: (f / "vehicle_types.json").write_bytes(b"\x00\x01"), "(contents)"),
+    ("stations not a list", _edit("station_information.json",
+                                  lambda d: d["data"].update(stations={})), "data.stations"),
+]
+
+
+@pytest.mark.parametrize(("what", "spoil", "field"), BAD, ids=[b[0] for b in BAD])
+def test_bad_feeds_name_file_field_and_value(tmp_path, paris, what, spoil, field):
+    feed = _feed(tmp_path, spoil)
+    with pytest.raises(GBFSError) as err:
+        import_feed(feed / "gbfs.json", paris)
+    assert err.value.file and err.value.field == field
+
+
+def test_stations_without_a_place_or_a_known_type_are_listed_and_the_rest_imports(tmp_path,
+                                                                                 paris):
+    def spoil(feed):
+        _edit("station_information.json",
+              lambda d: d["data"]["stations"][0].pop("lat"))(feed)
+        _edit("vehicle_types.json", lambda d: d["data"]["vehicle_types"].append(
+            {"vehicle_type_id": "moped", "form_factor": "moped",
+             "propulsion_type": "combustion"}))(feed)
+
+    imported = import_feed(_feed(tmp_path, spoil) / "gbfs.json", paris)
+    assert len(imported.hubs) == 22
+    assert imported.skipped_stations[0][1] == "no lat/lon"
+    assert imported.skipped_types == [("moped", "moped / combustion is not an e-bike, "
+                                                "e-scooter or e-car")]

@@ -234,3 +234,107 @@ def write_layout(imported: Imported, out: Path, source: str) -> Path:
     out.write_text(header + yaml.safe_dump(imported.layout(), sort_keys=False,
                                            default_flow_style=None, width=100))
     return out
+
+
+# ----------------------------------------------------------------------------- out
+#: mode -> (form_factor, propulsion_type) as GBFS 3.0 names them
+FORMS = {Mode.EBIKE: ("bicycle", "electric_assist"), Mode.ESCOOTER: ("scooter_standing",
+                                                                      "electric"),
+         Mode.ECAR: ("car", "electric")}
+
+
+class FeedWriter:
+    """A GBFS 3.0 feed of the closed loop's hubs under ``folder``: ``gbfs.json``,
+    ``system_information``, ``vehicle_types`` and ``station_information`` once, and at each
+    :meth:`snapshot` the current ``station_status`` and ``vehicle_status`` (the files hold the
+    latest snapshot, so the folder is always a valid feed; every snapshot is also appended, one
+    JSON document a line, to ``history/station_status.jsonl`` and
+    ``history/vehicle_status.jsonl``). Simulated time 0 is ``start`` (UTC)."""
+
+    def __init__(self, folder: Path, state, network: Network, *, start, ttl_s: float,
+                 system_id: str = "ehubsim"):
+        import datetime as dt
+        import shutil
+
+        self.folder = Path(folder)
+        if self.folder.exists():
+            shutil.rmtree(self.folder)  # the previous run's feed
+        (self.folder / "history").mkdir(parents=True)
+        self.state, self.net = state, network
+        self.start = start if isinstance(start, dt.datetime) else dt.datetime.fromisoformat(
+            str(start).replace("Z", "+00:00"))
+        self.ttl = round(ttl_s)
+        self.modes = sorted({m for h in state.hubs for m in h.modes}, key=lambda m: m.value)
+        stamp = self._stamp(0.0)
+        feeds = ["system_information", "vehicle_types", "station_information",
+                 "station_status", "vehicle_status"]
+        self._write("gbfs", stamp, {"feeds": [
+            {"name": f, "url": (self.folder / f"{f}.json").resolve().as_uri()} for f in feeds]})
+        self._write("system_information", stamp, {
+            "system_id": system_id, "languages": ["en"],
+            "name": [{"text": "ehubsim closed loop", "language": "en"}],
+            "opening_hours": "24/7", "feed_contact_email": "ehubsim@example.org",
+            "timezone": "Etc/UTC"})
+        self._write("vehicle_types", stamp, {"vehicle_types": [
+            {"vehicle_type_id": m.value, "form_factor": FORMS[m][0],
+             "propulsion_type": FORMS[m][1], "name": [{"text": m.value, "language": "en"}],
+             "max_range_meters": round(network.params[m].range_m(1.0), 1)}
+            for m in self.modes]})
+        stations = []
+        for h in state.hubs:
+            lon, lat = network.xy_to_lonlat(*network.point_xy(network.edge_index[h.edge],
+                                                               h.pos_m))
+            stations.append({
+                "station_id": h.id, "name": [{"text": h.name or h.id, "language": "en"}],
+                "lat": round(lat, 7), "lon": round(lon, 7),
+                "capacity": sum(spec.docks for spec in h.modes.values()),
+                "vehicle_docks_capacity": [{"vehicle_type_ids": [m.value], "count": spec.docks}
+                                           for m, spec in h.modes.items()]})
+        self._write("station_information", stamp, {"stations": stations})
+
+    def _stamp(self, now_s: float) -> str:
+        import datetime as dt
+
+        t = self.start + dt.timedelta(seconds=float(now_s))
+        return t.astimezone(dt.timezone.utc).strftime("%Y-%m-%dT%H:%M:%SZ")
+
+    def _doc(self, stamp: str, data: dict) -> dict:
+        return {"last_updated": stamp, "ttl": self.ttl, "version": "3.0", "data": data}
+
+    def _write(self, name: str, stamp: str, data: dict) -> dict:
+        doc = self._doc(stamp, data)
+        tmp = self.folder / f".{name}.json.tmp"
+        tmp.write_text(json.dumps(doc, indent=1))
+        tmp.replace(self.folder / f"{name}.json")
+        return doc
+
+    def snapshot(self, now_s: float) -> None:
+        """The hubs' stock, docks and vehicles as they are now."""
+        st, stamp = self.state, self._stamp(now_s)
+        stations, vehicles = [], []
+        for i, h in enumerate(st.hubs):
+            avail = [(m, st.available(i, m)) for m in h.modes]
+            free = [(m, st.docks(i, m) - st.stock(i, m) - st.dock_holds(i, m)) for m in h.modes]
+            stations.append({
+                "station_id": h.id, "num_vehicles_available": sum(n for _, n in avail),
+                "vehicle_types_available": [{"vehicle_type_id": m.value, "count": n}
+                                            for m, n in avail],
+                "num_docks_available": sum(max(n, 0) for _, n in free),
+                "vehicle_docks_available": [{"vehicle_type_ids": [m.value], "count": max(n, 0)}
+                                            for m, n in free],
+                "is_installed": True, "is_renting": True, "is_returning": True,
+                "last_reported": stamp})
+            for m in h.modes:
+                held = set(st.held_vehicles(i, m))
+                for vid in st.docked(i, m):
+                    soc = st.soc[vid]
+                    vehicles.append({
+                        "vehicle_id": vid, "station_id": h.id, "vehicle_type_id": m.value,
+                        "is_reserved": vid in held, "is_disabled": False,
+                        "current_range_meters": round(self.net.params[m].range_m(soc), 1),
+                        "current_fuel_percent": round(soc, 4), "last_reported": stamp})
+        for name, data in (("station_status", {"stations": stations}),
+                           ("vehicle_status", {"vehicles": vehicles})):
+            doc = self._write(name, stamp, data)
+            with (self.folder / "history" / f"{name}.jsonl").open("a") as fh:
+                fh.write(json.dumps(doc) + "\n")

@@ -317,6 +317,10 @@ class HubState:
         slot = self._slots.get((hub, mode))
         return len(slot.held) if slot else 0
 
+    def held_vehicles(self, hub: int, mode: Mode) -> tuple[str, ...]:
+        slot = self._slots.get((hub, mode))
+        return tuple(sorted(slot.held)) if slot else ()
+
     def docked(self, hub: int, mode: Mode) -> tuple[str, ...]:
         slot = self._slots.get((hub, mode))
         return tuple(slot.docked) if slot else ()

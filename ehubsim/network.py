@@ -330,6 +330,21 @@ class Network:
         """(n, 2) network coordinates of an edge's shape."""
         return np.asarray(self._net.getEdge(self.edge_ids[edge]).getShape(), dtype=float)[:, :2]
 
+    def point_xy(self, edge: int, pos_m: float) -> tuple[float, float]:
+        """Network coordinates of the point ``pos_m`` along an edge (its shape, scaled to the
+        edge's length as SUMO does)."""
+        shape = self.edge_shape(edge)
+        seg = np.hypot(*np.diff(shape, axis=0).T)
+        total = float(seg.sum())
+        if total <= 0:
+            return float(shape[0, 0]), float(shape[0, 1])
+        d = min(max(pos_m, 0.0), float(self.length_m[edge])) * total / float(self.length_m[edge])
+        k = int(min(np.searchsorted(np.cumsum(seg), d), len(seg) - 1))
+        before = float(seg[:k].sum())
+        t = (d - before) / seg[k] if seg[k] > 0 else 0.0
+        x, y = shape[k] + t * (shape[k + 1] - shape[k])
+        return float(x), float(y)
+
     def _segment_table(self):
         if self._segments is None:
             rows = []

@@ -124,6 +124,12 @@ class EhubPlugin(traci.step.StepListener):
         self.pending.reverse()  # pop() takes the earliest
         self.bridge = SumoBridge(conn, self.net.params)
         self.ledger = ledger if ledger is not None else Ledger(scenario.output)
+        self.gbfs = None
+        if scenario.gbfs_interval_s:
+            from .gbfs import FeedWriter
+
+            self.gbfs = FeedWriter(scenario.output / "gbfs", self.state, self.net,
+                                   start=scenario.gbfs_start, ttl_s=scenario.gbfs_interval_s)
         self.notes = dict(notes or {})
         self.active: dict[str, Traveller] = {}
         self.rentals: dict[str, Traveller] = {}  # SUMO vehicle id -> rider
@@ -140,6 +146,7 @@ class EhubPlugin(traci.step.StepListener):
         self._next_charge = now + scenario.charge_interval_s
         self._next_series = now
         self._next_presence = now
+        self._next_gbfs = now
         self._due: list[tuple[float, str, int]] = []  # (time, person, token) heap
         car_edges = [e for i, e in enumerate(self.net.edge_ids) if self.net.allows[Mode.ECAR][i]]
         self.bridge.watch_edge_speeds(car_edges)
@@ -180,6 +187,9 @@ class EhubPlugin(traci.step.StepListener):
             if now >= self._next_series:
                 self._series(now)
                 self._next_series = now + self.sc.series_interval_s
+            if self.gbfs is not None and now >= self._next_gbfs:
+                self.gbfs.snapshot(now)
+                self._next_gbfs = now + self.sc.gbfs_interval_s
         finally:
             self.plugin_s += time.perf_counter() - start
         return True
@@ -495,8 +505,10 @@ class EhubPlugin(traci.step.StepListener):
                         self.ledger.finish(tr.record, "failed", reason, now)  # which file
         try:
             self._series(now, label=False)
+            if self.gbfs is not None:
+                self.gbfs.snapshot(now)
         except Exception as exc:
-            log.warning("the last hub series rows: %s", exc)
+            log.warning("the last hub series rows or GBFS snapshot: %s", exc)
         c = self.counts
         lost: dict[str, dict[str, int]] = {}
         for (mode, why), n in sorted(self.lost.items(), key=lambda kv: (kv[0][0].value,

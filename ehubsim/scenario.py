@@ -24,6 +24,8 @@ Paths are relative to the scenario file. Every field (defaults in brackets)::
       reservation: {ebike: none, escooter: none, ecar: hold}   # [none] hold | none, per mode
       charge_interval_s: 60     # [60] how often docked vehicles recharge
       series_interval_s: 60     # [60] how often the hub time series is written
+      gbfs_interval_s: 60       # [none] write a GBFS 3.0 feed of the hubs under output/gbfs/
+      gbfs_start: "2026-01-01T08:00:00Z"   # [2026-01-01T00:00:00Z] the feed's time at 0 s
     modes: {}                   # [defaults] per-mode parameter overrides (see ehubsim.modes)
     seed: 42                    # [0] drives every random draw of the run
     output: ../out/run          # [out/<scenario name>] folder for the ledger
@@ -53,7 +55,8 @@ _TOP = {"sumo", "hubs", "demand", "profiles", "router", "policies", "modes", "se
 _SUMO = {"config", "end_s", "gui", "args"}
 _DEMAND = {"od", "rates", "trips"}
 _ROUTER = {"algorithm", "speed_interval_s"}
-_POLICIES = {"reservation", "charge_interval_s", "series_interval_s"}
+_POLICIES = {"reservation", "charge_interval_s", "series_interval_s", "gbfs_interval_s",
+             "gbfs_start"}
 HOLD, NO_HOLD = "hold", "none"
 MAX_PER_HOUR = 1_000_000  #: a rate above this is a typo (a city's whole hour of trips)
 
@@ -96,6 +99,8 @@ class Scenario:
     seed: int
     output: Path
     strict: bool = False  #: O-D pairs or trip rows that cannot be walked are an error
+    gbfs_interval_s: float | None = None  #: write a GBFS 3.0 feed of the hubs this often
+    gbfs_start: str = "2026-01-01T00:00:00Z"  #: the feed's clock at simulated time 0
 
 
 def _err(msg, path, fld, value=None):
@@ -230,6 +235,19 @@ def load_scenario(path: str | Path) -> Scenario:
                         positive=True)
     series_iv = _number(pol.get("series_interval_s", 60), path, "policies.series_interval_s",
                         positive=True)
+    gbfs_iv = pol.get("gbfs_interval_s")
+    if gbfs_iv is not None:
+        gbfs_iv = _number(gbfs_iv, path, "policies.gbfs_interval_s", positive=True)
+    gbfs_start = pol.get("gbfs_start", "2026-01-01T00:00:00Z")
+    try:
+        import datetime as dt
+
+        when = dt.datetime.fromisoformat(str(gbfs_start).replace("Z", "+00:00"))
+        if when.tzinfo is None:
+            raise ValueError
+    except ValueError:
+        raise _err("must be an ISO 8601 date and time with a zone, e.g. 2026-01-01T08:00:00Z",
+                   path, "policies.gbfs_start", gbfs_start) from None
 
     try:
         params = mode_params(doc.get("modes") or {}, file=path)
@@ -250,7 +268,7 @@ def load_scenario(path: str | Path) -> Scenario:
         _check_trips(trips, path)
     return Scenario(path, cfg, net_file, end_s, gui, tuple(args), hubs, od, tuple(rates), trips,
                     tuple(profiles), algorithm, speed_iv, reservation, charge_iv, series_iv,
-                    params, seed, output, strict)
+                    params, seed, output, strict, gbfs_iv, str(gbfs_start))
 
 
 def _read_sumocfg(cfg: Path, path: Path) -> tuple[Path, float | None]:

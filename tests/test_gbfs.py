@@ -174,3 +174,50 @@ def test_stations_without_a_place_or_a_known_type_are_listed_and_the_rest_import
     assert imported.skipped_stations[0][1] == "no lat/lon"
     assert imported.skipped_types == [("moped", "moped / combustion is not an e-bike, "
                                                 "e-scooter or e-car")]
+
+
+# ----------------------------------------------------------------------- export
+SCHEMAS = FEEDS / "schema" / "v3.0"
+
+
+def _validate(doc, name):
+    from jsonschema import Draft7Validator
+
+    schema = json.loads((SCHEMAS / f"{name}.json").read_text())
+    errors = sorted(Draft7Validator(schema).iter_errors(doc), key=lambda e: list(e.path))
+    assert not errors, (name, [f"{list(e.path)}: {e.message}" for e in errors[:3]])
+
+
+def test_the_closed_loop_writes_a_valid_gbfs_3_feed_that_imports_back(tmp_path, grid_net):
+    from ehubsim.runner import run
+
+    from .test_closed_loop import scenario
+
+    sc = scenario(tmp_path, policies={"reservation": "none", "gbfs_interval_s": 60,
+                                      "gbfs_start": "2026-12-15T08:00:00Z"})
+    seen = []
+    run(sc, on_step=lambda plugin, conn: seen.append(plugin) if not seen else None)
+    state = seen[0].state
+    feed = sc.output / "gbfs"
+    names = ["gbfs", "system_information", "vehicle_types", "station_information",
+             "station_status", "vehicle_status"]
+    for name in names:
+        _validate(json.loads((feed / f"{name}.json").read_text()), name)
+    snapshots = 0
+    for name in ("station_status", "vehicle_status"):
+        lines = (feed / "history" / f"{name}.jsonl").read_text().splitlines()
+        for line in lines:
+            _validate(json.loads(line), name)
+        snapshots = len(lines)
+    assert snapshots >= 3  # every 60 s, and the last one at the end
+    first = json.loads((feed / "history" / "station_status.jsonl").read_text().splitlines()[0])
+    assert first["last_updated"] == "2026-12-15T08:00:01Z"  # after the first 1 s step
+    # the round trip: the feed imports back with the stock, docks and charge of the end
+    back = {h["id"]: h for h in import_feed(feed / "gbfs.json", grid_net).hubs}
+    assert set(back) == {h.id for h in state.hubs}
+    for i, h in enumerate(state.hubs):
+        for m in h.modes:
+            got = back[h.id]["modes"][m.value]
+            assert got["vehicles"] == state.stock(i, m) and got["docks"] == state.docks(i, m)
+            socs = sorted(round(state.soc[v], 4) for v in state.docked(i, m))
+            assert sorted(got["soc"] if isinstance(got["soc"], list) else []) == socs

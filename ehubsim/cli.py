@@ -59,6 +59,7 @@ def _parser() -> argparse.ArgumentParser:
                      help="scenario YAML (default: Dublin City Centre, one hour)")
     run.add_argument("--gui", action="store_true", help="run sumo-gui, hubs shown with stock")
     run.add_argument("--no-progress", action="store_true", help="no progress bar")
+    run.add_argument("--report", action="store_true", help="write the report (plots, map)")
     st = sub.add_parser("study", help="run a study: cells x seeds, on Dask, with a report")
     st.add_argument("study", help="study YAML (see ehubsim.study.spec)")
     st.add_argument("--scheduler", metavar="ADDRESS",
@@ -84,6 +85,8 @@ def _parser() -> argparse.ArgumentParser:
     si.add_argument("--modes", default="", help="vehicle modes, comma-separated (ebike,ecar)")
     si.add_argument("-o", "--out", help="CSV of the edges (edge, length, x, y, lon, lat)")
     si.add_argument("--geojson", help="GeoJSON of the edges' shapes, in lon/lat")
+    rp = sub.add_parser("report", help="plots and a map of a run's output folder")
+    rp.add_argument("folder", help="the run's output folder (trips.csv, hub_series.csv, ...)")
     gi = sub.add_parser("gbfs-import", help="a GBFS feed (or a station list) as a hub layout")
     gi.add_argument("feed", help="gbfs.json (v2.3 / v3.0) with its files, their folder, or a "
                     "JSON station list")
@@ -187,6 +190,17 @@ def cmd_run(args) -> int:
                   "the files hold what was written before the failure", file=sys.stderr)
         return exc.exit_code if isinstance(exc, RunInterrupted) else 1
     _print_summary(scenario, result.summary)
+    if args.report:
+        return cmd_report(scenario.output)
+    return 0
+
+
+def cmd_report(folder) -> int:
+    from .report import write_report
+
+    files, note = write_report(folder)
+    print(f"report: {len(files)} files in {Path(folder) / 'report'}"
+          + (f" ({note})" if note else ""))
     return 0
 
 
@@ -308,6 +322,8 @@ def main(argv: list[str] | None = None) -> int:
             return cmd_sites(args)
         if args.command == "gbfs-import":
             return cmd_gbfs_import(args)
+        if args.command == "report":
+            return cmd_report(args.folder)
         if args.command == "build-net":
             from .osm_edges import build_net
 

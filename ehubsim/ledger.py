@@ -95,7 +95,7 @@ class Ledger:
     it got) and raised once; that file is written no more, the others go on, and the records
     stay in :attr:`final` either way."""
 
-    FILES = ("trips.csv", "hub_series.csv", "summary.json")
+    FILES = ("trips.csv", "hub_series.csv", "summary.json", "hubs.csv")
     _SUMMARY_RESERVE = 1 << 16
 
     def __init__(self, folder: Path):
@@ -135,6 +135,15 @@ class Ledger:
                 self.failure = err
             raise err from exc
         self.rows_written[name] += rows
+
+    def hubs(self, rows: list[dict]) -> None:
+        """Where the hubs are (id, name, edge, pos, x, y, lon, lat), written once at the start
+        for the report and the map."""
+        path = self.folder / "hubs.csv"
+        with path.open("w", newline="") as fh:
+            w = csv.DictWriter(fh, ["hub", "name", "edge", "pos_m", "x", "y", "lon", "lat"])
+            w.writeheader()
+            w.writerows(rows)
 
     def finish(self, record: TripRecord, status: str, reason: str, end_s: float) -> None:
         """The one final record of a traveller (kept, and written unless a write failed)."""

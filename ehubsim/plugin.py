@@ -124,6 +124,7 @@ class EhubPlugin(traci.step.StepListener):
         self.pending.reverse()  # pop() takes the earliest
         self.bridge = SumoBridge(conn, self.net.params)
         self.ledger = ledger if ledger is not None else Ledger(scenario.output)
+        self.ledger.hubs(self._hub_places())
         self.gbfs = None
         if scenario.gbfs_interval_s:
             from .gbfs import FeedWriter
@@ -155,6 +156,17 @@ class EhubPlugin(traci.step.StepListener):
         # for n edges is then a lower bound but for that rare case, where the look is 1 s late
         self._edge_step_s = 1.0 if self.bridge.pedestrian_model() == "nonInteracting" else 0.0
         self.bridge.show_hubs(hubs)
+
+    def _hub_places(self) -> list[dict]:
+        rows = []
+        for h in self.state.hubs:
+            x, y = self.net.point_xy(self.net.edge_index[h.edge], h.pos_m)
+            lon, lat = self.net.xy_to_lonlat(x, y) if self.net.has_geo else ("", "")
+            rows.append({"hub": h.id, "name": h.name, "edge": h.edge, "pos_m": round(h.pos_m, 2),
+                         "x": round(x, 2), "y": round(y, 2),
+                         "lon": lon if lon == "" else round(lon, 7),
+                         "lat": lat if lat == "" else round(lat, 7)})
+        return rows
 
     @classmethod
     def from_scenario(cls, path, conn) -> EhubPlugin:

@@ -1,0 +1,241 @@
+"""The run report: plots of a closed-loop run's ledger and a map of its hubs.
+
+    ehubsim report OUTPUT_FOLDER          (or  ehubsim run SCENARIO --report)
+
+Reads ``trips.csv``, ``hub_series.csv``, ``hubs.csv`` and ``summary.json`` and writes PNGs
+(matplotlib, headless): stock per mode over time at the busiest hubs, stock as a hub x time heat
+map, stock-outs and full docks by hub, journeys by mode combination, planned against realised
+travel time (CDFs), and realised / planned time per mode of leg; and ``map.html``: the hubs on a
+Leaflet map (Leaflet 1.9.4, BSD-2, inlined so the page works offline; OpenStreetMap tiles load
+when online), sized by pickups and coloured by stock-out minutes, with rides between hubs as
+lines weighted by their number and a popup per hub with its stock per mode. A net without a
+projection gets the plots and no map.
+"""
+
+from __future__ import annotations
+
+import csv
+import itertools
+import json
+from collections import Counter, defaultdict
+from pathlib import Path
+
+import numpy as np
+
+from .errors import InputError
+from .ledger import mode_combination
+
+LEAFLET = Path(__file__).parent / "data" / "leaflet"
+
+
+def _rows(path: Path) -> list[dict]:
+    if not path.is_file():
+        raise InputError("not a run's output folder: file missing", file=path,
+                         field="(path)", value=str(path))
+    with path.open(newline="") as fh:
+        return list(csv.DictReader(fh))
+
+
+def write_report(folder: str | Path) -> tuple[list[Path], str]:
+    """(files written, a note) for the run whose ledger is in ``folder``."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    folder = Path(folder)
+    trips = _rows(folder / "trips.csv")
+    series = _rows(folder / "hub_series.csv")
+    hubs = _rows(folder / "hubs.csv")
+    out = folder / "report"
+    out.mkdir(exist_ok=True)
+    files = []
+
+    def save(fig, name):
+        fig.tight_layout()
+        path = out / name
+        fig.savefig(path)
+        plt.close(fig)
+        files.append(path)
+
+    by_slot: dict[tuple[str, str], list[dict]] = defaultdict(list)
+    for r in series:
+        by_slot[(r["hub"], r["mode"])].append(r)
+    pickups = Counter()
+    stockout_min = Counter()
+    for (hub, _), rs in by_slot.items():
+        pickups[hub] += int(rs[-1]["pickups"])
+        for a, b in itertools.pairwise(rs):
+            if int(a["stock"]) - int(a["held"]) <= 0:
+                stockout_min[hub] += (float(b["time_s"]) - float(a["time_s"])) / 60
+    modes = sorted({m for _, m in by_slot})
+
+    fig, axes = plt.subplots(len(modes), 1, figsize=(7.5, 2.4 * len(modes) + 0.6), dpi=100,
+                             squeeze=False)
+    for ax, mode in zip(axes[:, 0], modes, strict=True):
+        ranked = sorted((int(rs[-1]["pickups"]), hub) for (hub, m), rs in by_slot.items()
+                        if m == mode)
+        for _, hub in ranked[::-1][:6]:  # the mode's busiest hubs
+            rs = by_slot[(hub, mode)]
+            ax.step([float(r["time_s"]) / 60 for r in rs], [int(r["stock"]) for r in rs],
+                    where="post", label=hub)
+        ax.set_ylabel(f"{mode} stock")
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=7, ncol=3)
+    axes[-1, 0].set_xlabel("simulated time (min)")
+    axes[0, 0].set_title("stock at the busiest hubs", fontsize=9)
+    save(fig, "stock_busiest_hubs.png")
+
+    hub_order = [h["hub"] for h in hubs]
+    times = sorted({float(r["time_s"]) for r in series})
+    fig, axes = plt.subplots(1, len(modes), figsize=(4 * len(modes), 5.5), dpi=100,
+                             squeeze=False)
+    for ax, mode in zip(axes[0], modes, strict=True):
+        grid = np.full((len(hub_order), len(times)), np.nan)
+        col = {t: j for j, t in enumerate(times)}
+        row = {h: i for i, h in enumerate(hub_order)}
+        for r in series:
+            if r["mode"] == mode and r["hub"] in row:
+                docks = max(int(r["docks"]), 1)
+                grid[row[r["hub"]], col[float(r["time_s"])]] = int(r["stock"]) / docks
+        im = ax.imshow(grid, aspect="auto", cmap="viridis", vmin=0, vmax=1,
+                       extent=(times[0] / 60, times[-1] / 60, len(hub_order), 0))
+        ax.set_title(f"{mode}: stock / docks", fontsize=9)
+        ax.set_xlabel("simulated time (min)")
+        ax.set_ylabel("hub")
+    fig.colorbar(im, ax=axes[0, -1], fraction=0.05)
+    save(fig, "stock_heatmap.png")
+
+    so = Counter()
+    fd = Counter()
+    for (hub, _), rs in by_slot.items():
+        so[hub] += int(rs[-1]["stockouts"])
+        fd[hub] += int(rs[-1]["full_docks"])
+    worst = sorted(set(so) | set(fd), key=lambda h: -(so[h] + fd[h]))[:25]
+    fig, ax = plt.subplots(figsize=(8, 3.6), dpi=100)
+    x = np.arange(len(worst))
+    ax.bar(x - 0.2, [so[h] for h in worst], 0.4, label="stock-outs")
+    ax.bar(x + 0.2, [fd[h] for h in worst], 0.4, label="full docks")
+    ax.set_xticks(x, worst, rotation=90, fontsize=7)
+    ax.legend(fontsize=8)
+    ax.set_title("stock-outs and full docks by hub (the 25 with most)", fontsize=9)
+    save(fig, "stockouts_full_docks.png")
+
+    done = [t for t in trips if t["status"] == "completed"]
+    combos = Counter(mode_combination(t["realised_modes"].split()) for t in done)
+    fig, ax = plt.subplots(figsize=(7, 3.4), dpi=100)
+    names = [c for c, _ in combos.most_common()]
+    ax.barh(names[::-1], [combos[c] / max(len(done), 1) for c in names[::-1]])
+    ax.set_xlabel("share of completed journeys")
+    ax.set_title("journeys by mode combination", fontsize=9)
+    save(fig, "mode_combinations.png")
+
+    planned = np.sort([float(t["planned_travel_time_s"]) / 60 for t in done
+                       if t["planned_travel_time_s"]])
+    realised = np.sort([float(t["realised_travel_time_s"]) / 60 for t in done])
+    fig, ax = plt.subplots(figsize=(6, 3.6), dpi=100)
+    for vals, label in ((planned, "planned"), (realised, "realised")):
+        if len(vals):
+            ax.plot(vals, np.arange(1, len(vals) + 1) / len(vals), label=label)
+    ax.set_xlabel("travel time (min)")
+    ax.set_ylabel("share of completed journeys")
+    ax.grid(alpha=0.3)
+    ax.legend()
+    ax.set_title("planned and realised travel time", fontsize=9)
+    save(fig, "travel_time_cdf.png")
+
+    ratios: dict[str, list[float]] = defaultdict(list)
+    flows = Counter()
+    for t in done:
+        plan = json.loads(t["planned_legs"])
+        real = json.loads(t["realised_legs"])
+        for r in real:
+            if r["mode"] != "walk" and r.get("from_hub") and r.get("to_hub"):
+                flows[(r["from_hub"], r["to_hub"])] += 1
+        if int(t["replans"]) == 0 and len(plan) == len(real):
+            for p, r in zip(plan, real, strict=True):
+                if p["time_s"] > 0 and r["end_s"] == r["end_s"]:
+                    ratios[p["mode"]].append((r["end_s"] - r["start_s"]) / p["time_s"])
+    fig, ax = plt.subplots(figsize=(6, 3.6), dpi=100)
+    labels = [m for m in ("walk", "ebike", "escooter", "ecar") if ratios.get(m)]
+    if labels:
+        ax.boxplot([ratios[m] for m in labels], showfliers=False)
+        ax.set_xticks(range(1, len(labels) + 1), labels)
+    ax.axhline(1.0, color="grey", lw=0.8)
+    ax.set_ylabel("realised / planned time")
+    ax.set_title("realised against planned, per leg (trips that kept their plan)", fontsize=9)
+    save(fig, "realised_over_planned.png")
+
+    note = ""
+    if hubs and all(h["lon"] not in ("", None) for h in hubs):
+        files.append(write_map(out / "map.html", hubs, series, pickups, stockout_min, flows))
+    else:
+        note = "the network has no geo projection: plots only, no map"
+    return files, note
+
+
+def write_map(path: Path, hubs, series, pickups, stockout_min, flows) -> Path:
+    """A self-contained Leaflet page: one circle marker per hub, lines for rides."""
+    last = {}
+    for r in series:
+        last[(r["hub"], r["mode"])] = r
+    worst = max(stockout_min.values(), default=0) or 1.0
+    top = max(pickups.values(), default=0) or 1
+    points = []
+    for h in hubs:
+        stock = [f"{m}: {r['stock']}/{r['docks']}" for (hid, m), r in sorted(last.items())
+                 if hid == h["hub"]]
+        share = stockout_min.get(h["hub"], 0.0) / worst
+        points.append({"id": h["hub"], "name": h["name"], "lat": float(h["lat"]),
+                       "lon": float(h["lon"]), "pickups": pickups.get(h["hub"], 0),
+                       "stockout_min": round(stockout_min.get(h["hub"], 0.0), 1),
+                       "r": 4 + 14 * (pickups.get(h["hub"], 0) / top) ** 0.5,
+                       "color": f"rgb({int(40 + 215 * share)},{int(160 - 120 * share)},"
+                                f"{int(220 - 200 * share)})",
+                       "stock": stock})
+    where = {p["id"]: (p["lat"], p["lon"]) for p in points}
+    most = max(flows.values(), default=1)
+    lines = [{"a": where[a], "b": where[b], "n": n, "w": 1 + 7 * n / most}
+             for (a, b), n in flows.most_common(400) if a in where and b in where and a != b]
+    data = json.dumps({"hubs": points, "flows": lines})
+    css = (LEAFLET / "leaflet.css").read_text()
+    js = (LEAFLET / "leaflet.js").read_text()
+    page = f"""<!DOCTYPE html>
+<html><head><meta charset="utf-8"><title>ehubsim: hubs and rides</title>
+<style>{css}</style>
+<style>html, body, #map {{ height: 100%; margin: 0; }}
+.legend {{ background: white; padding: 6px 8px; font: 12px sans-serif; }}</style>
+</head><body><div id="map"></div>
+<script>{js}</script>
+<script>
+const DATA = {data};
+const map = L.map("map");
+L.tileLayer("https://tile.openstreetmap.org/{{z}}/{{x}}/{{y}}.png", {{maxZoom: 19,
+  attribution: "&copy; OpenStreetMap contributors"}}).addTo(map);
+for (const f of DATA.flows) {{
+  L.polyline([f.a, f.b], {{color: "#555", weight: f.w, opacity: 0.35}})
+    .bindTooltip(f.n + " rides").addTo(map);
+}}
+const markers = [];
+for (const h of DATA.hubs) {{
+  const m = L.circleMarker([h.lat, h.lon], {{radius: h.r, color: "#222", weight: 1,
+    fillColor: h.color, fillOpacity: 0.85, className: "ehub-hub"}});
+  m.bindPopup("<b>" + (h.name || h.id) + "</b> (" + h.id + ")<br>pickups: " + h.pickups +
+    "<br>stock-out minutes: " + h.stockout_min + "<br>" + h.stock.join("<br>"));
+  m.addTo(map);
+  markers.push(m);
+}}
+map.fitBounds(L.featureGroup(markers).getBounds().pad(0.05));
+const legend = L.control({{position: "bottomright"}});
+legend.onAdd = () => {{
+  const d = L.DomUtil.create("div", "legend");
+  d.innerHTML = "circle size: pickups<br>colour: blue none &rarr; red most stock-out minutes" +
+    "<br>lines: rides between hubs";
+  return d;
+}};
+legend.addTo(map);
+document.title = "ehubsim: " + markers.length + " hubs";
+</script></body></html>
+"""
+    path.write_text(page)
+    return path

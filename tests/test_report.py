@@ -1,0 +1,80 @@
+"""ehubsim report: plots and a map of a run, the map checked in a real headless browser."""
+
+from __future__ import annotations
+
+import csv
+import re
+import shutil
+import subprocess
+
+import pytest
+import yaml
+
+from ehubsim.cli import main
+from ehubsim.report import write_report
+from ehubsim.runner import run
+from ehubsim.scenario import load_scenario
+
+from .conftest import ROOT
+from .test_closed_loop import scenario
+
+CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
+PLOTS = {"stock_busiest_hubs.png", "stock_heatmap.png", "stockouts_full_docks.png",
+         "mode_combinations.png", "travel_time_cdf.png", "realised_over_planned.png"}
+
+
+def test_run_report_writes_the_plots_and_a_map(tmp_path):
+    sc = scenario(tmp_path)
+    assert main(["run", str(sc.path), "--no-progress", "--report"]) == 0
+    out = sc.output / "report"
+    assert {p.name for p in out.glob("*.png")} == PLOTS
+    assert all((out / p).stat().st_size > 5000 for p in PLOTS)
+    page = (out / "map.html").read_text()
+    assert "L.circleMarker" in page and '"id": "west"' in page  # Leaflet inlined, hubs in
+
+
+def test_a_net_without_a_projection_gets_the_plots_and_no_map(tmp_path):
+    sc = scenario(tmp_path)
+    run(sc)
+    hubs = sc.output / "hubs.csv"
+    with hubs.open() as fh:
+        rows = list(csv.DictReader(fh))
+    with hubs.open("w", newline="") as fh:  # as a run on a net without projection writes it
+        w = csv.DictWriter(fh, list(rows[0]))
+        w.writeheader()
+        w.writerows([{**r, "lon": "", "lat": ""} for r in rows])
+    files, note = write_report(sc.output)
+    assert {f.name for f in files} == PLOTS and "no geo projection" in note
+
+
+def test_report_of_a_folder_that_is_no_run_is_a_typed_error(tmp_path, capsys):
+    assert main(["report", str(tmp_path)]) == 2
+    assert "trips.csv" in capsys.readouterr().err
+
+
+@pytest.mark.skipif(CHROMIUM is None, reason="Debian's chromium is not installed (apt-get "
+                    "install chromium; .ci/run installs it)")
+def test_the_dublin_map_shows_one_marker_per_hub_in_headless_chromium(tmp_path):
+    doc = yaml.safe_load((ROOT / "sumo_scenarios/dublin_cc/scenario.yaml").read_text())
+    base = ROOT / "sumo_scenarios" / "dublin_cc"
+    doc["sumo"] = {"config": str(base / "dcc.sumocfg"), "end_s": 900}
+    doc["hubs"] = str(ROOT / "hub_layouts" / "dublin_bikes_100.yaml")
+    doc["demand"] = {"od": str(base / "od_pairs.csv"),
+                     "rates": [{"begin_s": 0, "end_s": 300, "per_hour": 2400}]}
+    doc["output"] = str(tmp_path / "dublin")
+    (tmp_path / "dublin.yaml").write_text(yaml.safe_dump(doc))
+    sc = load_scenario(tmp_path / "dublin.yaml")
+    run(sc)
+    write_report(sc.output)
+    page = sc.output / "report" / "map.html"
+    done = subprocess.run(
+        [CHROMIUM, "--headless", "--no-sandbox", "--disable-gpu", "--disable-quic",
+         "--no-first-run", "--disable-background-networking", "--disable-component-update",
+         "--disable-sync", f"--user-data-dir={tmp_path / 'profile'}", "--enable-logging=stderr",
+         "--v=0", "--virtual-time-budget=5000", "--dump-dom", page.as_uri()],
+        capture_output=True, text=True, timeout=120, check=False)
+    dom = done.stdout
+    assert len(re.findall(r'class="ehub-hub leaflet-interactive"', dom)) == 100
+    assert "<title>ehubsim: 100 hubs</title>" in dom
+    errors = [ln for ln in done.stderr.splitlines() if "CONSOLE" in ln]
+    assert not errors, errors[:3]

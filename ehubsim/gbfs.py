@@ -44,6 +44,7 @@ class Imported:
     skipped_stations: list[tuple[str, str]] = field(default_factory=list)
     skipped_types: list[tuple[str, str]] = field(default_factory=list)
     version: str = ""
+    ranges: dict = field(default_factory=dict)  #: mode -> the feed's max_range_meters
 
     def layout(self) -> dict:
         return {"hubs": self.hubs}
@@ -119,6 +120,8 @@ def import_feed(feed: str | Path, network: Network, *,
                 rng = t.get("max_range_meters")
                 types[tid] = (MODES[key], float(rng) if isinstance(rng, (int, float))
                               and rng > 0 else None)
+                if types[tid][1]:
+                    out.ranges[MODES[key].value] = types[tid][1]
             else:
                 out.skipped_types.append((tid, f"{key[0]} / {key[1]} is not an e-bike, "
                                                "e-scooter or e-car"))
@@ -226,11 +229,22 @@ def _import_list(doc: list, path: Path, network: Network, limit: float, *,
     return out
 
 
-def write_layout(imported: Imported, out: Path, source: str) -> Path:
+def write_layout(imported: Imported, out: Path, source: str, params=None) -> Path:
+    """The layout YAML; its header gives each mode's range as the feed states it and the
+    battery that gives that range under the mode's energy rate and reserve (the scenario's
+    ``modes: {MODE: {battery_wh: ...}}``)."""
+    from .modes import mode_params
+
+    params = params or mode_params()
     out = Path(out)
     out.parent.mkdir(parents=True, exist_ok=True)
     header = (f"# Imported from {source} (GBFS {imported.version}) by ehubsim gbfs-import;\n"
               f"# {len(imported.skipped_stations)} stations skipped.\n")
+    for mode, rng in sorted(imported.ranges.items()):
+        p = params[Mode(mode)]
+        wh = rng / 1000 * p.energy_wh_per_km / (1 - p.reserve_soc)
+        header += (f"# {mode}: the feed's max range {rng:,.0f} m; for it in a scenario, "
+                   f"modes: {{{mode}: {{battery_wh: {wh:.0f}}}}}\n")
     out.write_text(header + yaml.safe_dump(imported.layout(), sort_keys=False,
                                            default_flow_style=None, width=100))
     return out

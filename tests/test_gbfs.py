@@ -67,6 +67,8 @@ def test_a_gbfs_3_feed_imports_with_stock_docks_and_types(paris, tmp_path):
     assert main(["gbfs-import", str(FEEDS / "v3.0" / "gbfs.json"), "--net", str(paris.path),
                  "-o", str(out)]) == 0
     hubs = load_layout(out, paris)  # a valid layout, ready for a scenario
+    # the feed's 90 km e-bike range, as the battery that gives it (9.29 Wh/km, 5 % reserve)
+    assert "modes: {ebike: {battery_wh: 880}}" in out.read_text()
     assert len(hubs) == 23 and all(set(h.modes) == {Mode.EBIKE} for h in hubs)
     doc = json.loads((FEEDS / "v3.0" / "station_information.json").read_text())
     capacity = {s["station_id"]: s.get("capacity") for s in doc["data"]["stations"]}

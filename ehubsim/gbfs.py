@@ -315,12 +315,13 @@ class FeedWriter:
     def _doc(self, stamp: str, data: dict) -> dict:
         return {"last_updated": stamp, "ttl": self.ttl, "version": "3.0", "data": data}
 
-    def _write(self, name: str, stamp: str, data: dict) -> dict:
-        doc = self._doc(stamp, data)
+    def _write(self, name: str, stamp: str, data: dict) -> str:
+        """Write one feed file whole (a reader never sees half of it); returns its JSON."""
+        text = json.dumps(self._doc(stamp, data), separators=(",", ":"))
         tmp = self.folder / f".{name}.json.tmp"
-        tmp.write_text(json.dumps(doc, indent=1))
+        tmp.write_text(text)
         tmp.replace(self.folder / f"{name}.json")
-        return doc
+        return text
 
     def snapshot(self, now_s: float) -> None:
         """The hubs' stock, docks and vehicles as they are now."""
@@ -349,6 +350,6 @@ class FeedWriter:
                         "current_fuel_percent": round(soc, 4), "last_reported": stamp})
         for name, data in (("station_status", {"stations": stations}),
                            ("vehicle_status", {"vehicles": vehicles})):
-            doc = self._write(name, stamp, data)
+            text = self._write(name, stamp, data)
             with (self.folder / "history" / f"{name}.jsonl").open("a") as fh:
-                fh.write(json.dumps(doc) + "\n")
+                fh.write(text + "\n")

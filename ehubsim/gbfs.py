@@ -5,7 +5,8 @@
 FEED is a ``gbfs.json`` (v2.3 or v3.0) with its files beside it, a folder of them, or a plain
 JSON list of stations with ``latitude``/``longitude`` (as Dublin Bikes publishes its list).
 Read: ``station_information`` (id, name, lat/lon, capacity, per-type dock capacities),
-``station_status`` (vehicles available per type, docks available), ``vehicle_types``
+``station_status`` (vehicles available per type; docks available per type, which with the
+stock gives the docks where no capacity per type is given), ``vehicle_types``
 (``form_factor`` + ``propulsion_type`` -> mode: an electric-assist bicycle is an e-bike, an
 electric standing scooter an e-scooter, an electric car an e-car; others are reported and
 skipped) and ``vehicle_status`` / ``free_bike_status`` (each docked vehicle's
@@ -184,11 +185,18 @@ def _station_modes(st, status, types, socs, sid) -> dict:
                                               if str(t) in types}
     if not offered and types and not status:  # no status: every known mode at the station
         offered = {m for m, _ in types.values()}
+    free: Counter = Counter()  # docks available per mode: with the stock, a capacity
+    for d in status.get("vehicle_docks_available") or []:
+        for tid in d.get("vehicle_type_ids", []) if isinstance(d, dict) else []:
+            if str(tid) in types:
+                free[types[str(tid)][0]] += int(d.get("count") or 0)
+                break
     capacity = st.get("capacity")
     out = {}
     for mode in sorted(offered, key=lambda m: m.value):
         n = available.get(mode, 0)
-        d = docks.get(mode) or (int(capacity) if isinstance(capacity, (int, float)) else n)
+        d = docks.get(mode) or (n + free[mode] if mode in free else
+                                int(capacity) if isinstance(capacity, (int, float)) else n)
         d = max(d, n)
         soc = socs.get((sid, mode), [])
         out[mode.value] = {"vehicles": n, "docks": d,

@@ -88,7 +88,7 @@ def test_a_gbfs_2_3_feed_maps_types_and_skips_a_human_bike(tmp_path):
     assert set(by_id) == {"TST:Station:1", "TST:Station:2"}
     # station 2: 2 scooters available, 6 scooter docks available -> 8 docks at least
     scooters = by_id["TST:Station:2"]["modes"]["escooter"]
-    assert scooters["vehicles"] == 2 and scooters["docks"] >= 2
+    assert scooters["vehicles"] == 2 and scooters["docks"] == 8
     assert imported.version == "2.3"
 
 

@@ -292,17 +292,22 @@ class _NoSumo:
         raise AssertionError("SUMO started before the input was validated")
 
 
-def test_dublin_short_run_keeps_the_invariants(tmp_path):
+def dublin_scenario(tmp_path, end_s: float):
+    """The Dublin scenario with 5 minutes of demand (2,400/h) through the 100 hubs."""
     doc = yaml.safe_load((ROOT / "sumo_scenarios/dublin_cc/scenario.yaml").read_text())
     base = ROOT / "sumo_scenarios" / "dublin_cc"
-    doc["sumo"] = {"config": str(base / "dcc.sumocfg"), "end_s": 3000}
+    doc["sumo"] = {"config": str(base / "dcc.sumocfg"), "end_s": end_s}
     doc["hubs"] = str(ROOT / "hub_layouts" / "dublin_bikes_100.yaml")
     doc["demand"] = {"od": str(base / "od_pairs.csv"),
                      "rates": [{"begin_s": 0, "end_s": 300, "per_hour": 2400}]}
     doc["output"] = str(tmp_path / "dublin")
     path = tmp_path / "dublin.yaml"
     path.write_text(yaml.safe_dump(doc))
-    sc = load_scenario(path)
+    return load_scenario(path)
+
+
+def test_dublin_short_run_keeps_the_invariants(tmp_path):
+    sc = dublin_scenario(tmp_path, 3000)
     steps = []
 
     def every_ten(plugin, conn):

@@ -8,15 +8,12 @@ import shutil
 import subprocess
 
 import pytest
-import yaml
 
 from ehubsim.cli import main
 from ehubsim.report import write_report
 from ehubsim.runner import run
-from ehubsim.scenario import load_scenario
 
-from .conftest import ROOT
-from .test_closed_loop import scenario
+from .test_closed_loop import dublin_scenario, scenario
 
 CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
 PLOTS = {"stock_busiest_hubs.png", "stock_heatmap.png", "stockouts_full_docks.png",
@@ -55,15 +52,7 @@ def test_report_of_a_folder_that_is_no_run_is_a_typed_error(tmp_path, capsys):
 @pytest.mark.skipif(CHROMIUM is None, reason="Debian's chromium is not installed (apt-get "
                     "install chromium; .ci/run installs it)")
 def test_the_dublin_map_shows_one_marker_per_hub_in_headless_chromium(tmp_path):
-    doc = yaml.safe_load((ROOT / "sumo_scenarios/dublin_cc/scenario.yaml").read_text())
-    base = ROOT / "sumo_scenarios" / "dublin_cc"
-    doc["sumo"] = {"config": str(base / "dcc.sumocfg"), "end_s": 900}
-    doc["hubs"] = str(ROOT / "hub_layouts" / "dublin_bikes_100.yaml")
-    doc["demand"] = {"od": str(base / "od_pairs.csv"),
-                     "rates": [{"begin_s": 0, "end_s": 300, "per_hour": 2400}]}
-    doc["output"] = str(tmp_path / "dublin")
-    (tmp_path / "dublin.yaml").write_text(yaml.safe_dump(doc))
-    sc = load_scenario(tmp_path / "dublin.yaml")
+    sc = dublin_scenario(tmp_path, 900)
     run(sc)
     write_report(sc.output)
     page = sc.output / "report" / "map.html"

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import contextlib
 import csv
+import itertools
 import json
 import os
 import statistics
@@ -182,6 +183,24 @@ class Ledger:
                                            file=self.folder / "summary.json")
             with contextlib.suppress(OSError):
                 self._summary_fh.close()
+
+
+def hub_stockouts(series: list[dict]) -> list[dict]:
+    """Per hub and mode of a hub time series (rows of ``hub_series.csv``): pickups, and the
+    minutes with no vehicle available (stock minus held; each row's state held until the
+    next row)."""
+    rows: dict[tuple[str, str], list] = {}
+    for r in series:
+        rows.setdefault((r["hub"], r["mode"]), []).append(r)
+    out = []
+    for (hub, mode), rs in rows.items():
+        minutes = 0.0
+        for a, b in itertools.pairwise(rs):
+            if int(a["stock"]) - int(a["held"]) <= 0:
+                minutes += (float(b["time_s"]) - float(a["time_s"])) / 60.0
+        out.append({"hub": hub, "mode": mode, "pickups": int(rs[-1]["pickups"]),
+                    "stockout_minutes": round(minutes, 2)})
+    return out
 
 
 def mode_combination(modes) -> str:

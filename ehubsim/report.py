@@ -14,26 +14,21 @@ projection gets the plots and no map.
 
 from __future__ import annotations
 
-import csv
-import itertools
 import json
 from collections import Counter, defaultdict
 from pathlib import Path
 
 import numpy as np
 
+from ._files import read_csv
 from .errors import InputError
-from .ledger import mode_combination
+from .ledger import hub_stockouts, mode_combination
 
 LEAFLET = Path(__file__).parent / "data" / "leaflet"
 
 
 def _rows(path: Path) -> list[dict]:
-    if not path.is_file():
-        raise InputError("not a run's output folder: file missing", file=path,
-                         field="(path)", value=str(path))
-    with path.open(newline="") as fh:
-        return list(csv.DictReader(fh))
+    return read_csv(path, InputError, "run output (trips, hub series, hubs)")[1]
 
 
 def write_report(folder: str | Path) -> tuple[list[Path], str]:
@@ -63,11 +58,9 @@ def write_report(folder: str | Path) -> tuple[list[Path], str]:
         by_slot[(r["hub"], r["mode"])].append(r)
     pickups = Counter()
     stockout_min = Counter()
-    for (hub, _), rs in by_slot.items():
-        pickups[hub] += int(rs[-1]["pickups"])
-        for a, b in itertools.pairwise(rs):
-            if int(a["stock"]) - int(a["held"]) <= 0:
-                stockout_min[hub] += (float(b["time_s"]) - float(a["time_s"])) / 60
+    for r in hub_stockouts(series):
+        pickups[r["hub"]] += r["pickups"]
+        stockout_min[r["hub"]] += r["stockout_minutes"]
     modes = sorted({m for _, m in by_slot})
 
     fig, axes = plt.subplots(len(modes), 1, figsize=(7.5, 2.4 * len(modes) + 0.6), dpi=100,

@@ -22,7 +22,7 @@ from ..demand import read_od
 from ..errors import LayoutError
 from ..hubs import HubState, parse_hubs
 from ..journey import Status
-from ..ledger import mode_combination
+from ..ledger import hub_stockouts, mode_combination
 from ..modes import VEHICLE_MODES, Mode
 from ..network import Network
 from ..preferences import Preferences, load_profile
@@ -291,26 +291,9 @@ def evaluate_closed(base: Mapping, levels: Mapping, seed: int, out: Path
     for c in COMBOS:
         metrics[f"share_{_slug(c)}"] = _r(combos.get(c, {}).get("travellers", 0) / done) \
             if done else None
-    hub_rows = hub_stockouts(sc.output / "hub_series.csv")
+    with (sc.output / "hub_series.csv").open(newline="") as fh:
+        hub_rows = hub_stockouts(list(csv.DictReader(fh)))
     metrics["stockout_minutes"] = _r(sum(r["stockout_minutes"] for r in hub_rows), 2)
     timings = {"wall_s": s["wall_s"], "sumo_step_s": s["sumo_step_s"],
                "plugin_s": s["plugin_s"], "router_median_ms": s["router_ms"]["median"]}
     return metrics, timings, hub_rows
-
-
-def hub_stockouts(series: Path) -> list[dict]:
-    """Per hub and mode: pickups, and minutes with no vehicle available (stock minus held),
-    from the hub time series (each row's state held until the next row)."""
-    rows: dict[tuple[str, str], list] = {}
-    with series.open(newline="") as fh:
-        for r in csv.DictReader(fh):
-            rows.setdefault((r["hub"], r["mode"]), []).append(r)
-    out = []
-    for (hub, mode), rs in rows.items():
-        minutes = 0.0
-        for a, b in itertools.pairwise(rs):
-            if int(a["stock"]) - int(a["held"]) <= 0:
-                minutes += (float(b["time_s"]) - float(a["time_s"])) / 60.0
-        out.append({"hub": hub, "mode": mode, "pickups": int(rs[-1]["pickups"]),
-                    "stockout_minutes": round(minutes, 2)})
-    return out

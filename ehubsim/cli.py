@@ -38,6 +38,15 @@ def _alpha(text: str) -> tuple[str, float]:
         raise argparse.ArgumentTypeError(f"alpha value is not a number: {text!r}") from None
 
 
+def _profile_options(p) -> None:
+    p.add_argument("--max-transitions", type=int, default=None, metavar="N",
+                   help="T_max, the most mode changes (default 4, or the profile's)")
+    p.add_argument("--ban", nargs="+", default=[], metavar="MODE", help="modes not to use")
+    p.add_argument("--alpha", nargs="+", type=_alpha, default=[], metavar="MODE=VALUE",
+                   help="preference factor per mode (1 = neutral, 1e5 = not preferred)")
+    p.add_argument("--profile", help="YAML profile with alpha, ban, max_transitions")
+
+
 def _parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="ehubsim", description=__doc__)
     p.add_argument("-v", "--verbose", action="store_true", help="log progress to stderr")
@@ -47,12 +56,7 @@ def _parser() -> argparse.ArgumentParser:
     r.add_argument("--hubs", required=True, help="hub layout YAML")
     r.add_argument("--od", required=True, help="O-D CSV")
     r.add_argument("--algorithm", default="exact", choices=[a.value for a in Algorithm])
-    r.add_argument("--max-transitions", type=int, default=None, metavar="N",
-                   help="T_max, the most mode changes (default 4, or the profile's)")
-    r.add_argument("--ban", nargs="+", default=[], metavar="MODE", help="modes not to use")
-    r.add_argument("--alpha", nargs="+", type=_alpha, default=[], metavar="MODE=VALUE",
-                   help="preference factor per mode (1 = neutral, 1e5 = not preferred)")
-    r.add_argument("--profile", help="YAML profile with alpha, ban, max_transitions")
+    _profile_options(r)
     r.add_argument("--out", help="write JSON lines here instead of standard output")
     run = sub.add_parser("run", help="run a closed-loop scenario in SUMO")
     run.add_argument("scenario", nargs="?", default=str(DEFAULT_SCENARIO),
@@ -94,6 +98,32 @@ def _parser() -> argparse.ArgumentParser:
     gi.add_argument("-o", "--out", required=True, help="layout YAML to write")
     gi.add_argument("--snap-limit", type=float, default=50.0, metavar="M",
                     help="farthest a station may lie from a usable edge (default 50 m)")
+    pl = sub.add_parser("place", help="choose k hub sites for an O-D set (--candidates), or "
+                        "value each hub of a layout (--value)")
+    pl.add_argument("net", help="SUMO network")
+    what = pl.add_mutually_exclusive_group(required=True)
+    what.add_argument("--candidates", metavar="LAYOUT|sites:N",
+                      help="possible sites: a layout (modes and fleet per site), or N sites "
+                      "drawn on the net's eligible edges (--seed, --site-fleet)")
+    what.add_argument("--value", metavar="LAYOUT",
+                      help="leave-one-out value of every hub of this layout (a CSV)")
+    pl.add_argument("--od", required=True, help="O-D CSV")
+    pl.add_argument("--weights", metavar="COLUMN", help="a column of the O-D CSV: pair weights")
+    pl.add_argument("--k", type=int, help="sites to choose (besides --fixed)")
+    _profile_options(pl)
+    pl.add_argument("--objective", default="cost",
+                    help="cost (generalised cost saved, default), vehicle_share, time_saved")
+    pl.add_argument("--fixed", metavar="LAYOUT", help="hubs kept whatever is chosen")
+    pl.add_argument("--method", default="auto", help="greedy (greedy + swaps), milp (the "
+                    "one-rental MILP's optimum), auto (greedy, with the MILP bound where it is "
+                    "small enough; the better of the two)")
+    pl.add_argument("--seed", type=int, default=0, help="seed of sites:N (default 0)")
+    pl.add_argument("--site-fleet", default=None, metavar="MODE=VEH/DOCKS,...",
+                    help="modes and fleet of a drawn site (default ebike=10/20,escooter=8/15)")
+    pl.add_argument("--map", metavar="HTML", help="with --value: the values on a map")
+    pl.add_argument("-o", "--out", required=True,
+                    help="chosen layout YAML (chosen.csv is written beside it), or the values "
+                    "CSV with --value")
     b = sub.add_parser("build-net", help="convert an osmnx edge-list CSV into a SUMO network")
     b.add_argument("csv", help="edge list (u, v, key, highway, lanes, maxspeed, geometry, ...)")
     b.add_argument("out", help="output .net.xml or .net.xml.gz")
@@ -260,6 +290,50 @@ def cmd_gbfs_import(args) -> int:
     return 0 if imported.hubs else 1
 
 
+def cmd_place(args) -> int:
+    from .placement import PlacementError
+    from .placement.api import candidates_of, choose, problem_for, value_layout
+
+    prefs = _preferences(args)
+    inputs = [args.net, args.od, args.candidates, args.value, args.fixed, args.profile]
+    _output_file(args.out, inputs).close()
+    if args.map:
+        _output_file(args.map, inputs, "--map").close()
+    net = Network(args.net)
+    if args.value:
+        layout = load_layout(args.value, net)
+        problem = problem_for(net, [], args.od, prefs, weights=args.weights, fixed=layout,
+                              objective=args.objective)
+        rows = value_layout(problem, args.out, args.map)
+        print(f"valued {len(rows)} hubs for {len(problem.pairs)} O-D pairs ({problem.objective}"
+              f") -> {args.out}" + (f", {args.map}" if args.map else ""))
+        for r in rows[:5]:
+            print(f"  least: {r['hub']} {r['value']:.4g}")
+        return 0
+    if args.k is None:
+        raise PlacementError("give the number of sites to choose", field="--k")
+    fixed = load_layout(args.fixed, net) if args.fixed else []
+    cands = candidates_of(net, args.candidates, seed=args.seed, site_fleet=args.site_fleet,
+                          fixed=fixed)
+    problem = problem_for(net, cands, args.od, prefs, weights=args.weights, fixed=fixed,
+                          objective=args.objective)
+    progress = (lambda text: log.info("%s", text)) if args.verbose else None
+    chosen = choose(problem, args.k, args.out, method=args.method, progress=progress)
+    p = chosen.placement
+    s = problem.summary(problem.labels(p.open))
+    print(f"chose {len(p.chosen)} of {int(problem.candidate.sum())} sites ({chosen.method}) "
+          f"for {len(problem.pairs)} O-D pairs in {p.seconds:.1f} s -> {chosen.layout}, "
+          f"{chosen.csv}")
+    print(f"  {problem.objective}: {s['objective']:.4g} per traveller; vehicle share "
+          f"{s['vehicle_share']:.1%}; mean generalised cost {s['mean_cost_s'] / 60:.1f} min")
+    if chosen.bound is not None:
+        print(f"  one rental: {chosen.one_rental:.4g}, MILP bound {chosen.bound.bound:.4g} "
+              f"({'optimal' if chosen.bound.optimal else 'time limit'}), gap {chosen.gap:.2%}")
+    if p.note:
+        print(f"  {p.note}")
+    return 0
+
+
 def cmd_study(args) -> int:
     from .study import load_study, run_study
 
@@ -316,6 +390,8 @@ def main(argv: list[str] | None = None) -> int:
             return cmd_run(args)
         if args.command == "study":
             return cmd_study(args)
+        if args.command == "place":
+            return cmd_place(args)
         if args.command == "od":
             return cmd_od(args)
         if args.command == "sites":

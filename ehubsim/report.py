@@ -14,6 +14,7 @@ projection gets the plots and no map.
 
 from __future__ import annotations
 
+import html
 import json
 from collections import Counter, defaultdict
 from pathlib import Path
@@ -168,7 +169,8 @@ def write_report(folder: str | Path) -> tuple[list[Path], str]:
 
 
 def write_map(path: Path, hubs, series, pickups, stockout_min, flows) -> Path:
-    """A self-contained Leaflet page: one circle marker per hub, lines for rides."""
+    """A self-contained Leaflet page of a run: one circle marker per hub (size: pickups,
+    colour: stock-out minutes), lines for rides."""
     last = {}
     for r in series:
         last[(r["hub"], r["mode"])] = r
@@ -178,23 +180,38 @@ def write_map(path: Path, hubs, series, pickups, stockout_min, flows) -> Path:
     for h in hubs:
         stock = [f"{m}: {r['stock']}/{r['docks']}" for (hid, m), r in sorted(last.items())
                  if hid == h["hub"]]
-        share = stockout_min.get(h["hub"], 0.0) / worst
-        points.append({"id": h["hub"], "name": h["name"], "lat": float(h["lat"]),
-                       "lon": float(h["lon"]), "pickups": pickups.get(h["hub"], 0),
-                       "stockout_min": round(stockout_min.get(h["hub"], 0.0), 1),
+        out_min = round(stockout_min.get(h["hub"], 0.0), 1)
+        points.append({"id": h["hub"], "lat": float(h["lat"]), "lon": float(h["lon"]),
                        "r": 4 + 14 * (pickups.get(h["hub"], 0) / top) ** 0.5,
-                       "color": f"rgb({int(40 + 215 * share)},{int(160 - 120 * share)},"
-                                f"{int(220 - 200 * share)})",
-                       "stock": stock})
+                       "color": _ramp(stockout_min.get(h["hub"], 0.0) / worst),
+                       "popup": "<br>".join([f"<b>{html.escape(h['name'] or h['hub'])}</b> "
+                                             f"({html.escape(h['hub'])})",
+                                             f"pickups: {pickups.get(h['hub'], 0)}",
+                                             f"stock-out minutes: {out_min}", *stock])})
     where = {p["id"]: (p["lat"], p["lon"]) for p in points}
     most = max(flows.values(), default=1)
     lines = [{"a": where[a], "b": where[b], "n": n, "w": 1 + 7 * n / most}
              for (a, b), n in flows.most_common(400) if a in where and b in where and a != b]
+    return leaflet_page(path, "hubs and rides", points, lines,
+                        "circle size: pickups<br>colour: blue none &rarr; red most stock-out "
+                        "minutes<br>lines: rides between hubs")
+
+
+def _ramp(share: float) -> str:
+    """Blue (0) to red (1)."""
+    share = min(max(share, 0.0), 1.0)
+    return f"rgb({int(40 + 215 * share)},{int(160 - 120 * share)},{int(220 - 200 * share)})"
+
+
+def leaflet_page(path: Path, title: str, points, lines, legend: str) -> Path:
+    """A self-contained Leaflet page (the library inlined, works offline but for the tiles):
+    circle markers ``points`` (lat, lon, r, color, popup HTML), polylines ``lines`` (a, b, n,
+    w); the page sets its title to the number of markers drawn."""
     data = json.dumps({"hubs": points, "flows": lines})
     css = (LEAFLET / "leaflet.css").read_text()
     js = (LEAFLET / "leaflet.js").read_text()
     page = f"""<!DOCTYPE html>
-<html><head><meta charset="utf-8"><title>ehubsim: hubs and rides</title>
+<html><head><meta charset="utf-8"><title>ehubsim: {html.escape(title)}</title>
 <style>{css}</style>
 <style>html, body, #map {{ height: 100%; margin: 0; }}
 .legend {{ background: white; padding: 6px 8px; font: 12px sans-serif; }}</style>
@@ -213,8 +230,7 @@ const markers = [];
 for (const h of DATA.hubs) {{
   const m = L.circleMarker([h.lat, h.lon], {{radius: h.r, color: "#222", weight: 1,
     fillColor: h.color, fillOpacity: 0.85, className: "ehub-hub"}});
-  m.bindPopup("<b>" + (h.name || h.id) + "</b> (" + h.id + ")<br>pickups: " + h.pickups +
-    "<br>stock-out minutes: " + h.stockout_min + "<br>" + h.stock.join("<br>"));
+  m.bindPopup(h.popup);
   m.addTo(map);
   markers.push(m);
 }}
@@ -222,8 +238,7 @@ map.fitBounds(L.featureGroup(markers).getBounds().pad(0.05));
 const legend = L.control({{position: "bottomright"}});
 legend.onAdd = () => {{
   const d = L.DomUtil.create("div", "legend");
-  d.innerHTML = "circle size: pickups<br>colour: blue none &rarr; red most stock-out minutes" +
-    "<br>lines: rides between hubs";
+  d.innerHTML = {json.dumps(legend)};
   return d;
 }};
 legend.addTo(map);

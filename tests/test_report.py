@@ -49,6 +49,16 @@ def test_report_of_a_folder_that_is_no_run_is_a_typed_error(tmp_path, capsys):
     assert "trips.csv" in capsys.readouterr().err
 
 
+def render(page, profile):
+    """Debian's headless Chromium loads the page; its DOM on stdout, console on stderr."""
+    return subprocess.run(
+        [CHROMIUM, "--headless", "--no-sandbox", "--disable-gpu", "--disable-quic",
+         "--no-first-run", "--disable-background-networking", "--disable-component-update",
+         "--disable-sync", f"--user-data-dir={profile}", "--enable-logging=stderr",
+         "--v=0", "--virtual-time-budget=5000", "--dump-dom", page.as_uri()],
+        capture_output=True, text=True, timeout=120, check=False)
+
+
 @pytest.mark.skipif(CHROMIUM is None, reason="Debian's chromium is not installed (apt-get "
                     "install chromium; .ci/run installs it)")
 def test_the_dublin_map_shows_one_marker_per_hub_in_headless_chromium(tmp_path):
@@ -56,12 +66,7 @@ def test_the_dublin_map_shows_one_marker_per_hub_in_headless_chromium(tmp_path):
     run(sc)
     write_report(sc.output)
     page = sc.output / "report" / "map.html"
-    done = subprocess.run(
-        [CHROMIUM, "--headless", "--no-sandbox", "--disable-gpu", "--disable-quic",
-         "--no-first-run", "--disable-background-networking", "--disable-component-update",
-         "--disable-sync", f"--user-data-dir={tmp_path / 'profile'}", "--enable-logging=stderr",
-         "--v=0", "--virtual-time-budget=5000", "--dump-dom", page.as_uri()],
-        capture_output=True, text=True, timeout=120, check=False)
+    done = render(page, tmp_path / "profile")
     dom = done.stdout
     assert len(re.findall(r'class="ehub-hub leaflet-interactive"', dom)) == 100
     assert "<title>ehubsim: 100 hubs</title>" in dom

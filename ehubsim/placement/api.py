@@ -1,0 +1,154 @@
+"""What ``ehubsim place`` does, callable from Python: choose sites, or value a layout."""
+
+from __future__ import annotations
+
+import logging
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from ..demand import read_od
+from ..hubs import Hub, load_layout
+from ..network import Network
+from ..preferences import Preferences
+from .bound import Bound, one_rental_options, one_rental_score, solve_bound
+from .files import (
+    DEFAULT_SITE_FLEET,
+    parse_fleet,
+    read_weights,
+    site_candidates,
+    write_layout,
+    write_rows,
+)
+from .problem import Objective, PlacementError, PlacementProblem
+from .search import Placement, greedy, leave_one_out
+
+log = logging.getLogger(__name__)
+METHODS = ("greedy", "milp", "auto")
+AUTO_MILP_OPTIONS = 50_000  #: ``auto`` solves the bound up to this many journey columns
+AUTO_MILP_SECONDS = 120.0
+
+
+@dataclass
+class Chosen:
+    placement: Placement
+    method: str
+    bound: Bound | None
+    one_rental: float            # the chosen sites' one-rental objective
+    layout: Path
+    csv: Path
+
+    @property
+    def gap(self) -> float | None:
+        """(bound - chosen sites' one-rental objective) / bound, where a bound was solved."""
+        if self.bound is None or self.bound.bound <= 0:
+            return None
+        return (self.bound.bound - self.one_rental) / self.bound.bound
+
+
+def candidates_of(net: Network, spec: str, *, seed: int = 0, site_fleet: str | None = None,
+                  fixed: list[Hub] = ()) -> list[Hub]:
+    """A layout file's hubs, or ``sites:N`` drawn on the net (see :func:`site_candidates`)."""
+    if spec.startswith("sites:"):
+        try:
+            n = int(spec.split(":", 1)[1])
+        except ValueError:
+            raise PlacementError("sites:N takes a whole number", field="--candidates",
+                                 value=spec) from None
+        return site_candidates(net, n, seed, parse_fleet(site_fleet or DEFAULT_SITE_FLEET),
+                               exclude=[h.edge for h in fixed])
+    return load_layout(spec, net)
+
+
+def problem_for(net: Network, candidates: list[Hub], od: str | Path, prefs: Preferences, *,
+                weights: str | None = None, fixed: list[Hub] = (),
+                objective: str = "cost") -> PlacementProblem:
+    pairs = read_od(od, net)
+    w = read_weights(od, pairs, weights) if weights else None
+    return PlacementProblem(net, candidates, pairs, prefs, weights=w, fixed=fixed,
+                            objective=Objective.parse(objective))
+
+
+def choose(problem: PlacementProblem, k: int, out: str | Path, *, method: str = "auto",
+           progress=None) -> Chosen:
+    """Choose ``k`` sites, write the layout ``out`` and ``chosen.csv`` beside it."""
+    if method not in METHODS:
+        raise PlacementError(f"unknown method; expected one of {list(METHODS)}",
+                             field="--method", value=method)
+    placement = greedy(problem, k, progress=progress) if method != "milp" else None
+    one = problem.restricted(2)
+    bound = None
+    if method == "milp":
+        bound = solve_bound(one, k, max_options=10**8)
+    elif method == "auto":
+        options = one_rental_options(one)
+        if options[0].size <= AUTO_MILP_OPTIONS:
+            bound = solve_bound(one, k, time_limit_s=AUTO_MILP_SECONDS)
+        else:
+            log.info("bound skipped: %d journey columns > %d", options[0].size,
+                     AUTO_MILP_OPTIONS)
+    used = method
+    if bound is not None:
+        milp_sites = [int(i) for i in np.flatnonzero(bound.open & problem.candidate)]
+        milp_labels = problem.labels(bound.open)
+        if placement is None or problem.score(milp_labels) > placement.objective + 1e-9:
+            placement = Placement(problem, milp_sites, [], problem.score(milp_labels),
+                                  bound.seconds, "the one-rental MILP's sites")
+            used = "milp"
+        else:
+            used = "greedy" if method == "greedy" else "auto: greedy"
+    elif method == "auto":
+        used = "auto: greedy (no bound)"
+    open_ = placement.open
+    one_value = one_rental_score(one, open_)
+    hubs = [problem.hubs[i] for i in np.flatnonzero(problem.fixed)] + \
+        [problem.hubs[i] for i in placement.chosen]
+    summary = problem.summary(problem.labels(open_))
+    header = [f"Chosen by ehubsim place ({used}): {len(placement.chosen)} sites of "
+              f"{int(problem.candidate.sum())} candidates, {int(problem.fixed.sum())} fixed, "
+              f"for {len(problem.pairs)} O-D pairs",
+              f"objective {problem.objective}: {summary['objective']:.6g} per traveller; "
+              f"vehicle share {summary['vehicle_share']:.1%}, mean generalised cost "
+              f"{summary['mean_cost_s']:.1f} s"]
+    if bound is not None:
+        gap = (bound.bound - one_value) / bound.bound if bound.bound > 0 else 0.0
+        header.append(f"one-rental objective {one_value:.6g}, MILP bound {bound.bound:.6g} "
+                      f"({'optimal' if bound.optimal else 'time limit'}), gap {gap:.2%}")
+    out = Path(out)
+    layout = write_layout(out, hubs, problem.net, "\n".join(header))
+    csv_path = out.with_suffix(".csv") if out.suffix else out.parent / (out.name + ".csv")
+    write_rows(csv_path, [vars(s) for s in placement.steps] or
+               [{"step": n, "action": "milp", "hub": hubs[n].id, "removed": "",
+                 "objective": placement.objective, "gain": "", "vehicle_share":
+                 summary["vehicle_share"], "mean_cost_s": summary["mean_cost_s"]}
+                for n in range(len(hubs))])
+    return Chosen(placement, used, bound, one_value, layout, csv_path)
+
+
+def value_layout(problem: PlacementProblem, out: str | Path, map_path: str | Path | None = None
+                 ) -> list[dict]:
+    """Leave-one-out value of every hub of the problem's fixed layout: a CSV sorted by value
+    (least valuable first), and a map where the net has a projection."""
+    rows = leave_one_out(problem, problem.fixed)
+    write_rows(out, rows)
+    if map_path is not None and problem.net.has_geo:
+        from ..report import _ramp, leaflet_page
+
+        net = problem.net
+        top = max((abs(r["value"]) for r in rows), default=0) or 1.0
+        points = []
+        by_id = {h.id: h for h in problem.hubs}
+        for r in rows:
+            hub = by_id[r["hub"]]
+            x, y = net.point_xy(net.edge_index[hub.edge], hub.pos_m)
+            lon, lat = net.xy_to_lonlat(x, y)
+            share = max(r["value"], 0.0) / top
+            points.append({"id": hub.id, "lat": lat, "lon": lon, "r": 4 + 12 * share ** 0.5,
+                           "color": _ramp(1.0 - share),
+                           "popup": f"<b>{hub.name or hub.id}</b> ({hub.id})<br>value: "
+                                    f"{r['value']:.4g} ({problem.objective})"})
+        leaflet_page(Path(map_path), "hub values", points, [],
+                     f"leave-one-out value ({problem.objective}):<br>large blue: most "
+                     "valuable<br>small red: least")
+    return rows

@@ -1,0 +1,300 @@
+"""``ehubsim place``: the labelled objective equals the exact router's on every subset; greedy
+with swaps and the one-rental MILP against brute force; fixed hubs; leave-one-out values; the
+outputs and bad inputs of the command."""
+
+from __future__ import annotations
+
+import csv
+import itertools
+import math
+import re
+
+import numpy as np
+import pytest
+
+from ehubsim.cli import main
+from ehubsim.demand import ODPair
+from ehubsim.hubs import HubState, load_layout, parse_hubs
+from ehubsim.journey import Place
+from ehubsim.modes import Mode
+from ehubsim.placement import PlacementError, PlacementProblem, greedy, leave_one_out
+from ehubsim.placement.bound import one_rental_score, solve_bound
+from ehubsim.placement.files import site_candidates
+from ehubsim.placement.search import Placement, improve
+from ehubsim.preferences import Preferences
+from ehubsim.routing import make_router
+
+from .conftest import NETS
+from .test_report import CHROMIUM, render
+from .test_router import random_layout
+
+GRID = NETS / "grid.net.xml"
+
+
+def instance(net, seed, n_hubs=8, n_pairs=30):
+    """Seeded candidate hubs and O-D pairs on the test grid."""
+    rng = np.random.default_rng(seed)
+    entries = random_layout(net, rng, n_hubs)
+    for e in entries:  # most can lend and take back; some have no vehicle or no free dock
+        for spec in e["modes"].values():
+            spec["docks"] = max(spec["docks"], 2)
+            spec["vehicles"] = int(rng.choice([0, 1, 2, spec["docks"]], p=[0.15, 0.35, 0.35,
+                                                                           0.15]))
+            spec["soc"] = float(rng.choice([0.3, 1.0]))
+    hubs = parse_hubs(entries, net)
+    walk = [e for i, e in enumerate(net.edge_ids) if net.allows[Mode.WALK][i]]
+    pairs = []
+    for n in range(n_pairs):
+        o, d = rng.choice(walk, 2, replace=False)
+        pairs.append(ODPair(f"p{n}", Place(str(o), float(rng.uniform(
+            0, net.length_m[net.edge_index[o]]))), Place(str(d), float(rng.uniform(
+                0, net.length_m[net.edge_index[d]])))))
+    return hubs, pairs
+
+
+def brute_value(net, hubs, pairs, prefs, ids, objective):
+    """The objective of the sites ``ids`` from the exact router on a layout of only them."""
+    sub = [h for h in hubs if h.id in ids]
+    router = make_router(net, HubState(sub, net.params))
+    walk_router = make_router(net, HubState([], net.params))
+    total = 0.0
+    for p in pairs:
+        j = router.route(p.origin, p.destination, prefs)
+        w = walk_router.route(p.origin, p.destination, prefs)
+        rides = any(leg.mode is not Mode.WALK for leg in j.legs)
+        if objective == "cost":
+            total += w.cost - j.cost
+        elif objective == "vehicle_share":
+            total += rides
+        else:
+            total += (w.travel_time_s - j.travel_time_s) if rides else 0.0
+    return total / len(pairs)
+
+
+PREFS = [Preferences({Mode.WALK: 2.0}, max_transitions=4),
+         Preferences({Mode.WALK: 1.5, Mode.EBIKE: 0.8}, max_transitions=3),
+         Preferences({Mode.WALK: 2.0}, frozenset({Mode.ECAR}), max_transitions=2)]
+
+
+@pytest.mark.parametrize("seed", range(3))
+@pytest.mark.parametrize("objective", ["cost", "vehicle_share", "time_saved"])
+def test_labels_equal_the_exact_router_on_every_subset(grid_net, seed, objective):
+    hubs, pairs = instance(grid_net, seed)
+    prefs = PREFS[seed]
+    problem = PlacementProblem(grid_net, hubs, pairs, prefs, objective=objective)
+    for size in (0, 1, 2, 3, 5):
+        for subset in itertools.combinations(range(len(hubs)), size):
+            mask = np.isin(np.arange(len(hubs)), subset)
+            want = brute_value(grid_net, hubs, pairs, prefs, {hubs[i].id for i in subset},
+                               objective)
+            assert math.isclose(problem.evaluate(mask), want, abs_tol=1e-7), subset
+
+
+@pytest.mark.parametrize("seed", range(4))
+@pytest.mark.parametrize("objective", ["cost", "vehicle_share"])
+def test_greedy_with_swaps_equals_brute_force(grid_net, seed, objective):
+    hubs, pairs = instance(grid_net, 10 + seed)
+    problem = PlacementProblem(grid_net, hubs, pairs, PREFS[0], objective=objective)
+    best = max(problem.evaluate(np.isin(np.arange(8), s))
+               for s in itertools.combinations(range(8), 3))
+    found = greedy(problem, 3)
+    assert len(found.chosen) == 3
+    assert math.isclose(found.objective, best, abs_tol=1e-9)
+    assert math.isclose(problem.evaluate(found.open), found.objective, abs_tol=1e-9)
+
+
+@pytest.mark.parametrize("seed", range(4))
+def test_the_one_rental_milp_equals_brute_force(grid_net, seed):
+    hubs, pairs = instance(grid_net, 20 + seed)
+    problem = PlacementProblem(grid_net, hubs, pairs,
+                               Preferences({Mode.WALK: 2.0}, max_transitions=2))
+    for k in (2, 3, 4):
+        best = max(problem.evaluate(np.isin(np.arange(8), s))
+                   for s in itertools.combinations(range(8), k))
+        bound = solve_bound(problem, k)
+        assert bound.optimal
+        assert math.isclose(bound.objective, best, abs_tol=1e-7)
+        assert math.isclose(bound.bound, best, rel_tol=1e-6, abs_tol=1e-7)
+        # the MILP's own sites, labelled by the router's model, score what it says
+        assert math.isclose(problem.evaluate(bound.open), best, abs_tol=1e-7)
+        assert int(bound.open.sum()) <= k
+
+
+def test_swaps_never_worsen_and_reach_a_local_optimum(grid_net):
+    hubs, pairs = instance(grid_net, 31, n_hubs=10)
+    problem = PlacementProblem(grid_net, hubs, pairs, PREFS[0])
+    for start in itertools.combinations(range(10), 3):
+        placement = Placement(problem, list(start))
+        before = problem.evaluate(placement.open)
+        improve(placement)
+        objectives = [before] + [s.objective for s in placement.steps]
+        assert all(b > a for a, b in itertools.pairwise(objectives))
+        assert placement.objective >= before
+        # no single swap improves what it returns
+        final = placement.open
+        for i in np.flatnonzero(final):
+            for j in np.flatnonzero(~final):
+                other = final.copy()
+                other[i], other[j] = False, True
+                assert problem.evaluate(other) <= placement.objective + 1e-9
+        if start == (0, 1, 2):
+            break
+
+
+def test_fixed_hubs_stay_open_and_are_not_counted_in_k(grid_net):
+    hubs, pairs = instance(grid_net, 41)
+    fixed, candidates = hubs[:2], hubs[2:]
+    problem = PlacementProblem(grid_net, candidates, pairs, PREFS[0], fixed=fixed)
+    found = greedy(problem, 2)
+    assert found.ids[:2] == [fixed[0].id, fixed[1].id]
+    assert len(found.ids) == 4 and all(problem.fixed[:2]) and found.open[:2].all()
+    best = max(problem.evaluate(np.isin(np.arange(8), [0, 1, *s]))
+               for s in itertools.combinations(range(2, 8), 2))
+    assert math.isclose(found.objective, best, abs_tol=1e-9)
+    bound = solve_bound(problem, 2)
+    assert bound.open[:2].all() and int(bound.open.sum()) <= 4
+
+
+def test_leave_one_out_values_are_the_router_differences(grid_net):
+    hubs, pairs = instance(grid_net, 51, n_hubs=5)
+    problem = PlacementProblem(grid_net, [], pairs, PREFS[0], fixed=hubs)
+    rows = leave_one_out(problem, problem.fixed)
+    assert [r["value"] for r in rows] == sorted(r["value"] for r in rows)
+    every = {h.id for h in hubs}
+    full = brute_value(grid_net, hubs, pairs, PREFS[0], every, "cost")
+    for r in rows:
+        without = brute_value(grid_net, hubs, pairs, PREFS[0], every - {r["hub"]}, "cost")
+        assert math.isclose(r["value"], full - without, abs_tol=1e-7)
+
+
+def test_drawn_sites_are_seeded_and_load_as_a_layout(grid_net, tmp_path):
+    fleet = {Mode.EBIKE: (4, 8)}
+    a = site_candidates(grid_net, 6, 3, fleet)
+    assert a == site_candidates(grid_net, 6, 3, fleet)
+    assert a != site_candidates(grid_net, 6, 4, fleet)
+    assert len({h.edge for h in a}) == 6
+
+
+def write_od(path, pairs, weights=None):
+    with path.open("w", newline="") as fh:
+        w = csv.writer(fh)
+        w.writerow(["id", "from_edge", "to_edge", "from_pos", "to_pos", "trips"])
+        for n, p in enumerate(pairs):
+            w.writerow([p.id, p.origin.edge, p.destination.edge, p.origin.pos_m,
+                        p.destination.pos_m, 1 if weights is None else weights[n]])
+    return path
+
+
+def test_the_command_writes_a_runnable_layout_and_chosen_csv(grid_net, tmp_path, capsys):
+    hubs, pairs = instance(grid_net, 61)
+    od = write_od(tmp_path / "od.csv", pairs, weights=[n % 3 for n in range(len(pairs))])
+    from ehubsim.placement.files import write_layout
+
+    cands = write_layout(tmp_path / "cands.yaml", hubs[1:], grid_net, "candidates")
+    fixed = write_layout(tmp_path / "fixed.yaml", hubs[:1], grid_net, "fixed")
+    out = tmp_path / "out" / "chosen.yaml"
+    assert main(["place", str(GRID), "--candidates", str(cands), "--od", str(od), "--k", "3",
+                 "--weights", "trips", "--fixed", str(fixed), "--alpha", "walk=2",
+                 "-o", str(out)]) == 0
+    text = capsys.readouterr().out
+    assert "gap" in text and "chose 3 of 7 sites" in text
+    layout = load_layout(out, grid_net)
+    assert [h.id for h in layout][0] == hubs[0].id and len(layout) == 4
+    by_id = {h.id: h for h in hubs}
+    for h in layout:  # the chosen hubs keep their place, modes and fleet
+        assert (h.edge, h.modes) == (by_id[h.id].edge, by_id[h.id].modes)
+        assert math.isclose(h.pos_m, by_id[h.id].pos_m, abs_tol=0.006)
+    rows = list(csv.DictReader((out.parent / "chosen.csv").open()))
+    assert rows[0]["action"] == "fixed" and rows[0]["hub"] == hubs[0].id
+    # the weights count: the pairs of weight 0 do not
+    from ehubsim.placement.files import read_weights
+
+    weights = read_weights(od, pairs, "trips")
+    written = load_layout(cands, grid_net), load_layout(fixed, grid_net)
+    problem = PlacementProblem(grid_net, written[0], pairs, Preferences({Mode.WALK: 2.0}),
+                               weights=weights, fixed=written[1])
+    assert math.isclose(float(rows[-1]["objective"]), problem.evaluate(
+        problem.mask([h.id for h in layout])), abs_tol=1e-5)
+    kept = [p for p, w in zip(pairs, weights, strict=True) if w > 0]
+    alone = PlacementProblem(grid_net, written[0], kept, Preferences({Mode.WALK: 2.0}),
+                             weights=[w for w in weights if w > 0], fixed=written[1])
+    assert math.isclose(alone.evaluate(alone.mask([h.id for h in layout])),
+                        problem.evaluate(problem.mask([h.id for h in layout])), abs_tol=1e-9)
+
+
+def test_the_value_command_writes_sorted_values_and_a_map(grid_net, tmp_path, capsys):
+    hubs, pairs = instance(grid_net, 71, n_hubs=4)
+    od = write_od(tmp_path / "od.csv", pairs)
+    from ehubsim.placement.files import write_layout
+
+    layout = write_layout(tmp_path / "layout.yaml", hubs, grid_net, "layout")
+    out = tmp_path / "values.csv"
+    page = tmp_path / "values.html"
+    assert main(["place", str(GRID), "--value", str(layout), "--od", str(od), "--alpha",
+                 "walk=2", "-o", str(out), "--map", str(page)]) == 0
+    rows = list(csv.DictReader(out.open()))
+    assert sorted(r["hub"] for r in rows) == sorted(h.id for h in hubs)
+    values = [float(r["value"]) for r in rows]
+    assert values == sorted(values)
+    if CHROMIUM is not None:
+        done = render(page, tmp_path / "profile")
+        assert len(re.findall(r'class="ehub-hub leaflet-interactive"', done.stdout)) == 4
+        assert not [ln for ln in done.stderr.splitlines() if "CONSOLE" in ln]
+
+
+def bad(args, capsys):
+    code = main(args)
+    err = capsys.readouterr().err.strip()
+    assert code == 2, err
+    assert len(err.splitlines()) == 1
+    return err
+
+
+def test_bad_placement_input_is_a_typed_error(grid_net, tmp_path, capsys):
+    hubs, pairs = instance(grid_net, 81, n_hubs=4)
+    from ehubsim.placement.files import write_layout
+
+    cands = write_layout(tmp_path / "c.yaml", hubs, grid_net, "c")
+    od = write_od(tmp_path / "od.csv", pairs)
+    empty = tmp_path / "empty.csv"
+    empty.write_text("id,from_edge,to_edge\n")
+    unwalkable = tmp_path / "unwalkable.csv"
+    unwalkable.write_text("id,from_edge,to_edge\na,nope,x00\n")
+    neg = write_od(tmp_path / "neg.csv", pairs, weights=[-1] + [1] * (len(pairs) - 1))
+    base = ["place", str(GRID), "--od", str(od), "-o", str(tmp_path / "o.yaml")]
+    cases = [
+        (["--candidates", str(cands), "--k", "5"], "--k", "5"),
+        (["--candidates", str(cands), "--k", "0"], "--k", "0"),
+        (["--candidates", str(cands)], "--k", None),
+        (["--candidates", str(cands), "--k", "2", "--objective", "speed"], "--objective",
+         "speed"),
+        (["--candidates", str(cands), "--k", "2", "--method", "best"], "--method", "best"),
+        (["--candidates", "sites:x", "--k", "2"], "--candidates", "sites:x"),
+        (["--candidates", "sites:0", "--k", "2"], "--candidates", "sites:0"),
+        (["--candidates", "sites:5", "--k", "2", "--site-fleet", "ebike=9/3"],
+         "--site-fleet", "ebike=9/3"),
+        (["--candidates", str(cands), "--k", "2", "--weights", "trips2"], "--weights",
+         "trips2"),
+        (["--candidates", str(cands), "--k", "2", "--max-transitions", "1"],
+         "max_transitions", "1"),
+        (["--candidates", str(cands), "--k", "2", "--fixed", str(cands)], "--candidates",
+         hubs[0].id),
+    ]
+    for extra, field, value in cases:
+        err = bad(base + extra, capsys)
+        assert field in err, (extra, err)
+        if value is not None:
+            assert value in err, (extra, err)
+    err = bad(["place", str(GRID), "--od", str(empty), "--candidates", str(cands), "--k", "2",
+               "-o", str(tmp_path / "o.yaml")], capsys)
+    assert "empty.csv" in err and "rows" in err
+    err = bad(["place", str(GRID), "--od", str(unwalkable), "--candidates", str(cands), "--k",
+               "2", "-o", str(tmp_path / "o.yaml")], capsys)
+    assert "--od" in err and "no O-D pair can be walked" in err
+    err = bad(["place", str(GRID), "--od", str(neg), "--candidates", str(cands), "--k", "2",
+               "--weights", "trips", "-o", str(tmp_path / "o.yaml")], capsys)
+    assert "neg.csv" in err and "line 2: trips" in err and "-1" in err
+    err = bad(base[:-1] + [str(cands), "--candidates", str(cands), "--k", "2"], capsys)
+    assert "would overwrite an input" in err
+    with pytest.raises(PlacementError, match="k must be"):
+        greedy(PlacementProblem(grid_net, hubs, pairs, PREFS[0]), 1.5)

@@ -18,7 +18,7 @@ from ehubsim.hubs import HubState, load_layout, parse_hubs
 from ehubsim.journey import Place
 from ehubsim.modes import Mode
 from ehubsim.placement import PlacementError, PlacementProblem, greedy, leave_one_out
-from ehubsim.placement.bound import one_rental_score, solve_bound
+from ehubsim.placement.bound import solve_bound
 from ehubsim.placement.files import site_candidates
 from ehubsim.placement.search import Placement, improve
 from ehubsim.preferences import Preferences
@@ -199,7 +199,7 @@ def test_the_command_writes_a_runnable_layout_and_chosen_csv(grid_net, tmp_path,
     text = capsys.readouterr().out
     assert "gap" in text and "chose 3 of 7 sites" in text
     layout = load_layout(out, grid_net)
-    assert [h.id for h in layout][0] == hubs[0].id and len(layout) == 4
+    assert next(h.id for h in layout) == hubs[0].id and len(layout) == 4
     by_id = {h.id: h for h in hubs}
     for h in layout:  # the chosen hubs keep their place, modes and fleet
         assert (h.edge, h.modes) == (by_id[h.id].edge, by_id[h.id].modes)
@@ -294,7 +294,7 @@ def test_bad_placement_input_is_a_typed_error(grid_net, tmp_path, capsys):
     err = bad(["place", str(GRID), "--od", str(neg), "--candidates", str(cands), "--k", "2",
                "--weights", "trips", "-o", str(tmp_path / "o.yaml")], capsys)
     assert "neg.csv" in err and "line 2: trips" in err and "-1" in err
-    err = bad(base[:-1] + [str(cands), "--candidates", str(cands), "--k", "2"], capsys)
+    err = bad([*base[:-1], str(cands), "--candidates", str(cands), "--k", "2"], capsys)
     assert "would overwrite an input" in err
     with pytest.raises(PlacementError, match="k must be"):
         greedy(PlacementProblem(grid_net, hubs, pairs, PREFS[0]), 1.5)

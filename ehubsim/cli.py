@@ -124,6 +124,15 @@ def _parser() -> argparse.ArgumentParser:
     pl.add_argument("-o", "--out", required=True,
                     help="chosen layout YAML (chosen.csv is written beside it), or the values "
                     "CSV with --value")
+    fl = sub.add_parser("fleet", help="spread a vehicle budget over a scenario's hubs by rounds "
+                        "of closed-loop runs, against stock-outs")
+    fl.add_argument("scenario", help="scenario YAML (its layout: the sites)")
+    fl.add_argument("--budget", metavar="MODE=N,...",
+                    help="vehicles per mode (default: the layout's fleet)")
+    fl.add_argument("--rounds", type=int, default=4, help="closed-loop runs (default 4)")
+    fl.add_argument("--move-share", type=float, default=0.1, metavar="F",
+                    help="most vehicles moved per round, as a share of the fleet (0.1)")
+    fl.add_argument("-o", "--out", required=True, help="output folder")
     b = sub.add_parser("build-net", help="convert an osmnx edge-list CSV into a SUMO network")
     b.add_argument("csv", help="edge list (u, v, key, highway, lanes, maxspeed, geometry, ...)")
     b.add_argument("out", help="output .net.xml or .net.xml.gz")
@@ -334,6 +343,21 @@ def cmd_place(args) -> int:
     return 0
 
 
+def cmd_fleet(args) -> int:
+    from .placement.fleet import parse_budget, size_fleet
+    from .scenario import load_scenario
+
+    scenario = load_scenario(args.scenario)
+    budget = parse_budget(args.budget) if args.budget else None
+    rows = size_fleet(scenario, args.out, budget=budget, rounds=args.rounds,
+                      move_share=args.move_share, progress=print)
+    for r in rows:
+        print(f"  round {r['round']} {r['mode']}: {r['vehicles']} vehicles, {r['stockouts']} "
+              f"stock-outs at {r['hubs_with_stockouts']} hubs, {r['stockout_minutes']} min")
+    print(f"fleet: {Path(args.out) / 'fleet.csv'}, {Path(args.out) / 'sized.yaml'}")
+    return 0
+
+
 def cmd_study(args) -> int:
     from .study import load_study, run_study
 
@@ -392,6 +416,8 @@ def main(argv: list[str] | None = None) -> int:
             return cmd_study(args)
         if args.command == "place":
             return cmd_place(args)
+        if args.command == "fleet":
+            return cmd_fleet(args)
         if args.command == "od":
             return cmd_od(args)
         if args.command == "sites":

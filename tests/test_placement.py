@@ -298,3 +298,35 @@ def test_bad_placement_input_is_a_typed_error(grid_net, tmp_path, capsys):
     assert "would overwrite an input" in err
     with pytest.raises(PlacementError, match="k must be"):
         greedy(PlacementProblem(grid_net, hubs, pairs, PREFS[0]), 1.5)
+
+
+def test_fleet_rounds_move_spare_vehicles_to_the_hub_that_ran_out(grid_net, tmp_path):
+    from ehubsim.placement.fleet import size_fleet
+
+    from .test_closed_loop import scenario
+
+    hubs = [{"id": "a", "edge": "x00", "pos": 20, "modes": {"ebike": {"vehicles": 0,
+                                                                      "docks": 4}}},
+            {"id": "b", "edge": "x20", "pos": 100, "modes": {"ebike": {"vehicles": 0,
+                                                                       "docks": 4}}},
+            {"id": "c", "edge": "-y43", "pos": 60, "modes": {"ebike": {"vehicles": 0,
+                                                                       "docks": 10}}}]
+    trips = [(f"t{n}", 1 + 2 * n, "x00", "-y43", 10, 10) for n in range(4)]
+    sc = scenario(tmp_path / "s", hubs=hubs, trips=trips)
+    rows = size_fleet(sc, tmp_path / "fleet", budget={Mode.EBIKE: 4}, rounds=4,
+                      move_share=0.5)
+    stockouts = [r["stockouts"] for r in rows]
+    assert [r["vehicles"] for r in rows] == [4] * len(rows)  # the budget is kept
+    assert stockouts[0] > 0 and stockouts[-1] < stockouts[0]
+    assert all(b <= a for a, b in itertools.pairwise(stockouts))
+    net = grid_net
+    first = load_layout(tmp_path / "fleet" / "round_0" / "layout.yaml", net)
+    assert [h.modes[Mode.EBIKE].vehicles for h in first] == [1, 1, 2]  # by docks
+    sized = load_layout(tmp_path / "fleet" / "sized.yaml", net)
+    best = min(range(len(rows)), key=lambda n: (stockouts[n], n))
+    again = load_layout(tmp_path / "fleet" / f"round_{best}" / "layout.yaml", net)
+    assert [h.modes for h in sized] == [h.modes for h in again]
+    assert sized[0].modes[Mode.EBIKE].vehicles > 1
+    for h in sized:
+        assert h.modes[Mode.EBIKE].vehicles <= h.modes[Mode.EBIKE].docks
+

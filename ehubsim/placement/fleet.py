@@ -1,0 +1,171 @@
+"""Fleet sizing, the second stage after the sites: spread a vehicle budget over a layout's hubs
+so that the closed loop runs out of vehicles as little as possible.
+
+Round 0 spreads each mode's budget over the hubs offering it in proportion to their docks (or
+keeps the layout's fleet). Every round runs the scenario in SUMO with the current fleet, reads
+each hub's stock-outs (``hub_series.csv``: travellers who found no vehicle there, and the
+minutes with none available) and spare vehicles (the fewest available during the run: vehicles
+nobody needed), and moves vehicles, one at a time, from the hub without stock-outs with the most
+spare to the hub with the most stock-outs per vehicle it has received this round (up to
+``move_share`` of the mode's fleet, never beyond the docks). The layout of the round with the
+fewest stock-outs (then stock-out minutes) is the result.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import logging
+import math
+from collections.abc import Mapping
+from pathlib import Path
+
+from .._files import read_csv
+from ..errors import InputError, OutputError
+from ..hubs import Hub, HubMode, load_layout
+from ..ledger import hub_stockouts
+from ..modes import VEHICLE_MODES, Mode
+from ..network import Network
+from ..scenario import Scenario
+from .files import write_layout, write_rows
+from .problem import PlacementError
+
+log = logging.getLogger(__name__)
+
+
+def parse_budget(text: str) -> dict[Mode, int]:
+    """``ebike=300,escooter=200`` -> {mode: vehicles}."""
+    out = {}
+    for part in text.split(","):
+        name, sep, value = part.strip().partition("=")
+        try:
+            mode, n = Mode(name.strip()), int(value)
+        except ValueError:
+            mode, n = None, -1
+        if not sep or mode not in VEHICLE_MODES or n < 0:
+            raise PlacementError("expected MODE=VEHICLES, comma-separated", field="--budget",
+                                 value=part)
+        out[mode] = n
+    return out
+
+
+def spread(hubs: list[Hub], budget: Mapping[Mode, int]) -> list[Hub]:
+    """Each mode's budget over the hubs offering it, in proportion to docks (largest
+    remainders), fully charged; modes not in the budget keep their fleet."""
+    out = list(hubs)
+    for mode, n in budget.items():
+        idx = [i for i, h in enumerate(hubs) if mode in h.modes]
+        docks = sum(hubs[i].modes[mode].docks for i in idx)
+        if n > docks:
+            raise PlacementError(f"more {mode}s than the layout's {docks} docks",
+                                 field="--budget", value=f"{mode}={n}")
+        if not idx:
+            raise PlacementError(f"no hub of the layout offers {mode}", field="--budget",
+                                 value=f"{mode}={n}")
+        share = [n * hubs[i].modes[mode].docks / docks for i in idx]
+        got = [math.floor(s) for s in share]
+        for j in sorted(range(len(idx)), key=lambda j: (got[j] - share[j], j))[:n - sum(got)]:
+            got[j] += 1
+        for i, v in zip(idx, got, strict=True):
+            out[i] = _with_fleet(out[i], mode, [1.0] * v)
+    return out
+
+
+def _with_fleet(hub: Hub, mode: Mode, soc: list[float]) -> Hub:
+    modes = dict(hub.modes)
+    modes[mode] = HubMode(modes[mode].docks, tuple(soc), modes[mode].charge_power_w)
+    return dataclasses.replace(hub, modes=modes)
+
+
+def rebalance(hubs: list[Hub], stockouts: Mapping[tuple[str, str], tuple[int, float]],
+              spare: Mapping[tuple[str, str], int], move_share: float) -> tuple[list[Hub], int]:
+    """``stockouts``: (hub, mode) -> (travellers turned away, minutes without a vehicle)."""
+    """The fleet after one round's moves, and how many vehicles moved."""
+    hubs = list(hubs)
+    index = {h.id: i for i, h in enumerate(hubs)}
+    moved = 0
+    for mode in VEHICLE_MODES:
+        offering = [h for h in hubs if mode in h.modes]
+        total = sum(h.modes[mode].vehicles for h in offering)
+        limit = math.ceil(move_share * total)
+        left = {h.id: spare.get((h.id, mode.value), 0) for h in offering}
+        need = {h.id: stockouts.get((h.id, mode.value), (0, 0.0)) for h in offering}
+        got = dict.fromkeys(need, 0)
+        for _ in range(limit):
+            receivers = [hid for hid in need if need[hid][0] > 0 and
+                         hubs[index[hid]].modes[mode].vehicles < hubs[index[hid]].modes[mode].docks]
+            donors = [hid for hid in left if left[hid] > 0 and need[hid][0] == 0]
+            if not receivers or not donors:
+                break
+            to = max(receivers, key=lambda h: (need[h][0] / (1 + got[h]), need[h][1], h))
+            frm = max(donors, key=lambda h: (left[h], h))
+            a, b = hubs[index[frm]], hubs[index[to]]
+            soc = sorted(a.modes[mode].soc)
+            hubs[index[frm]] = _with_fleet(a, mode, soc[:-1])
+            hubs[index[to]] = _with_fleet(b, mode, [*b.modes[mode].soc, soc[-1]])
+            left[frm] -= 1
+            got[to] += 1
+            moved += 1
+    return hubs, moved
+
+
+def size_fleet(scenario: Scenario, out: str | Path, *, budget: Mapping[Mode, int] | None = None,
+               rounds: int = 4, move_share: float = 0.1, progress=None) -> list[dict]:
+    """Run ``rounds`` closed-loop rounds (see the module); writes ``round_<n>/`` (layout and
+    run outputs), ``fleet.csv`` (one row per round and mode) and ``sized.yaml`` under ``out``."""
+    from ..runner import run
+
+    if isinstance(rounds, bool) or not isinstance(rounds, int) or not 1 <= rounds <= 100:
+        raise PlacementError("must be a whole number in [1, 100]", field="--rounds",
+                             value=rounds)
+    if not 0 < move_share <= 1:
+        raise PlacementError("must be in (0, 1]", field="--move-share", value=move_share)
+    out = Path(out)
+    if out.exists() and not out.is_dir():
+        raise InputError("is a file; give a folder", field="--out", value=str(out))
+    net = Network(scenario.net_file)
+    hubs = load_layout(scenario.hubs, net)
+    if budget:
+        hubs = spread(hubs, budget)
+    rows, best = [], None
+    for n in range(rounds):
+        folder = out / f"round_{n}"
+        layout = write_layout(folder / "layout.yaml", hubs, net,
+                              f"ehubsim fleet: round {n} of {scenario.path.name}")
+        result = run(dataclasses.replace(scenario, hubs=layout, output=folder / "run"))
+        _, series = read_csv(folder / "run" / "hub_series.csv", OutputError, "hub series")
+        minutes = {(r["hub"], r["mode"]): r["stockout_minutes"] for r in hub_stockouts(series)}
+        spare: dict[tuple[str, str], int] = {}
+        events: dict[tuple[str, str], int] = {}
+        for r in series:
+            key = (r["hub"], r["mode"])
+            free = int(r["stock"]) - int(r["held"])
+            spare[key] = min(spare.get(key, free), free)
+            events[key] = int(r["stockouts"])  # cumulative: the last row counts them all
+        stockouts = {key: (events[key], minutes.get(key, 0.0)) for key in events}
+        total = (sum(events.values()), sum(minutes.values()))
+        for mode in VEHICLE_MODES:
+            if not any(mode in h.modes for h in hubs):
+                continue
+            mine = [v for (_, m), v in stockouts.items() if m == mode.value]
+            rows.append({"round": n, "mode": mode.value,
+                         "vehicles": sum(h.modes[mode].vehicles for h in hubs if mode in h.modes),
+                         "stockouts": sum(e for e, _ in mine),
+                         "stockout_minutes": round(sum(t for _, t in mine), 2),
+                         "hubs_with_stockouts": sum(1 for e, _ in mine if e > 0),
+                         "completion_rate": result.summary.get("completion_rate")})
+        if best is None or total < best[0]:
+            best = (total, n, hubs)
+        hubs, moved = rebalance(hubs, stockouts, spare, move_share)
+        for r in rows[-len(VEHICLE_MODES):]:
+            if r["round"] == n:
+                r["moved_after"] = moved
+        if progress:
+            progress(f"round {n}: {total[0]} stock-outs, {total[1]:.1f} stock-out minutes; "
+                     f"{moved} vehicles moved")
+        if moved == 0:
+            break
+    write_rows(out / "fleet.csv", rows)
+    write_layout(out / "sized.yaml", best[2], net,
+                 f"ehubsim fleet: round {best[1]} of {scenario.path.name}, the fewest stock-outs "
+                 f"({best[0][0]}, {best[0][1]:.1f} minutes)")
+    return rows

@@ -1,0 +1,125 @@
+"""Placement benchmark on Dublin City Centre (``ehubsim place``).
+
+    python benchmarks/bench_place.py [--repeat 3] [--closed-loop]
+
+1. Choose 50 of the 300 sites of ``hub_layouts/dublin_bikes_300.yaml`` for the scenario's 500
+   O-D pairs (neutral profile, objective ``cost``), greedy + swaps: set-up and search seconds
+   (median of ``--repeat`` searches; target: <= 120 s in all), and the objective of the chosen 50
+   against the 50-hub layout shipped today (``dublin_bikes_050.yaml``, a subset of the 300).
+2. The bound: 60 of the 300 sites (seeded), k = 20, the first 200 pairs, one-rental journeys
+   (T_max = 2): greedy + swaps against the HiGHS MILP optimum (target: within 2 %).
+3. ``--closed-loop``: the default Dublin scenario (same demand, same seed) run in SUMO with the
+   shipped 50 and with the chosen 50, side by side.
+"""
+
+from __future__ import annotations
+
+import argparse
+import dataclasses
+import statistics
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+
+from ehubsim.demand import read_od
+from ehubsim.hubs import load_layout
+from ehubsim.network import Network
+from ehubsim.placement import PlacementProblem, greedy
+from ehubsim.placement.bound import solve_bound
+from ehubsim.placement.files import write_layout
+from ehubsim.preferences import Preferences
+
+ROOT = Path(__file__).resolve().parent.parent
+DUBLIN = ROOT / "sumo_scenarios" / "dublin_cc"
+
+
+def closed_loop(layouts: dict[str, Path]) -> None:
+    from ehubsim.runner import run
+    from ehubsim.scenario import load_scenario
+
+    base = load_scenario(DUBLIN / "scenario.yaml")
+    rows = {}
+    with tempfile.TemporaryDirectory() as tmp:
+        for name, layout in layouts.items():
+            s = run(dataclasses.replace(base, hubs=layout, output=Path(tmp) / name)).summary
+            rows[name] = s
+    keys = [("travellers", lambda s: s["travellers"]),
+            ("completed", lambda s: f"{s['completion_rate']:.1%}"),
+            ("journeys with a vehicle", lambda s: f"{1 - _walk_share(s):.1%}"),
+            ("median realised travel time (min)",
+             lambda s: f"{s['realised_travel_time_s']['median'] / 60:.1f}"),
+            ("stock-outs", lambda s: s["stockouts"]), ("replans", lambda s: s["replans"]),
+            ("full docks", lambda s: s["full_dock_events"])]
+    print("\n| closed loop, default scenario | " + " | ".join(rows) + " |")
+    print("|---|" + "---|" * len(rows))
+    for label, get in keys:
+        print(f"| {label} | " + " | ".join(str(get(s)) for s in rows.values()) + " |")
+
+
+def _walk_share(s) -> float:
+    combos = s.get("mode_combinations", {})
+    return combos.get("walk only", {}).get("share", 0.0)
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--repeat", type=int, default=3, help="searches for the median (3)")
+    ap.add_argument("--closed-loop", action="store_true", help="also run both layouts in SUMO")
+    args = ap.parse_args(argv)
+    t = time.perf_counter()
+    net = Network(DUBLIN / "dcc.net.xml.gz")
+    t_net = time.perf_counter() - t
+    sites = load_layout(ROOT / "hub_layouts" / "dublin_bikes_300.yaml", net)
+    shipped = [h.id for h in load_layout(ROOT / "hub_layouts" / "dublin_bikes_050.yaml", net)]
+    pairs = read_od(DUBLIN / "od_pairs.csv", net)
+
+    t = time.perf_counter()
+    problem = PlacementProblem(net, sites, pairs, Preferences())
+    t_setup = time.perf_counter() - t
+    searches, found = [], None
+    for _ in range(args.repeat):
+        t = time.perf_counter()
+        found = greedy(problem, 50)
+        searches.append(time.perf_counter() - t)
+    swaps = sum(s.action == "swap" for s in found.steps)
+    mine = problem.summary(problem.labels(found.open))
+    theirs = problem.summary(problem.labels(problem.mask(shipped)))
+    print(f"1. 50 of 300 sites, 500 pairs: net load {t_net:.1f} s, set-up {t_setup:.1f} s, "
+          f"search median {statistics.median(searches):.1f} s of {args.repeat} "
+          f"({', '.join(f'{s:.1f}' for s in searches)}; {swaps} swaps); set-up + search "
+          f"{t_setup + statistics.median(searches):.1f} s (target <= 120 s)")
+    for label, s in (("chosen 50", mine), ("shipped 50", theirs)):
+        print(f"   {label}: cost saved {s['objective']:.1f} s per traveller, vehicle share "
+              f"{s['vehicle_share']:.1%}, mean generalised cost {s['mean_cost_s'] / 60:.2f} min")
+    print(f"   chosen / shipped objective: {mine['objective'] / theirs['objective']:.2f}x")
+    vehicles = {name: sum(m.vehicles for h in sites if h.id in ids for m in h.modes.values())
+                for name, ids in (("chosen", set(found.ids)), ("shipped", set(shipped)))}
+    print(f"   vehicles at the sites: chosen {vehicles['chosen']}, shipped "
+          f"{vehicles['shipped']}")
+
+    rng = np.random.default_rng(0)
+    subset = [sites[i] for i in sorted(rng.choice(len(sites), 60, replace=False))]
+    one = PlacementProblem(net, subset, pairs[:200], Preferences(max_transitions=2))
+    t = time.perf_counter()
+    g = greedy(one, 20)
+    t_g = time.perf_counter() - t
+    b = solve_bound(one, 20)
+    gap = (b.bound - g.objective) / b.bound
+    print(f"2. one rental, 60 sites, k = 20, 200 pairs: greedy + swaps {g.objective:.3f} in "
+          f"{t_g:.1f} s; MILP {b.objective:.3f} ({'optimal' if b.optimal else 'time limit'}, "
+          f"bound {b.bound:.3f}, {b.options} journey columns) in {b.seconds:.1f} s; gap "
+          f"{gap:.2%} (target <= 2 %)")
+
+    if args.closed_loop:
+        with tempfile.TemporaryDirectory() as tmp:
+            chosen = write_layout(Path(tmp) / "chosen.yaml",
+                                  [h for h in sites if h.id in set(found.ids)], net, "chosen")
+            closed_loop({"shipped 50": ROOT / "hub_layouts" / "dublin_bikes_050.yaml",
+                         "chosen 50": chosen})
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -132,6 +132,10 @@ def _parser() -> argparse.ArgumentParser:
     fl.add_argument("--rounds", type=int, default=4, help="closed-loop runs (default 4)")
     fl.add_argument("--move-share", type=float, default=0.1, metavar="F",
                     help="most vehicles moved per round, as a share of the fleet (0.1)")
+    fl.add_argument("--seeds", type=int, default=1, help="runs per round: 1 is the scenario's "
+                    "seed, in this process; more (seeds 0..N-1) run on Dask (default 1)")
+    fl.add_argument("--scheduler", metavar="ADDRESS", help="an existing Dask scheduler")
+    fl.add_argument("--workers", type=int, metavar="N", help="LocalCluster worker processes")
     fl.add_argument("-o", "--out", required=True, help="output folder")
     b = sub.add_parser("build-net", help="convert an osmnx edge-list CSV into a SUMO network")
     b.add_argument("csv", help="edge list (u, v, key, highway, lanes, maxspeed, geometry, ...)")
@@ -350,7 +354,8 @@ def cmd_fleet(args) -> int:
     scenario = load_scenario(args.scenario)
     budget = parse_budget(args.budget) if args.budget else None
     rows = size_fleet(scenario, args.out, budget=budget, rounds=args.rounds,
-                      move_share=args.move_share, progress=print)
+                      move_share=args.move_share, seeds=args.seeds, scheduler=args.scheduler,
+                      workers=args.workers, progress=print)
     for r in rows:
         print(f"  round {r['round']} {r['mode']}: {r['vehicles']} vehicles, {r['stockouts']} "
               f"stock-outs at {r['hubs_with_stockouts']} hubs, {r['stockout_minutes']} min")

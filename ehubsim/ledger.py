@@ -186,9 +186,10 @@ class Ledger:
 
 
 def hub_stockouts(series: list[dict]) -> list[dict]:
-    """Per hub and mode of a hub time series (rows of ``hub_series.csv``): pickups, and the
-    minutes with no vehicle available (stock minus held; each row's state held until the
-    next row)."""
+    """Per hub and mode of a hub time series (rows of ``hub_series.csv``): pickups, the
+    travellers who found no vehicle (``stockouts``), the minutes with no vehicle available
+    (stock minus held; each row's state held until the next row) and the fewest available at
+    any row (``min_available``: vehicles nobody needed)."""
     rows: dict[tuple[str, str], list] = {}
     for r in series:
         rows.setdefault((r["hub"], r["mode"]), []).append(r)
@@ -199,7 +200,8 @@ def hub_stockouts(series: list[dict]) -> list[dict]:
             if int(a["stock"]) - int(a["held"]) <= 0:
                 minutes += (float(b["time_s"]) - float(a["time_s"])) / 60.0
         out.append({"hub": hub, "mode": mode, "pickups": int(rs[-1]["pickups"]),
-                    "stockout_minutes": round(minutes, 2)})
+                    "stockouts": int(rs[-1]["stockouts"]), "stockout_minutes": round(minutes, 2),
+                    "min_available": min(int(r["stock"]) - int(r["held"]) for r in rs)})
     return out
 
 

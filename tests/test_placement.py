@@ -330,3 +330,23 @@ def test_fleet_rounds_move_spare_vehicles_to_the_hub_that_ran_out(grid_net, tmp_
     for h in sized:
         assert h.modes[Mode.EBIKE].vehicles <= h.modes[Mode.EBIKE].docks
 
+
+
+def test_fleet_rounds_with_several_seeds_run_on_a_local_cluster(grid_net, tmp_path):
+    """Two seeds per round go through the study runner on a 2-worker LocalCluster; the
+    per-hub figures are means over them."""
+    from ehubsim.placement.fleet import size_fleet
+
+    from .test_closed_loop import scenario
+
+    hubs = [{"id": "a", "edge": "x00", "pos": 20, "modes": {"ebike": {"vehicles": 1,
+                                                                      "docks": 4}}},
+            {"id": "c", "edge": "-y43", "pos": 60, "modes": {"ebike": {"vehicles": 3,
+                                                                       "docks": 10}}}]
+    trips = [(f"t{n}", 1 + 2 * n, "x00", "-y43", 10, 10) for n in range(4)]
+    sc = scenario(tmp_path / "s", hubs=hubs, trips=trips)
+    rows = size_fleet(sc, tmp_path / "fleet", rounds=2, move_share=0.5, seeds=2, workers=2)
+    assert rows[0]["seeds"] == 2 and rows[0]["vehicles"] == 4
+    assert rows[-1]["stockouts"] < rows[0]["stockouts"]
+    runs = sorted((tmp_path / "fleet" / "round_0" / "study" / "cells").glob("*.json"))
+    assert len(runs) == 2

@@ -2,12 +2,13 @@
 so that the closed loop runs out of vehicles as little as possible.
 
 Round 0 spreads each mode's budget over the hubs offering it in proportion to their docks (or
-keeps the layout's fleet). Every round runs the scenario in SUMO with the current fleet, reads
-each hub's stock-outs (``hub_series.csv``: travellers who found no vehicle there, and the
-minutes with none available) and spare vehicles (the fewest available during the run: vehicles
-nobody needed), and moves vehicles, one at a time, from the hub without stock-outs with the most
-spare to the hub with the most stock-outs per vehicle it has received this round (up to
-``move_share`` of the mode's fleet, never beyond the docks). The layout of the round with the
+keeps the layout's fleet). Every round is a closed-loop study of the current fleet (the study
+runner: one run per seed, on Dask where there are several), which reads each hub's stock-outs
+(travellers who found no vehicle there, and the minutes with none available; means over the
+seeds) and spare vehicles (the fewest available during any run: vehicles nobody needed). Then
+vehicles move, one at a time, from the hub without stock-outs with the most spare to the hub
+with the most stock-outs per vehicle it has received this round (up to ``move_share`` of the
+mode's fleet, never beyond the docks). The layout of the round with the
 fewest stock-outs (then stock-out minutes) is the result.
 """
 
@@ -19,10 +20,8 @@ import math
 from collections.abc import Mapping
 from pathlib import Path
 
-from .._files import read_csv
 from ..errors import InputError, OutputError
 from ..hubs import Hub, HubMode, load_layout
-from ..ledger import hub_stockouts
 from ..modes import VEHICLE_MODES, Mode
 from ..network import Network
 from ..scenario import Scenario
@@ -109,14 +108,23 @@ def rebalance(hubs: list[Hub], stockouts: Mapping[tuple[str, str], tuple[int, fl
 
 
 def size_fleet(scenario: Scenario, out: str | Path, *, budget: Mapping[Mode, int] | None = None,
-               rounds: int = 4, move_share: float = 0.1, progress=None) -> list[dict]:
-    """Run ``rounds`` closed-loop rounds (see the module); writes ``round_<n>/`` (layout and
-    run outputs), ``fleet.csv`` (one row per round and mode) and ``sized.yaml`` under ``out``."""
-    from ..runner import run
+               rounds: int = 4, move_share: float = 0.1, seeds: int = 1,
+               scheduler: str | None = None, workers: int | None = None,
+               progress=None) -> list[dict]:
+    """Run ``rounds`` rounds (see the module); writes ``round_<n>/`` (the layout and its study),
+    ``fleet.csv`` (one row per round and mode) and ``sized.yaml`` under ``out``. One seed is the
+    scenario's own and runs in this process; more run on a Dask LocalCluster (or
+    ``scheduler``)."""
+    import yaml
+
+    from ..study import load_study, run_study
 
     if isinstance(rounds, bool) or not isinstance(rounds, int) or not 1 <= rounds <= 100:
         raise PlacementError("must be a whole number in [1, 100]", field="--rounds",
                              value=rounds)
+    if isinstance(seeds, bool) or not isinstance(seeds, int) or not 1 <= seeds <= 1000:
+        raise PlacementError("must be a whole number in [1, 1000]", field="--seeds",
+                             value=seeds)
     if not 0 < move_share <= 1:
         raise PlacementError("must be in (0, 1]", field="--move-share", value=move_share)
     out = Path(out)
@@ -126,46 +134,56 @@ def size_fleet(scenario: Scenario, out: str | Path, *, budget: Mapping[Mode, int
     hubs = load_layout(scenario.hubs, net)
     if budget:
         hubs = spread(hubs, budget)
+    seed_list = [scenario.seed] if seeds == 1 else list(range(seeds))
     rows, best = [], None
     for n in range(rounds):
         folder = out / f"round_{n}"
         layout = write_layout(folder / "layout.yaml", hubs, net,
                               f"ehubsim fleet: round {n} of {scenario.path.name}")
-        result = run(dataclasses.replace(scenario, hubs=layout, output=folder / "run"))
-        _, series = read_csv(folder / "run" / "hub_series.csv", OutputError, "hub series")
-        minutes = {(r["hub"], r["mode"]): r["stockout_minutes"] for r in hub_stockouts(series)}
-        spare: dict[tuple[str, str], int] = {}
-        events: dict[tuple[str, str], int] = {}
-        for r in series:
-            key = (r["hub"], r["mode"])
-            free = int(r["stock"]) - int(r["held"])
-            spare[key] = min(spare.get(key, free), free)
-            events[key] = int(r["stockouts"])  # cumulative: the last row counts them all
-        stockouts = {key: (events[key], minutes.get(key, 0.0)) for key in events}
-        total = (sum(events.values()), sum(minutes.values()))
+        spec = folder / "study.yaml"
+        spec.write_text(yaml.safe_dump({
+            "name": f"fleet round {n}", "kind": "closed-loop", "base": str(scenario.path),
+            "factors": {"layout": [str(layout.resolve())]}, "seeds": seed_list,
+            "output": str((folder / "study").resolve())}))
+        done = run_study(load_study(spec), scheduler=scheduler, workers=workers,
+                         serial=seeds == 1 and scheduler is None, progress=False)
+        if done.failed:
+            raise OutputError(f"round {n}: {len(done.failed)} runs failed: "
+                              f"{done.failed[0]['error']}", file=folder / "study")
+        per_hub: dict[tuple[str, str], list[dict]] = {}
+        for record in done.records:
+            for r in record["hubs"]:
+                per_hub.setdefault((r["hub"], r["mode"]), []).append(r)
+        stockouts = {key: (sum(r["stockouts"] for r in rs) / len(rs),
+                           sum(r["stockout_minutes"] for r in rs) / len(rs))
+                     for key, rs in per_hub.items()}
+        spare = {key: min(r["min_available"] for r in rs) for key, rs in per_hub.items()}
+        total = (sum(e for e, _ in stockouts.values()), sum(t for _, t in stockouts.values()))
+        completion = [r["metrics"]["completion_rate"] for r in done.records]
         for mode in VEHICLE_MODES:
             if not any(mode in h.modes for h in hubs):
                 continue
             mine = [v for (_, m), v in stockouts.items() if m == mode.value]
             rows.append({"round": n, "mode": mode.value,
                          "vehicles": sum(h.modes[mode].vehicles for h in hubs if mode in h.modes),
-                         "stockouts": sum(e for e, _ in mine),
+                         "stockouts": round(sum(e for e, _ in mine), 3),
                          "stockout_minutes": round(sum(t for _, t in mine), 2),
                          "hubs_with_stockouts": sum(1 for e, _ in mine if e > 0),
-                         "completion_rate": result.summary.get("completion_rate")})
+                         "completion_rate": round(sum(completion) / len(completion), 6),
+                         "seeds": len(done.records)})
         if best is None or total < best[0]:
             best = (total, n, hubs)
         hubs, moved = rebalance(hubs, stockouts, spare, move_share)
-        for r in rows[-len(VEHICLE_MODES):]:
+        for r in rows:
             if r["round"] == n:
                 r["moved_after"] = moved
         if progress:
-            progress(f"round {n}: {total[0]} stock-outs, {total[1]:.1f} stock-out minutes; "
-                     f"{moved} vehicles moved")
+            progress(f"round {n}: {total[0]:g} stock-outs, {total[1]:.1f} stock-out minutes "
+                     f"(mean of {len(done.records)} runs); {moved} vehicles moved")
         if moved == 0:
             break
     write_rows(out / "fleet.csv", rows)
     write_layout(out / "sized.yaml", best[2], net,
                  f"ehubsim fleet: round {best[1]} of {scenario.path.name}, the fewest stock-outs "
-                 f"({best[0][0]}, {best[0][1]:.1f} minutes)")
+                 f"({best[0][0]:g}, {best[0][1]:.1f} minutes)")
     return rows

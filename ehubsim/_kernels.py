@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import math
 
+import numpy as np
 from numba import njit
 
 INF = math.inf
@@ -84,3 +85,170 @@ def pair_gains(start, tstart, mid, tmid, end, tend, cur, tcur, walk, twalk, weig
                     else:
                         g = twalk[q] - best_t
                     out[a, b] += weight[q] * (g - v0)
+
+
+@njit(cache=True, nogil=True)
+def minplus_vector(x, rows, m, out, arg):  # pragma: no cover - compiled
+    """out[b] = min over a in ``rows`` (ascending) of x[a] + m[a, b], arg[b] the first
+    minimising a (-1 where every sum is inf): numpy's ``(x[rows, None] + m[rows]).min(0)`` and
+    its argmin, without the rows x k temporary."""
+    k = out.shape[0]
+    for b in range(k):
+        out[b] = INF
+        arg[b] = -1
+    for a in rows:
+        c = x[a]
+        ma = m[a]
+        for b in range(k):
+            v = c + ma[b]
+            if v < out[b]:
+                out[b] = v
+                arg[b] = a
+
+
+@njit(cache=True, nogil=True)
+def layered_query(wo_c, wd_c, rides, walk_s, pick, drop, alpha, aw, change, tmax, best,
+                  par_hub, par_mode):  # pragma: no cover - compiled
+    """The exact router's layered programme for one query (``routing/exact.py`` documents
+    it). Mode 0 is walking, 1..S the vehicle modes of ``rides`` (their R tables); ``change``
+    (S+1, S+1) the change times. Parents go to ``par_hub``/``par_mode`` (layer, mode, hub).
+    Returns (best cost, layer, hub, arrival mode) of the best hub journey, layer -1 if none
+    beats ``best`` (the walk-only bound). Arithmetic and tie-breaking follow the numpy
+    formulation: sums scaled by 1/alpha, firsts win ties, modes visited vehicles first."""
+    n_modes = len(rides) + 1
+    k = wo_c.shape[0]
+    arr = np.full((n_modes, k), INF)
+    have = np.zeros(n_modes, dtype=np.bool_)
+    arr[0] = wo_c
+    have[0] = True
+    new = np.empty((n_modes, k))
+    got = np.zeros(n_modes, dtype=np.bool_)
+    ready = np.empty(k)
+    ready_from = np.empty(k, dtype=np.int64)
+    x = np.empty(k)
+    val = np.empty(k)
+    arg = np.empty(k, dtype=np.int64)
+    f_layer, f_hub, f_mode = -1, -1, -1
+    order = np.empty(n_modes, dtype=np.int64)
+    for t in range(tmax):
+        # the order the numpy version visits arrival modes: layer 0 walking; later, the
+        # vehicle modes then walking
+        n_order = 0
+        for m in range(1, n_modes):
+            if have[m]:
+                order[n_order] = m
+                n_order += 1
+        if have[0]:
+            order[n_order] = 0
+            n_order += 1
+        got[:] = False
+        if t + 1 <= tmax - 1:
+            for s in range(1, n_modes):
+                for b in range(k):
+                    ready[b] = INF
+                    ready_from[b] = -1
+                for i in range(n_order):
+                    m = order[i]
+                    if m == s:
+                        continue
+                    ch = change[m, s]
+                    for b in range(k):
+                        c = arr[m, b] + ch
+                        if c < ready[b]:
+                            ready[b] = c
+                            ready_from[b] = m
+                a_s = alpha[s - 1]
+                n_rows = 0
+                for b in range(k):
+                    if not pick[s - 1, b]:
+                        ready[b] = INF
+                    if ready[b] < best:
+                        n_rows += 1
+                    x[b] = ready[b] / a_s
+                if n_rows == 0:
+                    continue
+                rows = np.empty(n_rows, dtype=np.int64)
+                n_rows = 0
+                for b in range(k):
+                    if ready[b] < best:
+                        rows[n_rows] = b
+                        n_rows += 1
+                minplus_vector(x, rows, rides[s - 1], val, arg)
+                useful = False
+                for b in range(k):
+                    val[b] *= a_s
+                    if not drop[s - 1, b]:
+                        val[b] = INF
+                    if val[b] < best:
+                        useful = True
+                if not useful:
+                    continue
+                got[s] = True
+                for b in range(k):
+                    new[s, b] = val[b]
+                    par_hub[t + 1, s, b] = arg[b]
+                    par_mode[t + 1, s, b] = ready_from[arg[b]] if arg[b] >= 0 else -1
+        for b in range(k):
+            ready[b] = INF
+            ready_from[b] = -1
+        for i in range(n_order):
+            m = order[i]
+            if m == 0:
+                continue
+            ch = change[m, 0]
+            for b in range(k):
+                c = arr[m, b] + ch
+                if c < ready[b]:
+                    ready[b] = c
+                    ready_from[b] = m
+        finite = False
+        h = -1
+        h_cost = INF
+        for b in range(k):
+            if ready[b] < INF:
+                finite = True
+            c = ready[b] + wd_c[b]
+            if c < h_cost:
+                h_cost = c
+                h = b
+        if finite:
+            if h >= 0 and h_cost < best:
+                best = h_cost
+                f_layer, f_hub, f_mode = t, h, ready_from[h]
+            if t + 1 <= tmax - 2:
+                n_rows = 0
+                for b in range(k):
+                    if ready[b] < best:
+                        n_rows += 1
+                    x[b] = ready[b] / aw
+                if n_rows:
+                    rows = np.empty(n_rows, dtype=np.int64)
+                    n_rows = 0
+                    for b in range(k):
+                        if ready[b] < best:
+                            rows[n_rows] = b
+                            n_rows += 1
+                    minplus_vector(x, rows, walk_s, val, arg)
+                    useful = False
+                    for b in range(k):
+                        val[b] *= aw
+                        if val[b] < best:
+                            useful = True
+                    if useful:
+                        got[0] = True
+                        for b in range(k):
+                            new[0, b] = val[b]
+                            par_hub[t + 1, 0, b] = arg[b]
+                            par_mode[t + 1, 0, b] = ready_from[arg[b]] if arg[b] >= 0 else -1
+        any_new = False
+        for m in range(n_modes):
+            if got[m]:
+                any_new = True
+        if not any_new:
+            break
+        for m in range(n_modes):
+            have[m] = got[m]
+            if got[m]:
+                for b in range(k):
+                    arr[m, b] = new[m, b]
+    return best, f_layer, f_hub, f_mode

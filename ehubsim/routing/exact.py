@@ -24,6 +24,7 @@ import time
 
 import numpy as np
 
+from .._kernels import layered_query
 from ..journey import Journey, Leg, Place, Status
 from ..modes import VEHICLE_MODES, Mode
 from ..preferences import Preferences
@@ -70,68 +71,21 @@ class ExactRouter(HubTables):
         via_hub = wo + wd
         best = aw * float(via_hub.min()) / ws if k else INF  # walk-only upper bound
         walk_lb = aw * float(np.max(np.abs(wo - wd))) / ws if k else 0.0
-        pick = {m: self.state.best_soc[m] >= 0 for m in modes}
-        drop = {m: self.state.free_docks[m] > 0 for m in modes}
-
-        arr = {Mode.WALK: aw * wo / ws}  # layer 0: on foot at each hub
-        layers = [dict.fromkeys(arr)]   # parents: layer -> mode -> (prev hub, prev mode)
-        final = None                    # (cost, layer, hub, vehicle mode)
-        cols = np.arange(k)
-        for t in range(tmax):
-            new: dict[Mode, np.ndarray] = {}
-            par: dict[Mode, tuple[np.ndarray, np.ndarray]] = {}
-            if t + 1 <= tmax - 1:
-                for s in modes:
-                    ready = np.full(k, INF)
-                    ready_from = np.full(k, -1, dtype=np.int64)
-                    for m, cost in arr.items():
-                        if m is s:
-                            continue
-                        cand = cost + change_time_s(net, m, s)
-                        better = cand < ready
-                        ready[better] = cand[better]
-                        ready_from[better] = _MODE_CODE[m]
-                    ready[~pick[s]] = INF
-                    rows = np.flatnonzero(ready < best)
-                    if rows.size == 0:
-                        continue
-                    alpha = prefs.factor(s)
-                    sub = ready[rows, None] / alpha + self.ride[s].R[rows]
-                    j = sub.argmin(axis=0)
-                    val = sub[j, cols] * alpha
-                    val[~drop[s]] = INF
-                    if not np.any(val < best):
-                        continue
-                    new[s] = val
-                    par[s] = (rows[j], ready_from[rows[j]])
-            foot = np.full(k, INF)
-            foot_from = np.full(k, -1, dtype=np.int64)
-            for m, cost in arr.items():
-                if m is Mode.WALK:
-                    continue
-                cand = cost + change_time_s(net, m, Mode.WALK)
-                better = cand < foot
-                foot[better] = cand[better]
-                foot_from[better] = _MODE_CODE[m]
-            if np.isfinite(foot).any():
-                fin = foot + aw * wd / ws
-                h = int(np.argmin(fin))
-                if fin[h] < best:
-                    best = float(fin[h])
-                    final = (best, t, h, _MODES[foot_from[h]])
-                if t + 1 <= tmax - 2:
-                    rows = np.flatnonzero(foot < best)
-                    if rows.size:
-                        sub = foot[rows, None] / aw + self._W_s[rows]
-                        j = sub.argmin(axis=0)
-                        val = sub[j, cols] * aw
-                        if np.any(val < best):
-                            new[Mode.WALK] = val
-                            par[Mode.WALK] = (rows[j], foot_from[rows[j]])
-            if not new:
-                break
-            arr = new
-            layers.append(par)
+        final = None  # (cost, layer, hub, vehicle mode)
+        par = None    # (layer, mode, hub) -> previous hub, previous mode (0 walking, i modes[i-1])
+        if k and modes:
+            par = (np.empty((tmax + 1, len(modes) + 1, k), dtype=np.int64),
+                   np.empty((tmax + 1, len(modes) + 1, k), dtype=np.int64))
+            every = (Mode.WALK, *modes)
+            change = np.array([[change_time_s(net, a, b) for b in every] for a in every])
+            cost, layer, hub, mode = layered_query(
+                aw * wo / ws, aw * wd / ws, tuple(self.ride[m].R for m in modes), self._W_s,
+                np.stack([self.state.best_soc[m] >= 0 for m in modes]),
+                np.stack([self.state.free_docks[m] > 0 for m in modes]),
+                np.array([prefs.factor(m) for m in modes]), aw, change, tmax, best, *par)
+            if layer >= 0:
+                best = cost
+                final = (cost, layer, hub, mode)
         # walk-only, unless the lower bound rules it out
         walk_only = None
         if final is None or walk_lb < best:
@@ -149,22 +103,21 @@ class ExactRouter(HubTables):
         if final is None:
             return Journey(Status.NO_JOURNEY, algorithm=self.name, solve_ms=solve_ms,
                            reason="no walk or hub journey connects origin and destination")
-        legs = self._legs(final, layers, origin, destination, eo, ed, wo, wd)
+        legs = self._legs(final, par, (Mode.WALK, *modes), origin, destination, eo, ed, wo,
+                          wd)
         cost = final[0]
         travel = sum(leg.time_s for leg in legs) + sum(
             change_time_s(net, a.mode, b.mode) for a, b in itertools.pairwise(legs))
         return Journey(Status.OK, tuple(legs), cost, travel, self.name, True,
                        (time.perf_counter() - t_start) * 1e3)
 
-    def _legs(self, final, layers, origin: Place, destination: Place, eo: int, ed: int,
+    def _legs(self, final, par, every, origin: Place, destination: Place, eo: int, ed: int,
               wo: np.ndarray, wd: np.ndarray):
-        _, t, hub, mode = final
-        steps = [(hub, mode)]  # (hub, arrival mode), from last to first
-        layer = t
+        _, layer, hub, mode = final
+        steps = [(hub, every[mode])]  # (hub, arrival mode), from last to first
         while layer > 0:
-            prev_hub, prev_mode = layers[layer][mode]
-            hub, mode = int(prev_hub[hub]), _MODES[prev_mode[hub]]
-            steps.append((hub, mode))
+            hub, mode = int(par[0][layer, mode, hub]), int(par[1][layer, mode, hub])
+            steps.append((hub, every[mode]))
             layer -= 1
         steps.reverse()
         legs: list[Leg] = []
@@ -189,6 +142,3 @@ class ExactRouter(HubTables):
                                    self.hub_ids[last], None))
         return legs
 
-
-_MODES = (Mode.WALK, *VEHICLE_MODES)
-_MODE_CODE = {m: i for i, m in enumerate(_MODES)}

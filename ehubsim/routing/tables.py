@@ -80,6 +80,7 @@ class HubTables:
         self._setup_walk()
         self.ride: dict[Mode, _RideTable] = {}
         self._special: dict[tuple[Mode, int, int], tuple[float, float, tuple[int, ...]]] = {}
+        self._ride_legs: dict[Mode, dict[int, dict[int, Leg]]] = {}  # mode -> a -> b -> leg
         self._min_len_rows: dict[tuple[Mode, int], np.ndarray] = {}
         self._pool = None
         self._prefetched = None
@@ -215,6 +216,7 @@ class HubTables:
                 T[a, rows] = self._pair_values(mode, a, rows, d, cost, graph.data)
                 loops[a] = self._loop_cost(mode, int(self.h_edge[a]), d, graph.data)
         T[rows, rows] = INF
+        self._ride_legs[mode] = {}
         table = _RideTable(mode, rows, src_edges, src_of_hub, loops, tpred, T, T.copy(),
                            net.speed_version, float(net.params[mode].speed_mps))
         for a in rows:
@@ -252,6 +254,7 @@ class HubTables:
         """Row a of R: T where the fastest path fits the best vehicle's range, else the exact
         constrained optimum (or inf)."""
         mode = table.mode
+        self._ride_legs.get(mode, {}).pop(a, None)
         for key in [key for key in self._special if key[0] is mode and key[1] == a]:
             del self._special[key]
         soc = self.state.best_soc[mode][a]
@@ -443,6 +446,15 @@ class HubTables:
                    float(to_pos), metres, metres / self.walk_speed, 0.0, from_hub, to_hub)
 
     def ride_leg(self, mode: Mode, a: int, b: int) -> Leg:
+        """The ride from hub a to hub b as the tables have it now (kept until row a or the
+        mode's table is recomputed)."""
+        legs = self._ride_legs[mode].setdefault(a, {})
+        leg = legs.get(b)
+        if leg is None:
+            leg = legs[b] = self._make_ride_leg(mode, a, b)
+        return leg
+
+    def _make_ride_leg(self, mode: Mode, a: int, b: int) -> Leg:
         table = self.ride[mode]
         special = self._special.get((mode, a, b))
         if special is not None:

@@ -252,3 +252,66 @@ def layered_query(wo_c, wd_c, rides, walk_s, pick, drop, alpha, aw, change, tmax
                 for b in range(k):
                     arr[m, b] = new[m, b]
     return best, f_layer, f_hub, f_mode
+
+
+@njit(cache=True, nogil=True)
+def dijkstra_rows(indptr, indices, data, sources, dist, pred):  # pragma: no cover - compiled
+    """One Dijkstra per source over a CSR graph (4-ary heap, lazy deletion): dist[r] and
+    pred[r] (-9999 where unreached, as scipy's) for ``sources[r]``. Distances and trees equal
+    scipy's ``csgraph.dijkstra`` (improvement only when strictly better)."""
+    heap_d = np.empty(indices.shape[0] + 1)
+    heap_v = np.empty(indices.shape[0] + 1, dtype=np.int32)
+    for r in range(sources.shape[0]):
+        d = dist[r]
+        p = pred[r]
+        d[:] = INF
+        p[:] = -9999
+        s = sources[r]
+        d[s] = 0.0
+        heap_d[0] = 0.0
+        heap_v[0] = s
+        size = 1
+        while size > 0:
+            du = heap_d[0]
+            u = heap_v[0]
+            size -= 1
+            if size > 0:  # sift the last entry down from the root
+                last_d = heap_d[size]
+                last_v = heap_v[size]
+                i = 0
+                while True:
+                    c = 4 * i + 1
+                    if c >= size:
+                        break
+                    best, best_d = c, heap_d[c]
+                    for cc in range(c + 1, min(c + 4, size)):
+                        if heap_d[cc] < best_d:
+                            best, best_d = cc, heap_d[cc]
+                    if best_d < last_d:
+                        heap_d[i] = best_d
+                        heap_v[i] = heap_v[best]
+                        i = best
+                    else:
+                        break
+                heap_d[i] = last_d
+                heap_v[i] = last_v
+            if du > d[u]:  # a stale entry: u was settled cheaper
+                continue
+            for j in range(indptr[u], indptr[u + 1]):
+                v = indices[j]
+                nd = du + data[j]
+                if nd < d[v]:
+                    d[v] = nd
+                    p[v] = u
+                    i = size
+                    size += 1
+                    while i > 0:
+                        parent = (i - 1) // 4
+                        if heap_d[parent] > nd:
+                            heap_d[i] = heap_d[parent]
+                            heap_v[i] = heap_v[parent]
+                            i = parent
+                        else:
+                            break
+                    heap_d[i] = nd
+                    heap_v[i] = v

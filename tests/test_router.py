@@ -204,8 +204,9 @@ def test_car_tables_grown_in_the_worker_equal_the_ones_grown_here(grid_net, monk
     import ehubsim.routing.tables as exact
 
     calls = []
-    real = exact.dijkstra
-    monkeypatch.setattr(exact, "dijkstra", lambda *a, **k: calls.append(1) or real(*a, **k))
+    real = exact.shortest_rows
+    monkeypatch.setattr(exact, "shortest_rows",
+                        lambda *a, **k: calls.append(1) or real(*a, **k))
     rng = np.random.default_rng(3)
     layout = random_layout(grid_net, rng, 6)
     for n, hub in enumerate(layout):

@@ -29,10 +29,11 @@ from ..hubs import HubState
 from ..journey import Leg
 from ..modes import VEHICLE_MODES, Mode
 from ..network import Network
+from .shortest import shortest_rows
 
 INF = math.inf
 _EPS = 1e-9
-_CHUNK = 16
+_CHUNK = 64  # sources per block: (block x edges) distances at a time
 
 
 def _csr_min(src, dst, w, n) -> sp.csr_matrix:
@@ -104,8 +105,7 @@ class HubTables:
         w = np.concatenate([length, length, self.h_pos, hl - self.h_pos])
         graph = _csr_min(src, dst, w, J + k)
         if k:
-            dist, pred = dijkstra(graph, directed=True, indices=hub_nodes,
-                                  return_predecessors=True)
+            dist, pred = shortest_rows(graph, hub_nodes)
         else:
             dist, pred = np.zeros((0, J + k)), np.zeros((0, J + k), dtype=np.int32)
         self._hub_walk = dist[:, :J]  # metres from hub i to junction j
@@ -195,7 +195,6 @@ class HubTables:
         graph = net.ride_graph(mode)
         T = np.full((self.k, self.k), INF)
         loops = {}
-        # chunks of sources: scipy allocates (chunk x E) outputs; small chunks stay in cache.
         # The e-car table is rebuilt at every speed reading: its trees (a third of the cost)
         # are only grown for the rides asked for; the other modes keep theirs from the start.
         tpred = {}
@@ -204,12 +203,10 @@ class HubTables:
         for lo in range(0, len(src_edges), _CHUNK):
             if grown is not None:
                 dist = grown[lo:lo + _CHUNK]
-            elif keep_trees:
-                dist, pred = dijkstra(graph, directed=True, indices=src_edges[lo:lo + _CHUNK],
-                                      return_predecessors=True)
-                tpred.update({lo + i: pred[i] for i in range(len(pred))})
             else:
-                dist = dijkstra(graph, directed=True, indices=src_edges[lo:lo + _CHUNK])
+                dist, pred = shortest_rows(graph, src_edges[lo:lo + _CHUNK])
+                if keep_trees:
+                    tpred.update({lo + i: pred[i] for i in range(len(pred))})
             for n in np.flatnonzero((inv >= lo) & (inv < lo + _CHUNK)):
                 a = int(rows[n])
                 d = dist[inv[n] - lo]
@@ -548,7 +545,6 @@ def _as_worker() -> None:
 def _distances(indptr, indices, data, sources) -> np.ndarray:
     """Dijkstra distances from ``sources`` over a CSR graph (run in the prefetch worker)."""
     n = len(indptr) - 1
-    return dijkstra(sp.csr_matrix((data, indices, indptr), shape=(n, n)), directed=True,
-                    indices=sources)
+    return shortest_rows(sp.csr_matrix((data, indices, indptr), shape=(n, n)), sources)[0]
 
 

@@ -21,7 +21,11 @@ walking it (MSPModel_NonInteracting::PState::computeDuration).
 
 from __future__ import annotations
 
+import contextlib
+import hashlib
+import json
 import logging
+import os
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
@@ -60,90 +64,37 @@ class Network:
     params : per-mode parameters (see :func:`ehubsim.modes.mode_params`).
     """
 
-    def __init__(self, net_file: str | Path, params: Mapping[Mode, ModeParams] | None = None):
+    def __init__(self, net_file: str | Path, params: Mapping[Mode, ModeParams] | None = None, *,
+                 cache: bool = True):
         self.path = Path(net_file)
         if not self.path.is_file():
             raise NetworkError("network file not found", file=self.path, field="(path)",
                                value=str(self.path))
         self.params = dict(params or mode_params())
-        try:
-            net = sumolib.net.readNet(str(self.path), withConnections=True, withInternal=True,
-                                      withPedestrianConnections=False)
-        except Exception as exc:  # sumolib raises bare Exceptions and SAX errors
-            raise NetworkError("cannot read SUMO network", file=self.path, field="(contents)",
-                               value=str(exc)[:200]) from None
-        self._net = net
-        edges = [e for e in net.getEdges(withInternal=False) if e.getFunction() == ""]
-        if not edges:
-            raise NetworkError("network has no normal edges", file=self.path, field="edges",
-                               value=0)
-        self.edge_ids: list[str] = [e.getID() for e in edges]
+        topo = load_topology(self.path, self.params, cache=cache)
+        self._topo = topo
+        self.edge_ids: list[str] = topo["edge_ids"].tolist()
         self.edge_index: dict[str, int] = {eid: i for i, eid in enumerate(self.edge_ids)}
-        nodes = sorted({e.getFromNode().getID() for e in edges}
-                       | {e.getToNode().getID() for e in edges})
-        self.node_ids = nodes
-        node_index = {n: i for i, n in enumerate(nodes)}
-        self.from_node = np.array([node_index[e.getFromNode().getID()] for e in edges])
-        self.to_node = np.array([node_index[e.getToNode().getID()] for e in edges])
-        self.length_m = np.array([e.getLength() for e in edges], dtype=float)
-        self.has_geo = bool(net.hasGeoProj())
-
-        vclasses = {m: self.params[m].vclass for m in Mode}
-        self.allows: dict[Mode, np.ndarray] = {}
-        self.lane_speed_mps: dict[Mode, np.ndarray] = {}
-        for mode, vclass in vclasses.items():
-            allow = np.zeros(len(edges), dtype=bool)
-            speed = np.zeros(len(edges))
-            for i, e in enumerate(edges):
-                lanes = [ln for ln in e.getLanes() if ln.allows(vclass)]
-                if lanes:
-                    allow[i] = True
-                    speed[i] = max(ln.getSpeed() for ln in lanes)
-            self.allows[mode] = allow
-            self.lane_speed_mps[mode] = speed
-
-        # vehicle edge graphs: unique (from edge, to edge) pairs per mode, CSR in row order,
-        # each with the length and time of its shortest connection's internal lanes
-        self._arcs: dict[Mode, tuple[np.ndarray, np.ndarray]] = {}
-        self._via_m: dict[Mode, np.ndarray] = {}
-        self._via_s: dict[Mode, np.ndarray] = {}
-        for mode in VEHICLE_MODES:
-            vclass, cap = vclasses[mode], self.params[mode].speed_mps
-            pairs: dict[tuple[int, int], tuple[float, float]] = {}
-            for i, e in enumerate(edges):
-                if not self.allows[mode][i]:
-                    continue
-                for to_edge, conns in e.getOutgoing().items():
-                    j = self.edge_index.get(to_edge.getID())
-                    if j is None or not self.allows[mode][j]:
-                        continue
-                    vias = [_via(net, c, cap) for c in conns
-                            if c.getFromLane().allows(vclass) and c.getToLane().allows(vclass)]
-                    if vias:
-                        pairs[(i, j)] = min(vias)
-            keys = sorted(pairs)
-            arr = np.array(keys, dtype=np.int64).reshape(-1, 2)
-            self._arcs[mode] = (arr[:, 0], arr[:, 1])
-            self._via_m[mode] = np.array([pairs[k][0] for k in keys], dtype=float)
-            self._via_s[mode] = np.array([pairs[k][1] for k in keys], dtype=float)
+        self.node_ids: list[str] = topo["node_ids"].tolist()
+        self.from_node = topo["from_node"]
+        self.to_node = topo["to_node"]
+        self.length_m = topo["length_m"]
+        self.has_geo = bool(topo["has_geo"])
+        self._proj = None
+        self.allows = {m: topo[f"allows/{m.value}"] for m in Mode}
+        self.lane_speed_mps = {m: topo[f"lane_speed/{m.value}"] for m in Mode}
+        self._arcs = {m: (topo[f"arc_src/{m.value}"], topo[f"arc_dst/{m.value}"])
+                      for m in VEHICLE_MODES}
+        self._via_m = {m: topo[f"via_m/{m.value}"] for m in VEHICLE_MODES}
+        self._via_s = {m: topo[f"via_s/{m.value}"] for m in VEHICLE_MODES}
         self._arc_keys: dict[Mode, np.ndarray] = {}
         self._in_arcs: dict[Mode, tuple[np.ndarray, np.ndarray, np.ndarray]] = {}
-
-        # walking junction graph, undirected, the shortest pedestrian edge per junction pair
-        walk = np.flatnonzero(self.allows[Mode.WALK])
-        best: dict[tuple[int, int], int] = {}
-        for i in walk:
-            u, v = int(self.from_node[i]), int(self.to_node[i])
-            if u == v:
-                continue
-            key = (min(u, v), max(u, v))
-            if key not in best or self.length_m[i] < self.length_m[best[key]]:
-                best[key] = i
-        keys = sorted(best)
-        self.walk_pair_edge: dict[tuple[int, int], int] = {k: best[k] for k in keys}
-        self._walk_u = np.array([k[0] for k in keys], dtype=np.int64)
-        self._walk_v = np.array([k[1] for k in keys], dtype=np.int64)
-        self._walk_len = self.length_m[[best[k] for k in keys]] if keys else np.zeros(0)
+        self._walk_u, self._walk_v = topo["walk_u"], topo["walk_v"]
+        walk_edge = topo["walk_edge"]
+        self.walk_pair_edge: dict[tuple[int, int], int] = dict(zip(
+            zip(self._walk_u.tolist(), self._walk_v.tolist(), strict=True), walk_edge.tolist(),
+            strict=True))
+        self._walk_len = self.length_m[walk_edge] if walk_edge.size else np.zeros(0)
 
         self._live_speed = self.lane_speed_mps[Mode.ECAR].copy()
         self.speed_version = 0
@@ -315,20 +266,31 @@ class Network:
         if not self.has_geo:
             raise NetworkError("lon/lat given but the network has no geo projection",
                                file=file, field=field, value=(lon, lat))
-        x, y = self._net.convertLonLat2XY(lon, lat)
-        return float(x), float(y)
+        x, y = self._projection()(lon, lat)
+        return float(x + self._topo["offset"][0]), float(y + self._topo["offset"][1])
 
     def xy_to_lonlat(self, x: float, y: float) -> tuple[float, float]:
         """Longitude and latitude of a network point (the net must have a projection)."""
         if not self.has_geo:
             raise NetworkError("the network has no geo projection", file=self.path,
                                field="location.projParameter", value="!")
-        lon, lat = self._net.convertXY2LonLat(x, y)
+        off = self._topo["offset"]
+        lon, lat = self._projection()(x - off[0], y - off[1], inverse=True)
         return float(lon), float(lat)
+
+    def _projection(self):
+        """The net's projection, as sumolib builds it (``location.projParameter``; the
+        ``netOffset`` is added to its x/y)."""
+        if self._proj is None:
+            import pyproj
+
+            self._proj = pyproj.Proj(projparams=str(self._topo["proj"]))
+        return self._proj
 
     def edge_shape(self, edge: int) -> np.ndarray:
         """(n, 2) network coordinates of an edge's shape."""
-        return np.asarray(self._net.getEdge(self.edge_ids[edge]).getShape(), dtype=float)[:, :2]
+        start = self._topo["shape_start"]
+        return self._topo["shape_xy"][start[edge]:start[edge + 1]]
 
     def point_xy(self, edge: int, pos_m: float) -> tuple[float, float]:
         """Network coordinates of the point ``pos_m`` along an edge (its shape, scaled to the
@@ -348,8 +310,8 @@ class Network:
     def _segment_table(self):
         if self._segments is None:
             rows = []
-            for i, eid in enumerate(self.edge_ids):
-                shape = np.asarray(self._net.getEdge(eid).getShape(), dtype=float)[:, :2]
+            for i in range(self.n_edges):
+                shape = self.edge_shape(i)
                 seglen = np.hypot(*np.diff(shape, axis=0).T)
                 total = seglen.sum()
                 scale = self.length_m[i] / total if total > 0 else 0.0
@@ -383,7 +345,7 @@ class Network:
 
     def edge_endpoints_xy(self) -> tuple[np.ndarray, np.ndarray]:
         """(E, 2) arrays of the from- and to-junction coordinates of every edge."""
-        xy = np.array([self._net.getNode(n).getCoord()[:2] for n in self.node_ids], dtype=float)
+        xy = self._topo["node_xy"]
         return xy[self.from_node], xy[self.to_node]
 
     def __repr__(self) -> str:
@@ -414,3 +376,127 @@ def _via(net, conn, cap_mps: float) -> tuple[float, float]:
         via = nxt[0].getViaLaneID() if nxt else ""
     return metres, secs
 
+
+
+# ------------------------------------------------------------------ topology and its cache
+CACHE_VERSION = 1  #: bump when the topology's arrays change meaning
+
+
+def load_topology(path: Path, params: Mapping[Mode, ModeParams], *, cache: bool = True) -> dict:
+    """The fixed part of a net (edges, junctions, lanes per vClass, connections with their
+    junction crossings, walking pairs, shapes, projection) as arrays: read from the cache
+    beside the net (``<net>.ehubsim.npz``) when its key (the net file's SHA-256, the modes'
+    vClasses and top speeds, :data:`CACHE_VERSION`) matches, else parsed with sumolib and
+    cached there (where the folder is writable)."""
+    key = _cache_key(path, params)
+    where = path.with_name(path.name + ".ehubsim.npz")
+    if cache and where.is_file():
+        try:
+            with np.load(where, allow_pickle=False) as z:
+                if str(z["key"]) == key:
+                    return {k: z[k] for k in z.files}
+        except (OSError, ValueError, KeyError) as exc:
+            log.info("net cache %s unreadable (%s): parsing the net", where, exc)
+    topo = _parse(path, params)
+    if cache:
+        tmp = where.with_name(f".{where.name}.{os.getpid()}.tmp.npz")
+        try:
+            np.savez(tmp, key=np.array(key), **topo)
+            os.replace(tmp, where)
+        except OSError as exc:  # a read-only folder: no cache, same result
+            log.info("net cache not written (%s)", exc)
+            with contextlib.suppress(OSError):
+                tmp.unlink()
+    return topo
+
+
+def _cache_key(path: Path, params: Mapping[Mode, ModeParams]) -> str:
+    digest = hashlib.sha256()
+    with path.open("rb") as fh:
+        for block in iter(lambda: fh.read(1 << 20), b""):
+            digest.update(block)
+    modes = {m.value: [params[m].vclass, params[m].speed_mps] for m in Mode}
+    return f"{CACHE_VERSION}:{digest.hexdigest()}:{json.dumps(modes, sort_keys=True)}"
+
+
+def _parse(path: Path, params: Mapping[Mode, ModeParams]) -> dict:
+    """The topology arrays of a SUMO net, read with sumolib."""
+    try:
+        net = sumolib.net.readNet(str(path), withConnections=True, withInternal=True,
+                                  withPedestrianConnections=False)
+    except Exception as exc:  # sumolib raises bare Exceptions and SAX errors
+        raise NetworkError("cannot read SUMO network", file=path, field="(contents)",
+                           value=str(exc)[:200]) from None
+    edges = [e for e in net.getEdges(withInternal=False) if e.getFunction() == ""]
+    if not edges:
+        raise NetworkError("network has no normal edges", file=path, field="edges", value=0)
+    edge_ids = [e.getID() for e in edges]
+    edge_index = {eid: i for i, eid in enumerate(edge_ids)}
+    nodes = sorted({e.getFromNode().getID() for e in edges}
+                   | {e.getToNode().getID() for e in edges})
+    node_index = {n: i for i, n in enumerate(nodes)}
+    topo: dict[str, np.ndarray] = {
+        "edge_ids": np.array(edge_ids, dtype=str), "node_ids": np.array(nodes, dtype=str),
+        "from_node": np.array([node_index[e.getFromNode().getID()] for e in edges],
+                              dtype=np.int64),
+        "to_node": np.array([node_index[e.getToNode().getID()] for e in edges], dtype=np.int64),
+        "length_m": np.array([e.getLength() for e in edges], dtype=float),
+        "has_geo": np.array(bool(net.hasGeoProj())),
+        "proj": np.array(net._location.get("projParameter", "!") if net.hasGeoProj() else "!"),
+        "offset": np.array(net.getLocationOffset(), dtype=float),
+        "node_xy": np.array([net.getNode(n).getCoord()[:2] for n in nodes], dtype=float),
+    }
+    shapes = [np.asarray(e.getShape(), dtype=float)[:, :2] for e in edges]
+    topo["shape_start"] = np.concatenate([[0], np.cumsum([len(sh) for sh in shapes])]
+                                         ).astype(np.int64)
+    topo["shape_xy"] = np.concatenate(shapes) if shapes else np.zeros((0, 2))
+    vclasses = {m: params[m].vclass for m in Mode}
+    for mode, vclass in vclasses.items():
+        allow = np.zeros(len(edges), dtype=bool)
+        speed = np.zeros(len(edges))
+        for i, e in enumerate(edges):
+            lanes = [ln for ln in e.getLanes() if ln.allows(vclass)]
+            if lanes:
+                allow[i] = True
+                speed[i] = max(ln.getSpeed() for ln in lanes)
+        topo[f"allows/{mode.value}"] = allow
+        topo[f"lane_speed/{mode.value}"] = speed
+    # vehicle edge graphs: unique (from edge, to edge) pairs per mode, in row order, each with
+    # the length and time of its shortest connection's internal lanes
+    for mode in VEHICLE_MODES:
+        vclass, cap = vclasses[mode], params[mode].speed_mps
+        allow = topo[f"allows/{mode.value}"]
+        pairs: dict[tuple[int, int], tuple[float, float]] = {}
+        for i, e in enumerate(edges):
+            if not allow[i]:
+                continue
+            for to_edge, conns in e.getOutgoing().items():
+                j = edge_index.get(to_edge.getID())
+                if j is None or not allow[j]:
+                    continue
+                vias = [_via(net, c, cap) for c in conns
+                        if c.getFromLane().allows(vclass) and c.getToLane().allows(vclass)]
+                if vias:
+                    pairs[(i, j)] = min(vias)
+        keys = sorted(pairs)
+        arr = np.array(keys, dtype=np.int64).reshape(-1, 2)
+        topo[f"arc_src/{mode.value}"] = arr[:, 0].copy()
+        topo[f"arc_dst/{mode.value}"] = arr[:, 1].copy()
+        topo[f"via_m/{mode.value}"] = np.array([pairs[k][0] for k in keys], dtype=float)
+        topo[f"via_s/{mode.value}"] = np.array([pairs[k][1] for k in keys], dtype=float)
+    # walking junction graph, undirected, the shortest pedestrian edge per junction pair
+    length = topo["length_m"]
+    from_node, to_node = topo["from_node"], topo["to_node"]
+    best: dict[tuple[int, int], int] = {}
+    for i in np.flatnonzero(topo["allows/walk"]):
+        u, v = int(from_node[i]), int(to_node[i])
+        if u == v:
+            continue
+        key = (min(u, v), max(u, v))
+        if key not in best or length[i] < length[best[key]]:
+            best[key] = i
+    keys = sorted(best)
+    topo["walk_u"] = np.array([k[0] for k in keys], dtype=np.int64)
+    topo["walk_v"] = np.array([k[1] for k in keys], dtype=np.int64)
+    topo["walk_edge"] = np.array([best[k] for k in keys], dtype=np.int64)
+    return topo

@@ -47,6 +47,7 @@ class ExactRouter(HubTables):
 
     name = "exact"
     exact = True
+    lazy_range = True  # a ride's range is checked when a journey would use it
 
     def route(self, origin: Place, destination: Place, prefs: Preferences) -> Journey:
         """The optimal journey from ``origin`` to ``destination`` for ``prefs``.
@@ -71,21 +72,27 @@ class ExactRouter(HubTables):
         via_hub = wo + wd
         best = aw * float(via_hub.min()) / ws if k else INF  # walk-only upper bound
         walk_lb = aw * float(np.max(np.abs(wo - wd))) / ws if k else 0.0
-        final = None  # (cost, layer, hub, vehicle mode)
-        par = None    # (layer, mode, hub) -> previous hub, previous mode (0 walking, i modes[i-1])
+        final = None  # (cost, steps): steps are (hub, arrival mode), first to last
         if k and modes:
             par = (np.empty((tmax + 1, len(modes) + 1, k), dtype=np.int64),
                    np.empty((tmax + 1, len(modes) + 1, k), dtype=np.int64))
             every = (Mode.WALK, *modes)
             change = np.array([[change_time_s(net, a, b) for b in every] for a in every])
-            cost, layer, hub, mode = layered_query(
-                aw * wo / ws, aw * wd / ws, tuple(self.ride[m].R for m in modes), self._W_s,
-                np.stack([self.state.best_soc[m] >= 0 for m in modes]),
-                np.stack([self.state.free_docks[m] > 0 for m in modes]),
-                np.array([prefs.factor(m) for m in modes]), aw, change, tmax, best, *par)
-            if layer >= 0:
-                best = cost
-                final = (cost, layer, hub, mode)
+            args = (aw * wo / ws, aw * wd / ws, tuple(self.ride[m].R for m in modes),
+                    self._W_s, np.stack([self.state.best_soc[m] >= 0 for m in modes]),
+                    np.stack([self.state.free_docks[m] > 0 for m in modes]),
+                    np.array([prefs.factor(m) for m in modes]), aw, change, tmax, best, *par)
+            while True:  # rides still at their range's lower bound are checked, then re-solved
+                cost, layer, hub, mode = layered_query(*args)
+                if layer < 0:
+                    break
+                steps = self._steps(layer, hub, mode, par, every)
+                if not any(self._resolve(self.ride[m2], h1, h2)
+                           for (h1, _), (h2, m2) in itertools.pairwise(steps)
+                           if m2 is not Mode.WALK and self.ride[m2].pending[h1, h2]):
+                    best = cost
+                    final = (cost, steps)
+                    break
         # walk-only, unless the lower bound rules it out
         walk_only = None
         if final is None or walk_lb < best:
@@ -103,23 +110,25 @@ class ExactRouter(HubTables):
         if final is None:
             return Journey(Status.NO_JOURNEY, algorithm=self.name, solve_ms=solve_ms,
                            reason="no walk or hub journey connects origin and destination")
-        legs = self._legs(final, par, (Mode.WALK, *modes), origin, destination, eo, ed, wo,
-                          wd)
+        legs = self._legs(final[1], origin, destination, eo, ed, wo, wd)
         cost = final[0]
         travel = sum(leg.time_s for leg in legs) + sum(
             change_time_s(net, a.mode, b.mode) for a, b in itertools.pairwise(legs))
         return Journey(Status.OK, tuple(legs), cost, travel, self.name, True,
                        (time.perf_counter() - t_start) * 1e3)
 
-    def _legs(self, final, par, every, origin: Place, destination: Place, eo: int, ed: int,
-              wo: np.ndarray, wd: np.ndarray):
-        _, layer, hub, mode = final
-        steps = [(hub, every[mode])]  # (hub, arrival mode), from last to first
+    @staticmethod
+    def _steps(layer: int, hub: int, mode: int, par, every) -> list[tuple[int, Mode]]:
+        """(hub, arrival mode) of a journey's hubs, first to last, from the kernel's parents."""
+        steps = [(hub, every[mode])]
         while layer > 0:
             hub, mode = int(par[0][layer, mode, hub]), int(par[1][layer, mode, hub])
             steps.append((hub, every[mode]))
             layer -= 1
-        steps.reverse()
+        return steps[::-1]
+
+    def _legs(self, steps, origin: Place, destination: Place, eo: int, ed: int,
+              wo: np.ndarray, wd: np.ndarray):
         legs: list[Leg] = []
         first_hub = steps[0][0]
         path = self.hub_walk_path(first_hub, eo, origin.pos_m, toward_hub=True)

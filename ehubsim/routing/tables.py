@@ -57,6 +57,7 @@ class _RideTable:
     tpred: dict             # root index -> predecessor edges of its fastest tree
     T: np.ndarray           # (k, k) fastest hub -> hub ride time, inf where impossible
     R: np.ndarray           # (k, k) T with the range of each pickup hub's best vehicle applied
+    pending: np.ndarray     # (k, k) bool: R still the lower bound T, the range not yet checked
     speed_version: int
     vmax: float
 
@@ -69,6 +70,8 @@ class HubTables:
     network : the network, with live car speeds (see :meth:`Network.update_speeds`).
     state : live hub state; stock, charge and holds are read from it at every refresh.
     """
+
+    lazy_range = False  #: check ranges only for the rides a journey uses (the exact router)
 
     def __init__(self, network: Network, state: HubState):
         self.net = network
@@ -195,18 +198,17 @@ class HubTables:
         graph = net.ride_graph(mode)
         T = np.full((self.k, self.k), INF)
         loops = {}
-        # The e-car table is rebuilt at every speed reading: its trees (a third of the cost)
-        # are only grown for the rides asked for; the other modes keep theirs from the start.
+        # Trees are kept from the searches run here; e-car distances grown by the prefetch
+        # worker come without them (they are rebuilt at every speed reading), and its trees
+        # are grown for the rides asked for (fast_path).
         tpred = {}
-        keep_trees = mode is not Mode.ECAR
         grown = self._take_prefetched(graph, src_edges) if mode is Mode.ECAR else None
         for lo in range(0, len(src_edges), _CHUNK):
             if grown is not None:
                 dist = grown[lo:lo + _CHUNK]
             else:
                 dist, pred = shortest_rows(graph, src_edges[lo:lo + _CHUNK])
-                if keep_trees:
-                    tpred.update({lo + i: pred[i] for i in range(len(pred))})
+                tpred.update({lo + i: pred[i] for i in range(len(pred))})
             for n in np.flatnonzero((inv >= lo) & (inv < lo + _CHUNK)):
                 a = int(rows[n])
                 d = dist[inv[n] - lo]
@@ -215,7 +217,8 @@ class HubTables:
         T[rows, rows] = INF
         self._ride_legs[mode] = {}
         table = _RideTable(mode, rows, src_edges, src_of_hub, loops, tpred, T, T.copy(),
-                           net.speed_version, float(net.params[mode].speed_mps))
+                           np.zeros((self.k, self.k), dtype=bool), net.speed_version,
+                           float(net.params[mode].speed_mps))
         for a in rows:
             self._apply_range(table, int(a))
         return table
@@ -249,35 +252,44 @@ class HubTables:
 
     def _apply_range(self, table: _RideTable, a: int) -> None:
         """Row a of R: T where the fastest path fits the best vehicle's range, else the exact
-        constrained optimum (or inf)."""
+        constrained optimum (or inf). Pairs whose fastest path may not fit (time x top speed
+        over the range) are ``pending`` until :meth:`_resolve`; with ``lazy_range`` they stay
+        so, at their lower bound T, until a journey or a dock search uses them."""
         mode = table.mode
         self._ride_legs.get(mode, {}).pop(a, None)
         for key in [key for key in self._special if key[0] is mode and key[1] == a]:
             del self._special[key]
+        table.pending[a] = False
         soc = self.state.best_soc[mode][a]
         row = table.T[a].copy()
-        if soc < 0:
+        budget = self.net.params[mode].range_m(soc) if soc >= 0 else 0.0
+        if soc < 0 or budget <= 0:
             table.R[a] = INF
             return
-        budget = self.net.params[mode].range_m(soc)
-        if budget <= 0:
-            table.R[a] = INF
-            return
-        suspect = np.flatnonzero(np.isfinite(row) & (row * table.vmax > budget + _EPS))
-        if suspect.size:
-            fast_len = np.array([self.path_length(table, a, int(b)) for b in suspect])
-            over = suspect[fast_len > budget + _EPS]
-            if over.size:
-                min_len = self._min_lengths(mode, a)[over]
-                for b, dmin in zip(over, min_len, strict=True):
-                    if dmin > budget + _EPS:
-                        row[b] = INF
-                    else:
-                        found = self._rcsp(mode, a, int(b), budget)
-                        row[b] = INF if found is None else found[0]
-                        if found is not None:
-                            self._special[(mode, a, int(b))] = found
         table.R[a] = row
+        suspect = np.isfinite(row) & (row * table.vmax > budget + _EPS)
+        table.pending[a] = suspect
+        if not self.lazy_range:
+            for b in np.flatnonzero(suspect):
+                self._resolve(table, a, int(b))
+
+    def _resolve(self, table: _RideTable, a: int, b: int) -> bool:
+        """Settle a pending pair: T if the fastest path fits the range after all, inf if even
+        the shortest does not, else the exact constrained optimum. True if R changed."""
+        table.pending[a, b] = False
+        mode = table.mode
+        budget = self.net.params[mode].range_m(self.state.best_soc[mode][a])
+        if self.path_length(table, a, b) <= budget + _EPS:
+            return False
+        self._ride_legs.get(mode, {}).get(a, {}).pop(b, None)
+        if self._min_lengths(mode, a)[b] > budget + _EPS:
+            table.R[a, b] = INF
+            return True
+        found = self._rcsp(mode, a, b, budget)
+        table.R[a, b] = INF if found is None else found[0]
+        if found is not None:
+            self._special[(mode, a, b)] = found
+        return True
 
     def path_length(self, table, a, b, *, fastest: bool = False) -> float:
         """Length (m) of the ride path from hub a to hub b: the range-constrained one where
@@ -433,6 +445,8 @@ class HubTables:
         for b in np.argsort(times, kind="stable"):
             if not math.isfinite(times[b]):
                 return None
+            if table.pending[hub, b]:
+                self._resolve(table, hub, int(b))
             if self.path_length(table, hub, int(b)) <= budget + _EPS:
                 return self.ride_leg(mode, hub, int(b))
         return None

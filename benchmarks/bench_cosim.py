@@ -60,11 +60,26 @@ def main(argv=None) -> int:
     ap.add_argument("scenario", nargs="?", default=str(DEFAULT))
     ap.add_argument("--traci", action="store_true", help="also run over traci and compare")
     ap.add_argument("--end", type=float, help="stop at this simulated time")
+    ap.add_argument("--demand-scale", type=float, metavar="X",
+                    help="then the same scenario with every demand rate times X (10: ten "
+                    "times the travellers), beside the default")
     args = ap.parse_args(argv)
     scenario = load_scenario(args.scenario)
     with tempfile.TemporaryDirectory() as tmp:
         if args.end:
             scenario = dataclasses.replace(scenario, end_s=args.end)
+        if args.demand_scale:
+            scenario = dataclasses.replace(scenario, output=Path(tmp) / "default")
+            a = one(scenario, libsumo, "default")
+            big = dataclasses.replace(
+                scenario, output=Path(tmp) / "scaled",
+                rates=tuple(dataclasses.replace(r, per_hour=r.per_hour * args.demand_scale)
+                            for r in scenario.rates))
+            b = one(big, libsumo, f"demand x{args.demand_scale:g}")
+            print(f"demand x{args.demand_scale:g}: {b['travellers']} travellers against "
+                  f"{a['travellers']}; plugin share {b['plugin_s'] / b['sumo_step_s']:.1%} "
+                  f"against {a['plugin_s'] / a['sumo_step_s']:.1%} (target <= 20 %)")
+            return 0
         if args.traci:
             scenario = dataclasses.replace(scenario, output=Path(tmp) / "libsumo")
         a = one(scenario, libsumo, "libsumo")

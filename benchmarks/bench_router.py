@@ -2,8 +2,9 @@
 
     python benchmarks/bench_router.py [--net NET] [--od OD.csv] [--hubs 10 20 50 100 200 300]
 
-For each layout size: precompute time, peak memory of the precompute (tracemalloc), and the
-median / p90 / p99 time of the 500 O-D queries after it. In the same run, SUMO's own
+For each layout size: precompute time (median of ``--repeat``), peak memory of the precompute
+(tracemalloc), and the median / p90 / p99 time of the 500 O-D queries after it (on fresh
+tables: first queries, nothing cached). In the same run, SUMO's own
 ``simulation.findIntermodalRoute(from, to, modes="bicycle car")`` is timed through libsumo on
 the same pairs, and the ratio printed. Figures are medians of per-query wall times.
 
@@ -109,12 +110,17 @@ def main(argv=None) -> int:
     ap.add_argument("--hubs", type=int, nargs="+", default=[10, 20, 50, 100, 200, 300])
     ap.add_argument("--every", type=int, default=5, help="pairs for the slower algorithms")
     ap.add_argument("--no-algorithms", action="store_true", help="time the exact router only")
+    ap.add_argument("--repeat", type=int, default=3, help="precomputes per layout (median)")
     args = ap.parse_args(argv)
     t = time.perf_counter()
     net = Network(args.net)
     print(f"network {net}: loaded in {time.perf_counter() - t:.1f} s")
     od = pairs(args.od)
     prefs = Preferences()
+    t = time.perf_counter()  # numba loads its compiled kernels once per process
+    warm = load_layout(ROOT / "hub_layouts" / "dublin_bikes_010.yaml", net)
+    make_router(net, HubState(warm, net.params)).route(*od[0], prefs)
+    print(f"compiled kernels loaded in {time.perf_counter() - t:.2f} s (once per process)")
     sumo_ms = sumo_intermodal(args.net, od)
     sumo_med = float(np.median(sumo_ms))
     print(f"SUMO findIntermodalRoute(modes='bicycle car'), {len(od)} pairs: "
@@ -123,13 +129,16 @@ def main(argv=None) -> int:
           f"{'p99 ms':>7} {'vs SUMO':>8}  journeys using a hub")
     for k in args.hubs:
         hubs = load_layout(ROOT / "hub_layouts" / f"dublin_bikes_{k:03d}.yaml", net)
-        state = HubState(hubs, net.params)
-        tracemalloc.start()
-        t = time.perf_counter()
-        router = make_router(net, state, algorithm="exact")
-        pre = time.perf_counter() - t
-        peak = tracemalloc.get_traced_memory()[1] / 2**20
-        tracemalloc.stop()
+        pres = []
+        for _ in range(args.repeat):  # the queries run on the last one's fresh tables
+            state = HubState(hubs, net.params)
+            tracemalloc.start()
+            t = time.perf_counter()
+            router = make_router(net, state, algorithm="exact")
+            pres.append(time.perf_counter() - t)
+            peak = tracemalloc.get_traced_memory()[1] / 2**20
+            tracemalloc.stop()
+        pre = float(np.median(pres))
         ms, rides = [], 0
         for o, d in od:
             t = time.perf_counter()

@@ -315,3 +315,82 @@ def dijkstra_rows(indptr, indices, data, sources, dist, pred):  # pragma: no cov
                             break
                     heap_d[i] = nd
                     heap_v[i] = v
+
+
+@njit(cache=True, nogil=True)
+def walk_search(indptr, indices, data, starts, start_cost, ends, end_cost, best, limit, dist,
+                pred, heap_d, heap_v):  # pragma: no cover - compiled
+    """The shortest walk between two places on edges: a Dijkstra from the two junctions of the
+    origin's edge (each at its offset) to those of the destination's edge (plus theirs), that
+    stops once nothing cheaper than ``best`` (a walk known already) or within ``limit`` can
+    follow. Returns (cost, index of the end junction used, -1 if none beat ``best``); ``pred``
+    holds the tree (-1 at the starts)."""
+    for v in range(dist.shape[0]):
+        dist[v] = INF
+        pred[v] = -1
+    size = 0
+    for i in range(2):
+        s = starts[i]
+        c = start_cost[i]
+        if c < dist[s]:
+            dist[s] = c
+            j = size
+            size += 1
+            while j > 0 and heap_d[(j - 1) // 4] > c:
+                heap_d[j] = heap_d[(j - 1) // 4]
+                heap_v[j] = heap_v[(j - 1) // 4]
+                j = (j - 1) // 4
+            heap_d[j] = c
+            heap_v[j] = s
+    found = -1
+    while size > 0:
+        du = heap_d[0]
+        u = heap_v[0]
+        size -= 1
+        if size > 0:
+            last_d = heap_d[size]
+            last_v = heap_v[size]
+            i = 0
+            while True:
+                c = 4 * i + 1
+                if c >= size:
+                    break
+                b, b_d = c, heap_d[c]
+                for cc in range(c + 1, min(c + 4, size)):
+                    if heap_d[cc] < b_d:
+                        b, b_d = cc, heap_d[cc]
+                if b_d < last_d:
+                    heap_d[i] = b_d
+                    heap_v[i] = heap_v[b]
+                    i = b
+                else:
+                    break
+            heap_d[i] = last_d
+            heap_v[i] = last_v
+        if du > dist[u]:
+            continue
+        if du >= best - 1e-9 or du > limit:
+            break
+        for e in range(2):
+            if u == ends[e] and du + end_cost[e] < best - 1e-9:
+                best = du + end_cost[e]
+                found = e
+        for j in range(indptr[u], indptr[u + 1]):
+            v = indices[j]
+            nd = du + data[j]
+            if nd < dist[v]:
+                dist[v] = nd
+                pred[v] = u
+                i = size
+                size += 1
+                while i > 0:
+                    parent = (i - 1) // 4
+                    if heap_d[parent] > nd:
+                        heap_d[i] = heap_d[parent]
+                        heap_v[i] = heap_v[parent]
+                        i = parent
+                    else:
+                        break
+                heap_d[i] = nd
+                heap_v[i] = v
+    return best, found

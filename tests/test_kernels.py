@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import itertools
+
 import numpy as np
 import pytest
 from scipy.sparse.csgraph import dijkstra
@@ -38,3 +40,38 @@ def test_minplus_vector_is_numpys_min_and_first_argmin():
     finite = np.isfinite(out)
     assert np.array_equal(arg[finite], rows[sub.argmin(axis=0)][finite])
     assert (arg[~finite] == -1).all()
+
+
+def test_the_compiled_walk_search_finds_scipys_shortest_walk(dublin_net):
+    """direct_walk against scipy's all-junction Dijkstra from both ends of the origin edge."""
+    from ehubsim.hubs import HubState
+    from ehubsim.routing.tables import HubTables
+
+    net = dublin_net
+    tables = HubTables(net, HubState([], net.params))
+    rng = np.random.default_rng(8)
+    walk = np.flatnonzero(net.main_component[Mode.WALK])
+    for _ in range(60):
+        eo, ed = (int(x) for x in rng.choice(walk, 2, replace=False))
+        po, pd = (float(rng.uniform(0, net.length_m[e])) for e in (eo, ed))
+        metres, path = tables.direct_walk((eo, po), (ed, pd), np.inf)
+        starts = [net.from_node[eo], net.to_node[eo]]
+        dist = dijkstra(tables._walk_graph, directed=True, indices=starts)
+        want = min(c + dist[i, end] + e for i, c in enumerate((po, net.length_m[eo] - po))
+                   for end, e in ((net.from_node[ed], pd), (net.to_node[ed],
+                                                           net.length_m[ed] - pd)))
+        assert np.isclose(metres, want, rtol=0, atol=1e-6)
+        # the path is a walk of that length: consecutive edges meet at a junction
+        ends = [{int(net.from_node[e]), int(net.to_node[e])} for e in path]
+        assert all(a & b for a, b in itertools.pairwise(ends))
+        assert path[0] == eo and path[-1] == ed
+        if len(path) > 1:
+            first = (ends[0] & ends[1]).pop()
+            last = (ends[-1] & ends[-2]).pop()
+            start = po if first == net.from_node[eo] else net.length_m[eo] - po
+            end = pd if last == net.from_node[ed] else net.length_m[ed] - pd
+            inner = sum(float(net.length_m[e]) for e in path[1:-1])
+            assert np.isclose(start + inner + end, metres, rtol=0, atol=1e-6)
+        # a limit below the walk finds nothing cheaper than the limit
+        short, _ = tables.direct_walk((eo, po), (ed, pd), want * 0.5)
+        assert short >= want - 1e-6 or not np.isfinite(short)

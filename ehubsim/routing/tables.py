@@ -25,6 +25,7 @@ import numpy as np
 import scipy.sparse as sp
 from scipy.sparse.csgraph import dijkstra
 
+from .._kernels import walk_search
 from ..hubs import HubState
 from ..journey import Leg
 from ..modes import VEHICLE_MODES, Mode
@@ -88,6 +89,7 @@ class HubTables:
         self._min_len_rows: dict[tuple[Mode, int], np.ndarray] = {}
         self._pool = None
         self._prefetched = None
+        self._walk_buf = None  # direct_walk's search arrays, made on first use
         for mode in VEHICLE_MODES:
             rows = np.array([i for i in range(self.k) if state.offers(i, mode)], dtype=np.int64)
             if rows.size:
@@ -165,27 +167,29 @@ class HubTables:
         path = None
         if eo == ed:
             best, path = abs(pd - po), [eo]
-        starts = [int(net.from_node[eo]), int(net.to_node[eo])]
-        start_cost = [po, net.length_m[eo] - po]
-        lim = min(limit_m, best)
-        if not math.isfinite(lim):
-            lim = np.inf
-        dist, pred = dijkstra(self._walk_graph, directed=True, indices=starts,
-                              return_predecessors=True, limit=lim)
-        ends = [int(net.from_node[ed]), int(net.to_node[ed])]
-        end_cost = [pd, net.length_m[ed] - pd]
-        for si in range(2):
-            for ei in range(2):
-                c = start_cost[si] + dist[si, ends[ei]] + end_cost[ei]
-                if c < best - _EPS:
-                    best = c
-                    nodes = [ends[ei]]
-                    while nodes[-1] != starts[si]:
-                        nodes.append(int(pred[si, nodes[-1]]))
-                    nodes.reverse()
-                    path = [eo] + [net.walk_edge_between(a, b)
-                                   for a, b in itertools.pairwise(nodes)] + [ed]
-                    path = [e for n, e in enumerate(path) if n == 0 or e != path[n - 1]]
+        g = self._walk_graph
+        if self._walk_buf is None:
+            n, m = g.shape[0], g.indices.size + 3
+            self._walk_buf = (g.indptr.astype(np.int32), g.indices.astype(np.int32), g.data,
+                              np.empty(n), np.empty(n, dtype=np.int32), np.empty(m),
+                              np.empty(m, dtype=np.int32))
+        indptr, indices, data, dist, pred, heap_d, heap_v = self._walk_buf
+        starts = np.array([net.from_node[eo], net.to_node[eo]], dtype=np.int32)
+        ends = np.array([net.from_node[ed], net.to_node[ed]], dtype=np.int32)
+        cost, end = walk_search(indptr, indices, data, starts,
+                                np.array([po, net.length_m[eo] - po]), ends,
+                                np.array([pd, net.length_m[ed] - pd]), best,
+                                float(limit_m) if math.isfinite(limit_m) else INF,
+                                dist, pred, heap_d, heap_v)
+        if end >= 0:
+            best = float(cost)
+            nodes = [int(ends[end])]
+            while pred[nodes[-1]] >= 0:
+                nodes.append(int(pred[nodes[-1]]))
+            nodes.reverse()
+            path = [eo] + [net.walk_edge_between(a, b)
+                           for a, b in itertools.pairwise(nodes)] + [ed]
+            path = [e for n, e in enumerate(path) if n == 0 or e != path[n - 1]]
         return best, path
 
     # ------------------------------------------------------------------- riding

@@ -258,7 +258,8 @@ def layered_query(wo_c, wd_c, rides, walk_s, pick, drop, alpha, aw, change, tmax
 def dijkstra_rows(indptr, indices, data, sources, dist, pred):  # pragma: no cover - compiled
     """One Dijkstra per source over a CSR graph (4-ary heap, lazy deletion): dist[r] and
     pred[r] (-9999 where unreached, as scipy's) for ``sources[r]``. Distances and trees equal
-    scipy's ``csgraph.dijkstra`` (improvement only when strictly better)."""
+    scipy's ``csgraph.dijkstra`` (improvement only when strictly better). The heap is written
+    out here and in :func:`walk_search`: as inlined helper functions it ran 30 % slower."""
     heap_d = np.empty(indices.shape[0] + 1)
     heap_v = np.empty(indices.shape[0] + 1, dtype=np.int32)
     for r in range(sources.shape[0]):

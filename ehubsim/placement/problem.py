@@ -285,7 +285,7 @@ class PlacementProblem:
         """Plain figures of a labelling: objective, vehicle share, mean cost and time."""
         w = self.weight / self.weight.sum()
         use = labels.cost < self.walk_c - _EPS
-        return {"objective": self.score(labels), "vehicle_share": float(w @ use),
+        return {"objective": float(self.score(labels)), "vehicle_share": float(w @ use),
                 "mean_cost_s": float(w @ labels.cost), "mean_time_s": float(w @ labels.time)}
 
     def restricted(self, max_transitions: int) -> PlacementProblem:

@@ -185,14 +185,11 @@ def leave_one_out(problem: PlacementProblem, open_: np.ndarray) -> list[dict]:
     for i in np.flatnonzero(open_):
         without = open_.copy()
         without[i] = False
-        lab = problem.labels(without)
-        rows.append({"hub": problem.hubs[i].id, "value": base - problem.score(lab),
-                     "objective_with": base, "objective_without": problem.score(lab),
-                     **problem.summary(lab) | {"objective": None}})
-    for r in rows:
-        del r["objective"]
-        r["vehicle_share_without"] = r.pop("vehicle_share")
-        r["mean_cost_s_without"] = r.pop("mean_cost_s")
-        r["mean_time_s_without"] = r.pop("mean_time_s")
+        s = problem.summary(problem.labels(without))
+        rows.append({"hub": problem.hubs[i].id, "value": base - s["objective"],
+                     "objective_with": base, "objective_without": s["objective"],
+                     "vehicle_share_without": s["vehicle_share"],
+                     "mean_cost_s_without": s["mean_cost_s"],
+                     "mean_time_s_without": s["mean_time_s"]})
     rows.sort(key=lambda r: (r["value"], r["hub"]))
     return rows

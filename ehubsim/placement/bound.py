@@ -115,11 +115,7 @@ def solve_bound(problem: PlacementProblem, k: int, *, time_limit_s: float = 600.
     lp.a_matrix_.value_ = A.data
     lp.integrality_ = [highspy.HighsVarType.kContinuous] * n_x + \
         [highspy.HighsVarType.kInteger] * n_y
-    h = new_highs()
-    h.setOptionValue("time_limit", float(time_limit_s))
-    h.setOptionValue("mip_rel_gap", 1e-7)
-    h.setOptionValue("random_seed", 0)
-    h.setOptionValue("threads", 1)
+    h = new_highs(time_limit_s, 1e-7)
     if h.passModel(lp) != highspy.HighsStatus.kOk:
         raise SolverError("HiGHS rejected the placement model")
     h.run()

@@ -284,11 +284,7 @@ def solve_layered(walk: LayerGraph, rides: dict[Mode, LayerGraph], net: Network,
     lp.a_matrix_.index_ = A.indices
     lp.a_matrix_.value_ = A.data
     lp.integrality_ = [highspy.HighsVarType.kInteger] * n_cols
-    h = new_highs()
-    h.setOptionValue("time_limit", float(time_limit_s))
-    h.setOptionValue("mip_rel_gap", 1e-9)
-    h.setOptionValue("random_seed", 0)
-    h.setOptionValue("threads", 1)
+    h = new_highs(time_limit_s, 1e-9)
     if h.passModel(lp) != highspy.HighsStatus.kOk:
         raise SolverError("HiGHS rejected the model")
     info = {"columns": n_cols, "columns_before_bounds": int(keep.size), "rows": r,
@@ -359,9 +355,10 @@ def _solve_cbc(h: highspy.Highs, n_cols: int, time_limit_s: float):
     return Status.TIME_LIMIT, INF, None
 
 
-def new_highs() -> highspy.Highs:
-    """A HiGHS instance that prints nothing unless ehubsim logs at INFO (``-v``): its
-    constructor writes a banner to file descriptor 1, so that is pointed at /dev/null."""
+def new_highs(time_limit_s: float, mip_rel_gap: float) -> highspy.Highs:
+    """A HiGHS instance for one MILP: deterministic (seed 0, one thread), with these limits,
+    that prints nothing unless ehubsim logs at INFO (``-v``): its constructor writes a banner
+    to file descriptor 1, so that is pointed at /dev/null."""
     verbose = log.isEnabledFor(logging.INFO)
     if verbose:
         h = highspy.Highs()
@@ -376,6 +373,10 @@ def new_highs() -> highspy.Highs:
             os.close(saved)
             os.close(null)
     h.setOptionValue("output_flag", verbose)
+    h.setOptionValue("time_limit", float(time_limit_s))
+    h.setOptionValue("mip_rel_gap", float(mip_rel_gap))
+    h.setOptionValue("random_seed", 0)
+    h.setOptionValue("threads", 1)
     return h
 
 

@@ -49,6 +49,10 @@ class ExactRouter(HubTables):
     exact = True
     lazy_range = True  # a ride's range is checked when a journey would use it
 
+    def __init__(self, network, state):
+        super().__init__(network, state)
+        self._changes: dict[tuple[Mode, ...], np.ndarray] = {}
+
     def route(self, origin: Place, destination: Place, prefs: Preferences) -> Journey:
         """The optimal journey from ``origin`` to ``destination`` for ``prefs``.
 
@@ -77,7 +81,10 @@ class ExactRouter(HubTables):
             par = (np.empty((tmax + 1, len(modes) + 1, k), dtype=np.int64),
                    np.empty((tmax + 1, len(modes) + 1, k), dtype=np.int64))
             every = (Mode.WALK, *modes)
-            change = np.array([[change_time_s(net, a, b) for b in every] for a in every])
+            change = self._changes.get(every)
+            if change is None:  # the change times of these modes (the net's, fixed)
+                change = self._changes[every] = np.array(
+                    [[change_time_s(net, a, b) for b in every] for a in every])
             args = (aw * wo / ws, aw * wd / ws, tuple(self.ride[m].R for m in modes),
                     self._W_s, np.stack([self.state.best_soc[m] >= 0 for m in modes]),
                     np.stack([self.state.free_docks[m] > 0 for m in modes]),

@@ -95,3 +95,17 @@ def input_file(value, base: Path, error: type[InputError], file, field) -> Path:
     if not p.is_file():
         raise error("file not found", file=file, field=field, value=value)
     return p
+
+
+def write_csv(path: str | Path, rows, cols=None) -> Path:
+    """Rows (dicts) as a CSV with a header (``cols``, default the first row's keys); None is
+    written empty; the folder is made."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    cols = list(cols if cols is not None else (rows[0] if rows else []))
+    with path.open("w", newline="") as fh:
+        w = csv.DictWriter(fh, cols)
+        w.writeheader()
+        for row in rows:
+            w.writerow({k: ("" if v is None else v) for k, v in row.items()})
+    return path

@@ -8,21 +8,15 @@ from pathlib import Path
 
 import numpy as np
 
+from .._files import write_csv
 from ..demand import read_od
 from ..hubs import Hub, load_layout
 from ..network import Network
 from ..preferences import Preferences
 from .bound import Bound, one_rental_options, one_rental_score, solve_bound
-from .files import (
-    DEFAULT_SITE_FLEET,
-    parse_fleet,
-    read_weights,
-    site_candidates,
-    write_layout,
-    write_rows,
-)
+from .files import DEFAULT_SITE_FLEET, parse_fleet, read_weights, site_candidates, write_layout
 from .problem import Objective, PlacementError, PlacementProblem
-from .search import Placement, greedy, leave_one_out
+from .search import Placement, greedy, leave_one_out, record_step
 
 log = logging.getLogger(__name__)
 METHODS = ("greedy", "milp", "auto")
@@ -78,32 +72,39 @@ def choose(problem: PlacementProblem, k: int, out: str | Path, *, method: str = 
                              field="--method", value=method)
     placement = greedy(problem, k, progress=progress) if method != "milp" else None
     one = problem.restricted(2)
+    options = one_rental_options(one)
     bound = None
-    if method == "milp":
-        bound = solve_bound(one, k, max_options=10**8)
-    elif method == "auto":
-        options = one_rental_options(one)
-        if options[0].size <= AUTO_MILP_OPTIONS:
-            bound = solve_bound(one, k, time_limit_s=AUTO_MILP_SECONDS)
-        else:
+    if method != "greedy":
+        bound = solve_bound(one, k, options=options, **(
+            {"max_options": 10**8} if method == "milp" else
+            {"max_options": AUTO_MILP_OPTIONS, "time_limit_s": AUTO_MILP_SECONDS}))
+        if bound is None:
             log.info("bound skipped: %d journey columns > %d", options[0].size,
                      AUTO_MILP_OPTIONS)
-    used = method
-    if bound is not None:
-        milp_sites = [int(i) for i in np.flatnonzero(bound.open & problem.candidate)]
-        milp_labels = problem.labels(bound.open)
-        if placement is None or problem.score(milp_labels) > placement.objective + 1e-9:
-            placement = Placement(problem, milp_sites, [], problem.score(milp_labels),
-                                  bound.seconds, "the one-rental MILP's sites")
-            used = "milp"
-        else:
-            used = "greedy" if method == "greedy" else "auto: greedy"
-    elif method == "auto":
-        used = "auto: greedy (no bound)"
+    used = "greedy" if method == "greedy" else \
+        "auto: greedy" + ("" if bound is not None else " (no bound)")
+    if bound is not None and (placement is None or problem.evaluate(bound.open)
+                              > placement.objective + 1e-9):
+        chosen = [int(i) for i in np.flatnonzero(bound.open & problem.candidate)]
+        placement = Placement(problem, chosen, [], problem.evaluate(bound.open), bound.seconds,
+                              "the one-rental MILP's sites")
+        labels = problem.labels(bound.open)
+        for i in np.flatnonzero(problem.fixed):
+            record_step(problem, placement.steps, "fixed", problem.hubs[i].id, "", labels, 0.0)
+        for i in chosen:
+            record_step(problem, placement.steps, "milp", problem.hubs[i].id, "", labels, 0.0)
+        used = "milp"
+    if placement is None:
+        raise PlacementError(f"the one-rental MILP has {options[0].size:,} journey columns, too "
+                             "many to build; use --method greedy", field="--method",
+                             value=method)
     open_ = placement.open
-    one_value = one_rental_score(one, open_)
     hubs = [problem.hubs[i] for i in np.flatnonzero(problem.fixed)] + \
         [problem.hubs[i] for i in placement.chosen]
+    out = Path(out)
+    csv_path = out.with_suffix(".csv") if out.suffix else out.parent / (out.name + ".csv")
+    result = Chosen(placement, used, bound, one_rental_score(one, open_, options), out,
+                    csv_path)
     summary = problem.summary(problem.labels(open_))
     header = [f"Chosen by ehubsim place ({used}): {len(placement.chosen)} sites of "
               f"{int(problem.candidate.sum())} candidates, {int(problem.fixed.sum())} fixed, "
@@ -112,18 +113,12 @@ def choose(problem: PlacementProblem, k: int, out: str | Path, *, method: str = 
               f"vehicle share {summary['vehicle_share']:.1%}, mean generalised cost "
               f"{summary['mean_cost_s']:.1f} s"]
     if bound is not None:
-        gap = (bound.bound - one_value) / bound.bound if bound.bound > 0 else 0.0
-        header.append(f"one-rental objective {one_value:.6g}, MILP bound {bound.bound:.6g} "
-                      f"({'optimal' if bound.optimal else 'time limit'}), gap {gap:.2%}")
-    out = Path(out)
-    layout = write_layout(out, hubs, problem.net, "\n".join(header))
-    csv_path = out.with_suffix(".csv") if out.suffix else out.parent / (out.name + ".csv")
-    write_rows(csv_path, [vars(s) for s in placement.steps] or
-               [{"step": n, "action": "milp", "hub": hubs[n].id, "removed": "",
-                 "objective": placement.objective, "gain": "", "vehicle_share":
-                 summary["vehicle_share"], "mean_cost_s": summary["mean_cost_s"]}
-                for n in range(len(hubs))])
-    return Chosen(placement, used, bound, one_value, layout, csv_path)
+        header.append(f"one-rental objective {result.one_rental:.6g}, MILP bound "
+                      f"{bound.bound:.6g} ({'optimal' if bound.optimal else 'time limit'}), "
+                      f"gap {result.gap or 0.0:.2%}")
+    write_layout(out, hubs, problem.net, "\n".join(header))
+    write_csv(csv_path, [vars(s) for s in placement.steps])
+    return result
 
 
 def value_layout(problem: PlacementProblem, out: str | Path, map_path: str | Path | None = None
@@ -131,7 +126,7 @@ def value_layout(problem: PlacementProblem, out: str | Path, map_path: str | Pat
     """Leave-one-out value of every hub of the problem's fixed layout: a CSV sorted by value
     (least valuable first), and a map where the net has a projection."""
     rows = leave_one_out(problem, problem.fixed)
-    write_rows(out, rows)
+    write_csv(out, rows)
     if map_path is not None and problem.net.has_geo:
         from ..report import _ramp, leaflet_page
 

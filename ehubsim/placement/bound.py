@@ -83,11 +83,12 @@ def one_rental_score(problem: PlacementProblem, open_: np.ndarray, options=None)
 
 
 def solve_bound(problem: PlacementProblem, k: int, *, time_limit_s: float = 600.0,
-                max_options: int = 2_000_000) -> Bound | None:
+                max_options: int = 2_000_000, options=None) -> Bound | None:
     """The one-rental placement MILP solved by HiGHS; None if it has more than
-    ``max_options`` journey columns (too large to be worth building)."""
+    ``max_options`` journey columns (too large to be worth building). ``options``: those of
+    :func:`one_rental_options`, if made already."""
     t0 = time.perf_counter()
-    options = one_rental_options(problem)
+    options = one_rental_options(problem) if options is None else options
     q, a, b, v = options
     n_x, n_y, n_q = q.size, problem.k, len(problem.pairs)
     if n_x > max_options:

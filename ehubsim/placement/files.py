@@ -3,7 +3,6 @@
 
 from __future__ import annotations
 
-import csv
 import math
 from collections.abc import Sequence
 from pathlib import Path
@@ -106,15 +105,4 @@ def write_layout(path: str | Path, hubs: Sequence[Hub], net: Network, header: st
     path.write_text(comment + yaml.safe_dump({"hubs": [hub_entry(h, net) for h in hubs]},
                                              sort_keys=False, default_flow_style=None,
                                              width=100))
-    return path
-
-
-def write_rows(path: str | Path, rows: Sequence[dict]) -> Path:
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    with path.open("w", newline="") as fh:
-        w = csv.DictWriter(fh, fieldnames=list(rows[0]) if rows else ["hub"])
-        w.writeheader()
-        for r in rows:
-            w.writerow({k: round(v, 6) if isinstance(v, float) else v for k, v in r.items()})
     return path

@@ -20,12 +20,13 @@ import math
 from collections.abc import Mapping
 from pathlib import Path
 
+from .._files import write_csv
 from ..errors import InputError, OutputError
 from ..hubs import Hub, HubMode, load_layout
 from ..modes import VEHICLE_MODES, Mode
 from ..network import Network
 from ..scenario import Scenario
-from .files import write_layout, write_rows
+from .files import write_layout
 from .problem import PlacementError
 
 log = logging.getLogger(__name__)
@@ -182,7 +183,7 @@ def size_fleet(scenario: Scenario, out: str | Path, *, budget: Mapping[Mode, int
                      f"(mean of {len(done.records)} runs); {moved} vehicles moved")
         if moved == 0:
             break
-    write_rows(out / "fleet.csv", rows)
+    write_csv(out / "fleet.csv", rows)
     write_layout(out / "sized.yaml", best[2], net,
                  f"ehubsim fleet: round {best[1]} of {scenario.path.name}, the fewest stock-outs "
                  f"({best[0][0]:g}, {best[0][1]:.1f} minutes)")

@@ -186,11 +186,13 @@ class PlacementProblem:
         self.legs_max = self.prefs.max_transitions - 1
 
     # ----------------------------------------------------------------- labels
-    def _product(self, x, tx, rows, m, cost, time, transpose=False):
+    def _product(self, x, tx, rows, m, transpose=False):
+        """Min-plus of the (cost, time) labels ``x``, ``tx`` over ``rows`` with mode m's legs
+        (``transpose``: legs into the rows, for the backward labels)."""
         out = np.empty_like(x)
         tout = np.empty_like(x)
-        mc = (self.leg_c_T if transpose else self.leg_c)[m] if cost is None else cost
-        mt = (self.leg_t_T if transpose else self.leg_t)[m] if time is None else time
+        mc = (self.leg_c_T if transpose else self.leg_c)[m]
+        mt = (self.leg_t_T if transpose else self.leg_t)[m]
         minplus(x, tx, rows.astype(np.int64), mc, mt, self.walk_c, out, tout)
         return out, tout
 
@@ -210,7 +212,7 @@ class PlacementProblem:
                 rows = np.flatnonzero(open_ & self.pick[s])
                 if ready is None or rows.size == 0:
                     continue
-                c, t = self._product(*ready, rows, s, None, None)
+                c, t = self._product(*ready, rows, s)
                 if s is not Mode.WALK:
                     c[:, ~self.drop[s]] = INF
                 fwd[(leg, s)] = (c, t)
@@ -229,7 +231,7 @@ class PlacementProblem:
                 cols = np.flatnonzero(open_ & self.drop[s])
                 if cols.size == 0:
                     continue
-                c, t = self._product(*exact[s], cols, s, None, None, transpose=True)
+                c, t = self._product(*exact[s], cols, s, transpose=True)
                 c[:, ~self.pick[s]] = INF
                 onward[s] = (c, t)
             exact = {}

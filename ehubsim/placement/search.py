@@ -62,7 +62,8 @@ class Placement:
             [hubs[i].id for i in self.chosen]
 
 
-def _record(problem, steps, action, hub, removed, labels, gain) -> None:
+def record_step(problem, steps, action, hub, removed, labels, gain) -> None:
+    """Append the step (action, hub, removed) and the figures of its labelling to ``steps``."""
     s = problem.summary(labels)
     steps.append(Step(len(steps), action, hub, removed, s["objective"], gain,
                       s["vehicle_share"], s["mean_cost_s"]))
@@ -84,9 +85,9 @@ def greedy(problem: PlacementProblem, k: int, *, swap: bool = True,
     steps: list[Step] = []
     labels = problem.labels(open_)
     for i in np.flatnonzero(problem.fixed):
-        _record(problem, steps, "fixed", hubs[i].id, "", labels, 0.0)
+        record_step(problem, steps, "fixed", hubs[i].id, "", labels, 0.0)
     if not problem.fixed.any():
-        _record(problem, steps, "start", "", "", labels, 0.0)
+        record_step(problem, steps, "start", "", "", labels, 0.0)
     note = ""
     while len(chosen) < k:
         gains = problem.gains(labels)
@@ -99,7 +100,7 @@ def greedy(problem: PlacementProblem, k: int, *, swap: bool = True,
                     open_[a] = True
                     chosen.append(a)
                 labels = problem.labels(open_)
-                _record(problem, steps, "pair", f"{hubs[pair[0]].id}+{hubs[pair[1]].id}", "",
+                record_step(problem, steps, "pair", f"{hubs[pair[0]].id}+{hubs[pair[1]].id}", "",
                         labels, problem.score(labels) - before)
                 continue
         if gains[h] <= _TOL:
@@ -109,7 +110,7 @@ def greedy(problem: PlacementProblem, k: int, *, swap: bool = True,
         open_[h] = True
         chosen.append(h)
         labels = problem.labels(open_)
-        _record(problem, steps, "greedy", hubs[h].id, "", labels, float(gains[h]))
+        record_step(problem, steps, "greedy", hubs[h].id, "", labels, float(gains[h]))
         if progress:
             progress(f"greedy {len(chosen)}/{k}: {hubs[h].id} +{gains[h]:.4g}")
     placement = Placement(problem, chosen, steps, problem.score(labels), 0.0, note)
@@ -147,7 +148,7 @@ def improve(placement: Placement, progress: Callable[[str], None] | None = None)
         open_[i], open_[j] = False, True
         chosen[chosen.index(i)] = j
         labels = problem.labels(open_)
-        _record(problem, steps, "swap", hubs[j].id, hubs[i].id, labels,
+        record_step(problem, steps, "swap", hubs[j].id, hubs[i].id, labels,
                 problem.score(labels) - base)
         if progress:
             progress(f"swap {hubs[i].id} -> {hubs[j].id} +{problem.score(labels) - base:.4g}")

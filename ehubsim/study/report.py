@@ -13,13 +13,13 @@
 
 from __future__ import annotations
 
-import csv
 import math
 from collections.abc import Sequence
 from pathlib import Path
 
 import numpy as np
 
+from .._files import write_csv
 from .spec import Study
 
 KEY_METRICS = ("cost_mean", "travel_time_mean_s", "no_journey_share", "miss_rate", "mean_gap",
@@ -55,15 +55,6 @@ def _rows(study: Study, records: list[dict], part: str) -> tuple[list[str], list
         row.update({k: r[part].get(k) for k in names})
         rows.append(row)
     return ["cell", *study.factors, "seed", "status", "error", *names], rows
-
-
-def _write_csv(path: Path, cols: list[str], rows: list[dict]) -> Path:
-    with path.open("w", newline="") as fh:
-        w = csv.DictWriter(fh, cols)
-        w.writeheader()
-        for row in rows:
-            w.writerow({k: ("" if v is None else v) for k, v in row.items()})
-    return path
 
 
 def summary_rows(study: Study, records: list[dict]) -> list[dict]:
@@ -107,7 +98,7 @@ def write_report(study: Study, records: list[dict]) -> list[Path]:
     out.mkdir(parents=True, exist_ok=True)
     files = []
     cols, rows = _rows(study, records, "metrics")
-    files.append(_write_csv(out / "results.csv", cols, rows))
+    files.append(write_csv(out / "results.csv", rows, cols))
     try:
         import pandas as pd
 
@@ -117,16 +108,16 @@ def write_report(study: Study, records: list[dict]) -> list[Path]:
     except ImportError:  # pragma: no cover - pandas and pyarrow are dependencies
         pass
     tcols, trows = _rows(study, records, "timings")
-    files.append(_write_csv(out / "timings.csv", tcols, trows))
+    files.append(write_csv(out / "timings.csv", trows, tcols))
     hub_rows = [{"cell": r["cell"], "seed": r["seed"], **h}
                 for r in sorted(records, key=lambda r: (r["cell_index"], r["seed"]))
                 for h in r.get("hubs", [])]
     if hub_rows:
         hcols = list(dict.fromkeys(k for h in hub_rows for k in h))
-        files.append(_write_csv(out / "hubs.csv", hcols, hub_rows))
+        files.append(write_csv(out / "hubs.csv", hub_rows, hcols))
     summ = summary_rows(study, records)
     scols = list(dict.fromkeys(k for r in summ for k in r)) or ["cell", "metric"]
-    files.append(_write_csv(out / "summary.csv", scols, summ))
+    files.append(write_csv(out / "summary.csv", summ, scols))
     plots = _plots(study, summ, records)
     files += plots
     files.append(_markdown(study, records, summ, plots))

@@ -311,9 +311,8 @@ class HubTables:
         ea, eb = int(self.h_edge[a]), int(self.h_edge[b])
         pred = table.tpred.get(s)
         if pred is None:  # the same graph as the table's: refresh() rebuilds on new speeds
-            pred = table.tpred[s] = dijkstra(self.net.ride_graph(table.mode), directed=True,
-                                             indices=int(table.src_edges[s]),
-                                             return_predecessors=True)[1]
+            pred = table.tpred[s] = shortest_rows(self.net.ride_graph(table.mode),
+                                                  [int(table.src_edges[s])])[1][0]
         if ea == eb and self.h_pos[b] >= self.h_pos[a] - _EPS:
             return [ea]
         end = eb

@@ -29,7 +29,13 @@ import traci.constants as tc
 from .errors import SimulationError
 from .modes import VEHICLE_MODES, Mode, ModeParams
 
-WAIT_S = 86400.0  #: a decision-point wait; the plugin always ends it the step it starts
+#: a decision-point wait: the plugin ends it within 30 s of its start (a rider is looked at on
+#: its vehicle's arrival, else every 30 s). SUMO keeps every pending wait end in one map and scans
+#: it on each removeStage (MSTransportableControl::abortWaiting), so a day-long wait made every
+#: removeStage slower as the run went on (26 -> 150 us over 40 min at 10x Dublin); a short one keeps
+#: it flat (~10 us). A wait the plugin missed now ends and the traveller leaves SUMO: a failed
+#: record, not a person waiting forever.
+WAIT_S = 120.0
 GUI_SETTINGS = Path(__file__).parent / "data" / "gui" / "hubs.xml"  #: hubs labelled with stock
 
 

@@ -64,9 +64,7 @@ class ExactRouter(HubTables):
         self.refresh()
         net = self.net
         eo, ed = net.edge_index[origin.edge], net.edge_index[destination.edge]
-        places = self.walk_to_places(np.array([eo, ed]), np.array([origin.pos_m,
-                                                                     destination.pos_m]))
-        wo, wd = places[0], places[1]
+        wo, wd = self.place_walk(eo, origin.pos_m), self.place_walk(ed, destination.pos_m)
         aw = prefs.factor(Mode.WALK)
         ws = self.walk_speed
         k = self.k
@@ -117,7 +115,7 @@ class ExactRouter(HubTables):
         if final is None:
             return Journey(Status.NO_JOURNEY, algorithm=self.name, solve_ms=solve_ms,
                            reason="no walk or hub journey connects origin and destination")
-        legs = self._legs(final[1], origin, destination, eo, ed, wo, wd)
+        legs = self._legs(final[1], origin, destination, eo, ed)
         cost = final[0]
         travel = sum(leg.time_s for leg in legs) + sum(
             change_time_s(net, a.mode, b.mode) for a, b in itertools.pairwise(legs))
@@ -134,27 +132,10 @@ class ExactRouter(HubTables):
             layer -= 1
         return steps[::-1]
 
-    def _legs(self, steps, origin: Place, destination: Place, eo: int, ed: int,
-              wo: np.ndarray, wd: np.ndarray):
-        legs: list[Leg] = []
-        first_hub = steps[0][0]
-        path = self.hub_walk_path(first_hub, eo, origin.pos_m, toward_hub=True)
-        metres = float(wo[first_hub])
-        legs.append(self.walk_leg(path, origin.pos_m, self.h_pos[first_hub], metres,
-                                   None, self.hub_ids[first_hub]))
+    def _legs(self, steps, origin: Place, destination: Place, eo: int, ed: int) -> list[Leg]:
+        legs: list[Leg] = [self.place_leg(steps[0][0], eo, origin.pos_m, toward_hub=True)]
         for (h1, _), (h2, m2) in itertools.pairwise(steps):
-            if m2 is Mode.WALK:
-                metres = float(self.W[h1, h2])
-                path = self.hub_walk_path(h2, int(self.h_edge[h1]), self.h_pos[h1],
-                                           toward_hub=True)
-                legs.append(self.walk_leg(path, self.h_pos[h1], self.h_pos[h2], metres,
-                                           self.hub_ids[h1], self.hub_ids[h2]))
-            else:
-                legs.append(self.ride_leg(m2, h1, h2))
-        last = steps[-1][0]
-        path = self.hub_walk_path(last, ed, destination.pos_m, toward_hub=False)
-        metres = float(wd[last])
-        legs.append(self.walk_leg(path, self.h_pos[last], destination.pos_m, metres,
-                                   self.hub_ids[last], None))
+            legs.append(self.hub_leg(h1, h2) if m2 is Mode.WALK else self.ride_leg(m2, h1, h2))
+        legs.append(self.place_leg(steps[-1][0], ed, destination.pos_m, toward_hub=False))
         return legs
 

@@ -35,6 +35,23 @@ from .shortest import shortest_rows
 INF = math.inf
 _EPS = 1e-9
 _CHUNK = 64  # sources per block: (block x edges) distances at a time
+_KEEP = 50_000  # walks kept per layout (places and pairs of places asked about again)
+
+
+class _Recent(dict):
+    """A dict that keeps its newest ``size`` entries: walking results, which never go stale
+    (the walking net is fixed), for the places a run asks about again and again (the O-D
+    places, the hubs travellers replan from)."""
+
+    def __init__(self, size: int):
+        super().__init__()
+        self.size = max(int(size), 1)
+
+    def put(self, key, value):
+        if len(self) >= self.size:
+            del self[next(iter(self))]
+        self[key] = value
+        return value
 
 
 def _csr_min(src, dst, w, n) -> sp.csr_matrix:
@@ -90,6 +107,9 @@ class HubTables:
         self._pool = None
         self._prefetched = None
         self._walk_buf = None  # direct_walk's search arrays, made on first use
+        self._direct = _Recent(_KEEP)
+        self._walk_legs = _Recent(_KEEP)
+        self._place_walk = _Recent(_KEEP * 100 // max(self.k, 100))  # <= 40 MB of vectors
         for mode in VEHICLE_MODES:
             rows = np.array([i for i in range(self.k) if state.offers(i, mode)], dtype=np.int64)
             if rows.size:
@@ -132,6 +152,40 @@ class HubTables:
             out = np.where(same, np.minimum(out, direct), out)
         return out
 
+    def place_walk(self, edge: int, pos: float) -> np.ndarray:
+        """Walking metres between the place (edge, pos) and every hub (kept; read-only)."""
+        key = (edge, pos)
+        w = self._place_walk.get(key)
+        if w is None:
+            w = self.walk_to_places(np.array([edge]), np.array([pos]))[0]
+            w.flags.writeable = False
+            self._place_walk.put(key, w)
+        return w
+
+    def place_leg(self, hub: int, edge: int, pos: float, toward_hub: bool) -> Leg:
+        """The walk between the place (edge, pos) and a hub, toward the hub or from it (kept)."""
+        key = (hub, edge, pos, toward_hub)
+        leg = self._walk_legs.get(key)
+        if leg is None:
+            path = self.hub_walk_path(hub, edge, pos, toward_hub)
+            metres = float(self.place_walk(edge, pos)[hub])
+            h_id, h_pos = self.hub_ids[hub], self.h_pos[hub]
+            leg = self._walk_legs.put(key, self.walk_leg(path, pos, h_pos, metres, None, h_id)
+                                      if toward_hub else
+                                      self.walk_leg(path, h_pos, pos, metres, h_id, None))
+        return leg
+
+    def hub_leg(self, a: int, b: int) -> Leg:
+        """The walk from hub a to hub b (kept)."""
+        key = (a, b)
+        leg = self._walk_legs.get(key)
+        if leg is None:
+            path = self.hub_walk_path(b, int(self.h_edge[a]), self.h_pos[a], toward_hub=True)
+            leg = self._walk_legs.put(key, self.walk_leg(path, self.h_pos[a], self.h_pos[b],
+                                                         float(self.W[a, b]), self.hub_ids[a],
+                                                         self.hub_ids[b]))
+        return leg
+
     def hub_walk_path(self, hub: int, edge: int, pos: float, toward_hub: bool) -> list[int]:
         """Edge indices of the shortest walk between hub and the place (edge, pos)."""
         net = self.net
@@ -160,7 +214,23 @@ class HubTables:
                          net.length_m[edge] - pos + hw[net.to_node[edge]]))
 
     def direct_walk(self, o: tuple[int, float], d: tuple[int, float], limit_m: float):
-        """(metres, edge path) of the shortest walk from o to d, or (inf, None)."""
+        """(metres, edge path) of the shortest walk from o to d, or (inf, None): exact where it
+        is at most ``limit_m`` long. Kept per pair of places (the walking net never changes):
+        an exact walk for good, a miss with the bound it was searched to."""
+        key = (o, d)
+        hit = self._direct.get(key)  # (exact, searched to, metres, path)
+        if hit is None or not (hit[0] or limit_m <= hit[1]):
+            metres, path, found = self._search_walk(o, d, limit_m)
+            if path is not None and metres <= limit_m:
+                hit = self._direct.put(key, (True, INF, metres, tuple(path)))
+            elif not found:  # nothing within the limit (but the walk along a shared edge)
+                hit = self._direct.put(key, (False, limit_m, metres,
+                                             None if path is None else tuple(path)))
+            else:  # a walk found past the limit need not be the shortest: not kept
+                return metres, path
+        return hit[2], None if hit[3] is None else list(hit[3])
+
+    def _search_walk(self, o: tuple[int, float], d: tuple[int, float], limit_m: float):
         net = self.net
         (eo, po), (ed, pd) = o, d
         best = INF
@@ -190,7 +260,7 @@ class HubTables:
             path = [eo] + [net.walk_edge_between(a, b)
                            for a, b in itertools.pairwise(nodes)] + [ed]
             path = [e for n, e in enumerate(path) if n == 0 or e != path[n - 1]]
-        return best, path
+        return best, path, end >= 0
 
     # ------------------------------------------------------------------- riding
     def _setup_ride(self, mode: Mode, rows: np.ndarray) -> _RideTable:
@@ -260,9 +330,10 @@ class HubTables:
         over the range) are ``pending`` until :meth:`_resolve`; with ``lazy_range`` they stay
         so, at their lower bound T, until a journey or a dock search uses them."""
         mode = table.mode
-        self._ride_legs.get(mode, {}).pop(a, None)
+        legs = self._ride_legs.get(mode, {}).get(a, {})
         for key in [key for key in self._special if key[0] is mode and key[1] == a]:
             del self._special[key]
+            legs.pop(key[2], None)  # a fastest ride's leg does not depend on the charge
         table.pending[a] = False
         soc = self.state.best_soc[mode][a]
         row = table.T[a].copy()

@@ -75,3 +75,30 @@ def test_the_compiled_walk_search_finds_scipys_shortest_walk(dublin_net):
         # a limit below the walk finds nothing cheaper than the limit
         short, _ = tables.direct_walk((eo, po), (ed, pd), want * 0.5)
         assert short >= want - 1e-6 or not np.isfinite(short)
+
+
+def test_kept_walks_answer_every_limit_as_a_fresh_search_would(dublin_net):
+    """direct_walk keeps its answers per pair of places: asked again with limits in any
+    order, it is the shortest walk wherever that is within the limit, and never reports one
+    within the limit where none is (a miss kept for a small limit must not answer a larger one)."""
+    from ehubsim.hubs import HubState
+    from ehubsim.routing.tables import HubTables
+
+    net = dublin_net
+    tables = HubTables(net, HubState([], net.params))
+    fresh = HubTables(net, HubState([], net.params))
+    rng = np.random.default_rng(11)
+    walk = np.flatnonzero(net.main_component[Mode.WALK])
+    for _ in range(40):
+        eo, ed = (int(x) for x in rng.choice(walk, 2, replace=False))
+        if rng.random() < 0.2:
+            ed = eo  # both on one edge: the walk along it is the start
+        po, pd = (float(rng.uniform(0, net.length_m[e])) for e in (eo, ed))
+        want, _, _ = fresh._search_walk((eo, po), (ed, pd), np.inf)
+        for limit in rng.permutation([0.3, 0.9, 1.0 + 1e-9, 2.0, np.inf]) * want:
+            metres, path = tables.direct_walk((eo, po), (ed, pd), limit)
+            if want <= limit:
+                assert np.isclose(metres, want, rtol=0, atol=1e-6)
+                assert path[0] == eo and path[-1] == ed
+            else:
+                assert metres > limit

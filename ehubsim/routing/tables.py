@@ -214,9 +214,9 @@ class HubTables:
                          net.length_m[edge] - pos + hw[net.to_node[edge]]))
 
     def direct_walk(self, o: tuple[int, float], d: tuple[int, float], limit_m: float):
-        """(metres, edge path) of the shortest walk from o to d, or (inf, None): exact where it
-        is at most ``limit_m`` long. Kept per pair of places (the walking net never changes):
-        an exact walk for good, a miss with the bound it was searched to."""
+        """(metres, edge path) of the shortest walk from o to d where it is at most ``limit_m``
+        long; else (inf, None) or a walk longer than the limit. Kept per pair of places (the
+        walking net never changes): an exact walk for good, a miss with the limit searched to."""
         key = (o, d)
         hit = self._direct.get(key)  # (exact, searched to, metres, path)
         if hit is None or not (hit[0] or limit_m <= hit[1]):

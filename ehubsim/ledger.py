@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import contextlib
 import csv
+import functools
 import itertools
 import json
 import os
@@ -76,9 +77,15 @@ class TripRecord:
             "realised_travel_time_s": _r(end_s - self.spawn_s) if done else "",
             "realised_modes": " ".join(leg.mode.value for leg in self.realised),
             "replans": self.replans, "teleported": int(self.teleported),
-            "planned_legs": json.dumps([leg.as_dict() for leg in self.planned]),
+            "planned_legs": "[" + ", ".join(map(_leg_json, self.planned)) + "]",
             "realised_legs": json.dumps([leg.as_dict() for leg in self.realised]),
         }
+
+
+@functools.lru_cache(maxsize=1 << 16)
+def _leg_json(leg: Leg) -> str:
+    """A planned leg as JSON (legs are immutable and the router hands out the same ones)."""
+    return json.dumps(leg.as_dict())
 
 
 def _r(x: float):

@@ -19,7 +19,7 @@ import itertools
 import math
 import multiprocessing
 import signal
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 import scipy.sparse as sp
@@ -78,6 +78,7 @@ class _RideTable:
     pending: np.ndarray     # (k, k) bool: R still the lower bound T, the range not yet checked
     speed_version: int
     vmax: float
+    fast_len: dict = field(default_factory=dict)  # (a, b) -> metres of the fastest ride
 
 
 class HubTables:
@@ -368,9 +369,16 @@ class HubTables:
 
     def path_length(self, table, a, b, *, fastest: bool = False) -> float:
         """Length (m) of the ride path from hub a to hub b: the range-constrained one where
-        the fastest does not fit, or (``fastest``) always the fastest."""
-        edges = self.fast_path(table, a, b, fastest=fastest)
-        return self.net.ride_length(table.mode, edges, self.h_pos[a], self.h_pos[b])
+        the fastest does not fit, or (``fastest``) always the fastest (kept with the table)."""
+        if not fastest and (table.mode, a, b) in self._special:
+            edges = self.fast_path(table, a, b)
+            return self.net.ride_length(table.mode, edges, self.h_pos[a], self.h_pos[b])
+        length = table.fast_len.get((a, b))
+        if length is None:
+            edges = self.fast_path(table, a, b, fastest=True)
+            length = table.fast_len[(a, b)] = self.net.ride_length(
+                table.mode, edges, self.h_pos[a], self.h_pos[b])
+        return length
 
     def fast_path(self, table: _RideTable, a: int, b: int, *, fastest: bool = False):
         """Edge indices of the ride from hub a to hub b: the fastest (the tree of a's edge),

@@ -16,6 +16,7 @@ that enters ends in exactly one final record of the ledger, whatever ends the ru
 from __future__ import annotations
 
 import contextlib
+import dataclasses
 import enum
 import heapq
 import logging
@@ -92,6 +93,7 @@ class Traveller:
     rides: int = 0
     replan_at_dock: bool = False
     replans_now: int = 0
+    stockouts: int = 0
 
 
 class EhubPlugin(traci.step.StepListener):
@@ -116,6 +118,10 @@ class EhubPlugin(traci.step.StepListener):
         self.router = make_router(self.net, self.state, algorithm=scenario.algorithm)
         self.hub_index = self.state.index
         self.profiles = {p.name: p.prefs for p in scenario.profiles}
+        self.patience = {p.name: p.max_stockouts for p in scenario.profiles}
+        self.walk_only = {p.name: dataclasses.replace(p.prefs, banned=frozenset(VEHICLE_MODES))
+                          for p in scenario.profiles}  # for those who give up on vehicles
+        self.gave_up = 0
         if demand is None:
             built = travellers(scenario, self.net)
             demand = built.travellers
@@ -348,6 +354,11 @@ class EhubPlugin(traci.step.StepListener):
         if planned.vehicle is None:
             if self.state.available(a, mode) == 0:
                 self.counts.add(a, mode, "stockouts")
+                tr.stockouts += 1
+                patience = self.patience[tr.spec.profile]
+                if patience is not None and tr.stockouts >= patience:  # walks the rest
+                    self.gave_up += tr.prefs is not self.walk_only[tr.spec.profile]
+                    tr.prefs = self.walk_only[tr.spec.profile]
                 self._replan(tr, a, now, "stock-out")
                 return
             best = float(self.state.best_soc[mode][a])
@@ -378,10 +389,13 @@ class EhubPlugin(traci.step.StepListener):
         tr.phase = Phase.RIDING
         tr.current = RealisedLeg(leg.mode, now, from_hub=leg.from_hub, to_hub=leg.to_hub,
                                  vehicle=vid)
-        # the vehicle type's top speed is the mode's planning cap: no ride is faster than this
+        # the vehicle type's top speed is the mode's planning cap: no ride is faster than this;
+        # a vehicle removed between steps (not in SUMO's arrivals) ends the ride sooner, so a
+        # rider is looked at every _RIDE_RECHECK_S until then (its docking wait is WAIT_S)
         cap = self.net.params[leg.mode].speed_mps
         tr.token += 1
-        self._later(tr, now + (0.0 if tr.replan_at_dock else unlock) + leg.distance_m / cap)
+        first = (0.0 if tr.replan_at_dock else unlock) + leg.distance_m / cap
+        self._later(tr, now + min(first, _RIDE_RECHECK_S))
 
     def _dropoff(self, tr: Traveller, now: float) -> None:
         rental = tr.rental
@@ -530,6 +544,7 @@ class EhubPlugin(traci.step.StepListener):
                 lost.setdefault(mode.value, {})[why] = n
         counters = {
             "stockouts": c.total("stockouts"),
+            "walked_after_stockouts": self.gave_up,
             "low_soc_replans": c.total("low_soc"),
             "full_dock_events": c.total("full_docks"),
             "pickups": c.total("pickups"),

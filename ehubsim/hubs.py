@@ -281,6 +281,7 @@ class HubState:
         self.best_soc = {m: np.full(k, -1.0) for m in VEHICLE_MODES}
         self.free_docks = {m: np.zeros(k, dtype=np.int64) for m in VEHICLE_MODES}
         self.version = {m: np.zeros(k, dtype=np.int64) for m in VEHICLE_MODES}
+        self.changes = dict.fromkeys(VEHICLE_MODES, 0)  # per mode: the sum of its versions
         for i, hub in enumerate(self.hubs):
             for mode, spec in hub.modes.items():
                 slot = _Slot(spec.docks, spec.charge_power_w)
@@ -350,6 +351,7 @@ class HubState:
         self.best_soc[mode][hub] = self.soc[best] if best else -1.0
         self.free_docks[mode][hub] = slot.docks - len(slot.docked) - slot.dock_holds
         self.version[mode][hub] += 1
+        self.changes[mode] += 1
 
     def hold_vehicle(self, hub: int, mode: Mode) -> str | None:
         """Hold the best-charged free vehicle for a traveller; None if there is none."""

@@ -116,6 +116,7 @@ class HubTables:
             if rows.size:
                 self.ride[mode] = self._setup_ride(mode, rows)
         self._seen = {m: state.version[m].copy() for m in VEHICLE_MODES}
+        self._seen_changes = dict(state.changes)
 
     # ------------------------------------------------------------------ walking
     def _setup_walk(self) -> None:
@@ -508,7 +509,11 @@ class HubTables:
             if mode is Mode.ECAR and table.speed_version != self.net.speed_version:
                 self.ride[mode] = self._setup_ride(mode, table.rows)
                 self._seen[mode] = self.state.version[mode].copy()
+                self._seen_changes[mode] = self.state.changes[mode]
                 continue
+            if self.state.changes[mode] == self._seen_changes[mode]:
+                continue  # no hub of the mode changed since the last look
+            self._seen_changes[mode] = self.state.changes[mode]
             changed = np.flatnonzero(self.state.version[mode] != self._seen[mode])
             for a in changed:
                 self._apply_range(table, int(a))

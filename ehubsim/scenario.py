@@ -16,6 +16,8 @@ Paths are relative to the scenario file. Every field (defaults in brackets)::
     profiles:                   # [one neutral profile] preference mix, shares sum to 1
       - {name: neutral, share: 0.7}
       - {name: walker, share: 0.3, alpha: {walk: 0.8}, ban: [ecar], max_transitions: 2}
+      # per profile also max_stockouts: [3] hubs found without a vehicle before the traveller
+      #   gives up on vehicles and walks the rest of the way (null: never gives up)
     router:
       algorithm: exact          # [exact]
       speed_interval_s: 60      # [60] how often live car speeds are read from SUMO (each
@@ -61,11 +63,15 @@ HOLD, NO_HOLD = "hold", "none"
 MAX_PER_HOUR = 1_000_000  #: a rate above this is a typo (a city's whole hour of trips)
 
 
+MAX_STOCKOUTS = 3  #: a traveller turned away by this many empty hubs walks the rest
+
+
 @dataclass(frozen=True)
 class Profile:
     name: str
     share: float
     prefs: Preferences
+    max_stockouts: int | None = MAX_STOCKOUTS  #: None: looks for a vehicle until it arrives
 
 
 @dataclass(frozen=True)
@@ -189,18 +195,24 @@ def load_scenario(path: str | Path) -> Scenario:
     profiles = []
     for n, p in enumerate(profiles_doc):
         where = f"profiles[{n}]"
-        _keys(p, {"name", "share", "alpha", "ban", "max_transitions"}, path, where)
+        _keys(p, {"name", "share", "alpha", "ban", "max_transitions", "max_stockouts"}, path,
+              where)
         name = p.get("name")
         if not isinstance(name, str) or not name:
             raise _err("must be a name", path, f"{where}.name", name)
         share = _number(p.get("share"), path, f"{where}.share", positive=True)
-        body = {k: v for k, v in p.items() if k not in ("name", "share")}
+        patience = p.get("max_stockouts", MAX_STOCKOUTS)
+        if patience is not None and (isinstance(patience, bool) or not isinstance(patience, int)
+                                     or patience < 1):
+            raise _err("must be a whole number >= 1, or null (never gives up)", path,
+                       f"{where}.max_stockouts", patience)
+        body = {k: v for k, v in p.items() if k not in ("name", "share", "max_stockouts")}
         try:
             prefs = profile_from_mapping(body, file=path, where=where)
         except InputError as exc:
             raise ScenarioError(str(exc).split(" (file")[0], file=path, field=exc.field,
                                 value=exc.value) from None
-        profiles.append(Profile(name, share, prefs))
+        profiles.append(Profile(name, share, prefs, patience))
     if len({p.name for p in profiles}) != len(profiles):
         raise _err("profile names must be unique", path, "profiles",
                    [p.name for p in profiles])

@@ -92,6 +92,21 @@ def test_libsumo_and_traci_give_the_same_ledger(tmp_path):
         assert (a.output / name).read_text() == (b.output / name).read_text(), name
 
 
+def test_a_traveller_turned_away_max_stockouts_times_walks_the_rest(tmp_path):
+    """b finds west without a car (a took it); patient it rides on from west (the committed
+    ledger), with max_stockouts 1 it walks the rest of the way."""
+    impatient = {"name": "neutral", "share": 1.0, "alpha": {"walk": 2.0}, "max_stockouts": 1}
+    sc = scenario(tmp_path, profiles=[impatient])
+    summary = run(sc, on_step=checked).summary
+    rows = ledger(sc)
+    assert summary["stockouts"] == 1 and summary["walked_after_stockouts"] == 1
+    assert rows["b"]["status"] == "completed" and rows["b"]["replans"] == "1"
+    assert rows["b"]["realised_modes"] == "walk walk"  # to west, then on foot to -y43
+    walked = json.loads(rows["b"]["realised_legs"])
+    assert walked[0]["to_hub"] == "west" and walked[1]["mode"] == "walk"
+    assert rows["a"]["realised_modes"] == "walk ecar walk"
+
+
 def test_holds_prevent_the_stock_out(tmp_path):
     sc = scenario(tmp_path, policies={"reservation": "hold"})
     summary = run(sc, on_step=checked).summary
@@ -249,6 +264,8 @@ BAD = [
     ("alpha", lambda d: d.update(profiles=[{"name": "a", "share": 1, "alpha": {"walk": 0}}]),
      "profiles[0].alpha.walk"),
     ("seed", lambda d: d.update(seed=-3), "seed"),
+    ("patience", lambda d: d.update(profiles=[{"name": "a", "share": 1, "max_stockouts": 0}]),
+     "profiles[0].max_stockouts"),
     ("mode override", lambda d: d.update(modes={"ebike": {"speed_mps": "fast"}}),
      "modes.ebike.speed_mps"),
 ]

@@ -256,7 +256,8 @@ def closed_scenario(scenario_path: Path, levels: Mapping, seed: int, out: Path):
                 [m.value for m in p.prefs.banned]
             tmax = levels.get("max_transitions", p.prefs.max_transitions)
             new.append(Profile(p.name, p.share, Preferences.build(alpha=alpha, ban=ban,
-                                                                  max_transitions=tmax)))
+                                                                  max_transitions=tmax),
+                               p.max_stockouts))
         changes["profiles"] = tuple(new)
     return dataclasses.replace(sc, **changes)
 

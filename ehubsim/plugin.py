@@ -41,7 +41,7 @@ from .sumo_bridge import WAIT_S, SumoBridge
 
 log = logging.getLogger(__name__)
 _MAX_REPLANS_PER_STEP = 4
-_PRESENCE_CHECK_S = 10.0  #: how often persons removed by SUMO are looked for
+_PRESENCE_CHECK_S = 30.0  #: how often persons removed by SUMO are looked for (a list of all)
 _RECHECK_S = 1.0  #: how often a walker past its earliest arrival is looked at
 _RIDE_RECHECK_S = 30.0  #: a rider is looked at on its vehicle's arrival, else this often
 assert _RIDE_RECHECK_S < WAIT_S / 2  # a decision-point wait must outlast the plugin's look

@@ -49,8 +49,8 @@ def one(scenario, conn, label: str) -> dict:
               f"realised median {r['median']:.0f} s (ratio {r['median'] / p['median']:.2f})")
     print(f"[{label}] completed {s['completed']} ({s['completion_rate'] or 0:.1%}), failed "
           f"{s['failed']}, teleported {s['teleported']}; replans {s['replans']}, stock-outs "
-          f"{s['stockouts']}, full docks {s['full_dock_events']}, walked the rest after "
-          f"{s['walked_after_stockouts']} travellers' stock-outs")
+          f"{s['stockouts']}, full docks {s['full_dock_events']}; "
+          f"{s['walked_after_stockouts']} travellers gave up on vehicles and walked the rest")
     combos = ", ".join(f"{c} {v['share']:.1%}" for c, v in s["mode_combinations"].items())
     print(f"[{label}] journeys: {combos}")
     return s

@@ -30,11 +30,12 @@ from .errors import SimulationError
 from .modes import VEHICLE_MODES, Mode, ModeParams
 
 #: a decision-point wait: the plugin ends it within 30 s of its start (a walker is looked at
-#: every second from its earliest arrival, a rider on its vehicle's arrival and every 30 s). SUMO keeps every pending wait end in one map and scans
-#: it on each removeStage (MSTransportableControl::abortWaiting), so a day-long wait made every
-#: removeStage slower as the run went on (26 -> 150 us over 40 min at 10x Dublin); a short one keeps
-#: it flat (~10 us). A wait the plugin missed now ends and the traveller leaves SUMO: a failed
-#: record, not a person waiting forever.
+#: every second from its earliest arrival, a rider on its vehicle's arrival and every 30 s).
+#: SUMO keeps every pending wait end in one map and scans it on each removeStage
+#: (MSTransportableControl::abortWaiting), so day-long waits made every removeStage slower as
+#: the run went on (26 -> 150 us over 40 min at 10x Dublin); short ones keep it flat (~10 us).
+#: A wait the plugin missed ends and the traveller leaves SUMO: a failed record, not a person
+#: waiting forever.
 WAIT_S = 120.0
 GUI_SETTINGS = Path(__file__).parent / "data" / "gui" / "hubs.xml"  #: hubs labelled with stock
 

@@ -50,9 +50,7 @@ class ReducedGraph:
         router.refresh()
         self.o, self.d = o, d
         self.eo, self.ed = net.edge_index[o.edge], net.edge_index[d.edge]
-        places = router.walk_to_places(np.array([self.eo, self.ed]),
-                                        np.array([o.pos_m, d.pos_m]))
-        self.wo, self.wd = places[0], places[1]
+        self.wo, self.wd = router.place_walk(self.eo, o.pos_m), router.place_walk(self.ed, d.pos_m)
         self.direct_m, self.direct_path = router.direct_walk((self.eo, o.pos_m),
                                                               (self.ed, d.pos_m), INF)
         self._lengths = lengths

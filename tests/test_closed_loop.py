@@ -107,6 +107,12 @@ def test_a_traveller_turned_away_max_stockouts_times_walks_the_rest(tmp_path):
     assert rows["a"]["realised_modes"] == "walk ecar walk"
 
 
+def test_max_stockouts_defaults_to_three_and_null_never_gives_up(tmp_path):
+    patient = {"name": "neutral", "share": 1.0, "max_stockouts": None}
+    assert scenario(tmp_path / "a").profiles[0].max_stockouts == 3
+    assert scenario(tmp_path / "b", profiles=[patient]).profiles[0].max_stockouts is None
+
+
 def test_holds_prevent_the_stock_out(tmp_path):
     sc = scenario(tmp_path, policies={"reservation": "hold"})
     summary = run(sc, on_step=checked).summary

@@ -186,3 +186,27 @@ def test_a_default_scenario_run_is_a_subprocess_that_prints_its_outcome(tmp_path
                           capture_output=True, text=True, timeout=300, check=False)
     assert done.returncode == 0, done.stderr
     assert "(run completed): 4 travellers, 4 completed" in done.stdout
+
+
+def test_a_decision_point_the_plugin_misses_ends_in_one_failed_record(tmp_path, monkeypatch):
+    """A wait at a hub lasts WAIT_S (SUMO scans every pending wait end on each removeStage, so
+    waits are kept short): should the plugin never look (here its looks at r1 walking to its
+    pickup are dropped), r1 leaves SUMO when the wait runs out and its one record says so."""
+    from ehubsim.plugin import EhubPlugin, Phase
+    from ehubsim.sumo_bridge import WAIT_S
+
+    from .test_closed_loop import TWO_RIDERS
+
+    later = EhubPlugin._later
+
+    def forgetful(self, tr, when):
+        if not (tr.spec.id == "r1" and tr.phase is Phase.TO_PICKUP):
+            later(self, tr, when)
+
+    monkeypatch.setattr(EhubPlugin, "_later", forgetful)
+    sc = scenario(tmp_path, hubs=[HUB_A, HUB_B], trips=TWO_RIDERS[:1], profiles=[BIKES_ONLY])
+    summary = run(sc, on_step=lambda plugin, conn: plugin.check_invariants()).summary
+    (row,) = records(sc)
+    assert row["status"] == "failed" and row["reason"] == "left SUMO while walking to a pickup hub"
+    assert WAIT_S <= float(row["end_s"]) <= WAIT_S + 30  # a 5 m walk, then the wait runs out
+    assert summary["pickups"] == 0 and summary["outcome"] == "completed"

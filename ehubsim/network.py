@@ -1,4 +1,4 @@
-"""Per-mode graphs built from a SUMO network, with live car speeds.
+"""Per-mode graphs built from a SUMO network, with live edge speeds.
 
 Two kinds of graph, chosen so that every planned leg is one SUMO accepts:
 
@@ -96,7 +96,10 @@ class Network:
             strict=True))
         self._walk_len = self.length_m[walk_edge] if walk_edge.size else np.zeros(0)
 
-        self._live_speed = self.lane_speed_mps[Mode.ECAR].copy()
+        # the last measured mean speed of each edge (m/s); NaN: none, the edge is free-flowing
+        self._measured = np.full(self.n_edges, np.nan)
+        self._free = {m: np.minimum(self.lane_speed_mps[m], self.params[m].speed_mps)
+                      for m in VEHICLE_MODES}
         self.speed_version = 0
         self._graphs = {m: self._edge_graph(m) for m in VEHICLE_MODES}
         self._length_graphs = {m: self._edge_graph(m, length=True) for m in VEHICLE_MODES}
@@ -112,30 +115,34 @@ class Network:
     def n_nodes(self) -> int:
         return len(self.node_ids)
 
-    def ride_speed_mps(self, mode: Mode) -> np.ndarray:
-        """Planning speed per edge for a vehicle mode (0 where the mode may not go)."""
-        if mode is Mode.ECAR:
-            speed = self._car_speed(self._live_speed)
-        else:
-            speed = np.minimum(self.lane_speed_mps[mode], self.params[mode].speed_mps)
+    def ride_speed_mps(self, mode: Mode, measured: np.ndarray | None = None) -> np.ndarray:
+        """Planning speed per edge for a vehicle mode (0 where the mode may not go): its
+        free-flow speed (the lane limit, at most the mode's own speed), capped by the edge's
+        measured mean speed (:meth:`update_speeds`; default the current ones) but never below
+        :data:`MIN_LIVE_SPEED_MPS`."""
+        m = self._measured if measured is None else measured
+        free = self._free[mode]
+        speed = np.where(np.isnan(m), free, np.maximum(np.fmin(free, m), MIN_LIVE_SPEED_MPS))
         return np.where(self.allows[mode], speed, 0.0)
 
-    def _car_speed(self, live: np.ndarray) -> np.ndarray:
-        return np.maximum(np.minimum(live, self.params[Mode.ECAR].speed_mps), MIN_LIVE_SPEED_MPS)
-
-    def edge_time_s(self, mode: Mode) -> np.ndarray:
-        """Time to traverse each edge by ``mode`` (inf where not allowed)."""
+    def edge_time_s(self, mode: Mode, measured: np.ndarray | None = None) -> np.ndarray:
+        """Time to traverse each edge by ``mode`` (inf where not allowed), under ``measured``
+        speeds (:meth:`measured_speeds`; default the current ones)."""
         if mode is Mode.WALK:
             return np.where(self.allows[Mode.WALK], self.length_m / self.params[mode].speed_mps,
                             np.inf)
-        speed = self.ride_speed_mps(mode)
+        speed = self.ride_speed_mps(mode, measured)
         with np.errstate(divide="ignore"):
             return np.where(speed > 0, self.length_m / np.where(speed > 0, speed, 1.0), np.inf)
 
+    def arc_times(self, mode: Mode, measured: np.ndarray | None = None) -> np.ndarray:
+        """A ride graph's arc times (s, in its data order) under ``measured`` speeds
+        (:meth:`measured_speeds`; default the current ones)."""
+        return self.edge_time_s(mode, measured)[self._arcs[mode][1]] + self._via_s[mode]
+
     def _edge_graph(self, mode: Mode, *, length: bool = False) -> sp.csr_matrix:
         src, dst = self._arcs[mode]
-        w = self.length_m[dst] + self._via_m[mode] if length \
-            else self.edge_time_s(mode)[dst] + self._via_s[mode]
+        w = self.length_m[dst] + self._via_m[mode] if length else self.arc_times(mode)
         indptr = np.zeros(self.n_edges + 1, dtype=np.int64)
         np.add.at(indptr, src + 1, 1)
         indptr = np.cumsum(indptr)
@@ -193,11 +200,13 @@ class Network:
         return self.walk_pair_edge[(min(u, v), max(u, v))]
 
     # ------------------------------------------------------------ live speeds
-    def with_speeds(self, speeds: Mapping[str, float] | Sequence[float] | np.ndarray) -> np.ndarray:
-        """The live car speeds (m/s per edge) that :meth:`update_speeds` would set; nothing
-        changes here. ``speeds`` maps edge id -> m/s, or is an array aligned with
-        :attr:`edge_ids`. Edges not named keep their speed; NaN and negative values are ignored.
-        """
+    def measured_speeds(self, speeds: Mapping[str, float] | Sequence[float] | np.ndarray
+                        ) -> np.ndarray:
+        """The measured edge speeds (m/s per edge, NaN: not measured) that
+        :meth:`update_speeds` would set; nothing changes here. ``speeds`` maps edge id -> m/s,
+        or is an array aligned with :attr:`edge_ids`. Edges not named keep their reading; NaN
+        and negative values are ignored. A reading is an edge's mean speed over every vehicle on
+        it (SUMO gives an empty edge's limit): it caps each mode's free-flow speed there."""
         if isinstance(speeds, Mapping):
             idx = np.fromiter((self.edge_index.get(k, -1) for k in speeds), dtype=np.int64,
                               count=len(speeds))
@@ -211,22 +220,23 @@ class Network:
                                  f"got {val.shape}")
             idx = np.arange(self.n_edges)
         ok = np.isfinite(val) & (val >= 0)
-        live = self._live_speed.copy()
-        live[idx[ok]] = val[ok]
-        return live
-
-    def ecar_arc_times(self, live: np.ndarray | None = None) -> np.ndarray:
-        """The e-car ride graph's arc times (s, in its data order) under the live speeds
-        ``live`` (default: the current ones)."""
-        dst = self._arcs[Mode.ECAR][1]  # car arcs only lead to car edges: speeds are > 0
-        speed = self._car_speed(self._live_speed if live is None else live)
-        return self.length_m[dst] / speed[dst] + self._via_s[Mode.ECAR]
+        out = self._measured.copy()
+        out[idx[ok]] = val[ok]
+        return out
 
     def update_speeds(self, speeds: Mapping[str, float] | Sequence[float] | np.ndarray) -> None:
-        """Set the live car speeds (see :meth:`with_speeds`) and update car travel times in
-        place, no rebuild."""
-        self._live_speed = self.with_speeds(speeds)
-        self._graphs[Mode.ECAR].data[:] = self.ecar_arc_times()
+        """Set the measured edge speeds (see :meth:`measured_speeds`) and update every ride
+        graph's travel times in place, no rebuild."""
+        self._set_measured(self.measured_speeds(speeds))
+
+    def reset_speeds(self) -> None:
+        """Forget every reading: each mode rides at its free-flow speed again."""
+        self._set_measured(np.full(self.n_edges, np.nan))
+
+    def _set_measured(self, measured: np.ndarray) -> None:
+        self._measured = measured
+        for mode in VEHICLE_MODES:
+            self._graphs[mode].data[:] = self.arc_times(mode)
         self.speed_version += 1
 
     # -------------------------------------------------------------- components

@@ -7,7 +7,7 @@ Use from your own TraCI (or libsumo) script, in two lines::
 
 Each step: read SUMO's events in one batch; at each traveller's decision point (a waiting stage
 at a hub) pick up, dock, go on to another hub, or replan; every ``speed_interval_s`` give the
-router the live car speeds; every ``charge_interval_s`` recharge docked vehicles; spawn the
+router the live edge speeds; every ``charge_interval_s`` recharge docked vehicles; spawn the
 travellers due now, route them with the scenario's router and insert them. Every traveller
 that enters ends in exactly one final record of the ledger, whatever ends the run
 (:meth:`EhubPlugin.close`). :mod:`ehubsim.runner` starts, steps and closes SUMO around it.
@@ -45,9 +45,10 @@ _PRESENCE_CHECK_S = 30.0  #: how often persons removed by SUMO are looked for (a
 _RECHECK_S = 1.0  #: how often a walker past its earliest arrival is looked at
 _RIDE_RECHECK_S = 30.0  #: a rider is looked at on its vehicle's arrival, else this often
 assert _RIDE_RECHECK_S < WAIT_S / 2  # a decision-point wait must outlast the plugin's look
-#: speeds read at t reach the router at t + this: the e-car tables grow meanwhile on the other
-#: core, and a fixed lag keeps runs deterministic
-SPEED_LAG_S = 10.0
+#: speeds read at t reach the router at t + this: the ride tables grow meanwhile on the other
+#: core (~0.15 s of it on Dublin; 30 simulated seconds take 0.3-0.9 s there), and a fixed lag
+#: keeps runs deterministic (readings more often than this: the interval)
+SPEED_LAG_S = 30.0
 
 
 class Phase(enum.Enum):
@@ -156,8 +157,8 @@ class EhubPlugin(traci.step.StepListener):
         self._next_presence = now
         self._next_gbfs = now
         self._due: list[tuple[float, str, int]] = []  # (time, person, token) heap
-        car_edges = [e for i, e in enumerate(self.net.edge_ids) if self.net.allows[Mode.ECAR][i]]
-        self.bridge.watch_edge_speeds(car_edges)
+        ridden = np.any([self.net.allows[m] for m in VEHICLE_MODES], axis=0)
+        self.bridge.watch_edge_speeds([self.net.edge_ids[i] for i in np.flatnonzero(ridden)])
         # SUMO's nonInteracting model adds a step to each edge's walk unless it takes a whole
         # number of steps (MSPModel_NonInteracting::PState::computeDuration): n - 1 extra steps
         # for n edges is then a lower bound but for that rare case, where the look is 1 s late
@@ -190,14 +191,14 @@ class EhubPlugin(traci.step.StepListener):
             ev = self.bridge.events()
             self._vehicles(ev)
             self._persons(ev, now)
-            if now >= self._next_speed:
-                live = self.net.with_speeds(self.bridge.edge_speeds())
-                self._speeds_due = (now + SPEED_LAG_S, live)
-                self.router.prefetch_car_times(self.net.ecar_arc_times(live))
-                self._next_speed = now + self.sc.speed_interval_s
             if self._speeds_due is not None and now >= self._speeds_due[0]:
                 self.net.update_speeds(self._speeds_due[1])
                 self._speeds_due = None
+            if now >= self._next_speed:  # applied before the next is read
+                measured = self.net.measured_speeds(self.bridge.edge_speeds())
+                self._speeds_due = (now + min(SPEED_LAG_S, self.sc.speed_interval_s), measured)
+                self.router.prefetch_speeds(measured)
+                self._next_speed = now + self.sc.speed_interval_s
             if now >= self._next_charge:
                 self.state.charge(self.sc.charge_interval_s)
                 self._next_charge = now + self.sc.charge_interval_s

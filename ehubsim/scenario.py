@@ -20,8 +20,8 @@ Paths are relative to the scenario file. Every field (defaults in brackets)::
       #   gives up on vehicles and walks the rest of the way (null: never gives up)
     router:
       algorithm: exact          # [exact]
-      speed_interval_s: 60      # [60] how often live car speeds are read from SUMO (each
-                                #   reading reaches the router 10 s later, plugin.SPEED_LAG_S)
+      speed_interval_s: 60      # [60] how often live edge speeds are read from SUMO (each
+                                #   reading reaches the router 30 s later, plugin.SPEED_LAG_S)
     policies:
       reservation: {ebike: none, escooter: none, ecar: hold}   # [none] hold | none, per mode
       charge_interval_s: 60     # [60] how often docked vehicles recharge

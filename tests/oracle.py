@@ -35,12 +35,13 @@ class Oracle:
     def length(self, e):
         return self.edges[e].getLength()
 
-    def speed(self, mode: Mode, e: str, car_speed=None) -> float:
+    def speed(self, mode: Mode, e: str, live=None) -> float:
         vc = self.params[mode].vclass
         lane = max(ln.getSpeed() for ln in self.edges[e].getLanes() if ln.allows(vc))
-        if mode is Mode.ECAR and car_speed is not None and e in car_speed:
-            lane = max(car_speed[e], 0.5)
-        return min(lane, self.params[mode].speed_mps)
+        free = min(lane, self.params[mode].speed_mps)
+        if live is not None and e in live:  # a measured edge speed caps it, floor 0.5 m/s
+            return max(min(free, live[e]), 0.5)
+        return free
 
     def allows(self, mode: Mode, e: str) -> bool:
         vc = self.params[mode].vclass
@@ -94,10 +95,10 @@ class Oracle:
         self._walk_cache[key] = best
         return best
 
-    def ride(self, mode, a, b, budget_m, car_speed=None):
+    def ride(self, mode, a, b, budget_m, live=None):
         """(time, length) of the fastest ride a -> b with length <= budget, or None."""
         (ea, pa), (eb, pb) = a, b
-        sp = lambda e: self.speed(mode, e, car_speed)  # noqa: E731
+        sp = lambda e: self.speed(mode, e, live)  # noqa: E731
         if ea == eb and pb >= pa:
             d = pb - pa
             return ((d / sp(ea), d) if d <= budget_m + TOL else None)
@@ -135,7 +136,7 @@ class Oracle:
         return None
 
     # ------------------------------------------------------------- optimum
-    def optimum(self, hubs, stock, o, d, prefs, car_speed=None) -> float:
+    def optimum(self, hubs, stock, o, d, prefs, live=None) -> float:
         """Brute-force optimal cost. ``stock[(hub id, mode)] = (best soc or None, free docks)``."""
         P = self.params
         ws = P[Mode.WALK].speed_mps
@@ -151,7 +152,7 @@ class Oracle:
             if key not in rides:
                 soc, _ = stock[(h1, m)]
                 budget = P[m].range_m(soc)
-                r = self.ride(m, place[h1], place[h2], budget, car_speed) if budget > 0 else None
+                r = self.ride(m, place[h1], place[h2], budget, live) if budget > 0 else None
                 rides[key] = r
             return rides[key]
 
@@ -193,7 +194,7 @@ class Oracle:
         return best
 
     # ----------------------------------------------------------- recompute
-    def recompute(self, journey, prefs, hubs_by_id, car_speed=None):
+    def recompute(self, journey, prefs, hubs_by_id, live=None):
         """Recompute a journey's cost, travel time, distances and energies from its legs,
         and check its structure. Returns (cost, travel time)."""
         P = self.params
@@ -215,7 +216,7 @@ class Oracle:
                 for e, f in itertools.pairwise(leg.edges):
                     assert self.connected(leg.mode, e, f), (e, f)
                 dist, t = self.ride_edges(leg.mode, leg.edges, leg.from_pos_m, leg.to_pos_m,
-                                          car_speed)
+                                          live)
                 assert math.isclose(leg.energy_wh, P[leg.mode].energy_wh(dist), rel_tol=1e-6,
                                     abs_tol=1e-6)
             assert math.isclose(leg.distance_m, dist, rel_tol=1e-6, abs_tol=1e-6), (leg, dist)
@@ -257,7 +258,7 @@ class Oracle:
         assert math.isfinite(best), f"walk edges are not adjacent: {edges}"
         return best
 
-    def ride_edges(self, mode, edges, p0, p1, car_speed=None):
+    def ride_edges(self, mode, edges, p0, p1, live=None):
         if len(edges) == 1:
             pieces = [(edges[0], p1 - p0)]
         else:
@@ -265,6 +266,6 @@ class Oracle:
             pieces += [(e, self.length(e)) for e in edges[1:-1]] + [(edges[-1], p1)]
         crossings = [self.junction(mode, e, f) for e, f in itertools.pairwise(edges)]
         dist = sum(m for _, m in pieces) + sum(m for m, _ in crossings)
-        t = sum(m / self.speed(mode, e, car_speed) for e, m in pieces) + sum(
+        t = sum(m / self.speed(mode, e, live) for e, m in pieces) + sum(
             s for _, s in crossings)
         return dist, t

@@ -9,12 +9,13 @@ import subprocess
 from pathlib import Path
 
 import libsumo
+import numpy as np
 import pytest
 import traci
 import yaml
 
 from ehubsim.errors import ScenarioError, SimulationError
-from ehubsim.plugin import EhubPlugin
+from ehubsim.plugin import SPEED_LAG_S, EhubPlugin
 from ehubsim.runner import run
 from ehubsim.scenario import load_scenario
 
@@ -90,6 +91,18 @@ def test_libsumo_and_traci_give_the_same_ledger(tmp_path):
     run(b, conn=traci)
     for name in ("trips.csv", "hub_series.csv"):
         assert (a.output / name).read_text() == (b.output / name).read_text(), name
+
+
+@pytest.mark.parametrize("interval", [5, 60])
+def test_speeds_read_reach_the_router_before_the_next_reading(tmp_path, interval):
+    sc = scenario(tmp_path, router={"algorithm": "exact", "speed_interval_s": interval})
+    applied, seen = {}, []
+    run(sc, on_step=lambda plugin, conn: seen.append(plugin.now) or applied.setdefault(
+        plugin.net.speed_version, plugin.now))
+    lag = min(SPEED_LAG_S, interval)  # a reading more often than the lag: the interval
+    due = [t + lag for t in np.arange(seen[0], seen[-1] + 1, interval) if t + lag <= seen[-1]]
+    assert len(due) > 5 and sorted(applied.values())[1:] == due  # each, at its time
+    assert max(applied) == len(due)
 
 
 def test_a_traveller_turned_away_max_stockouts_times_walks_the_rest(tmp_path):

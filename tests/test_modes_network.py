@@ -12,7 +12,7 @@ import pytest
 import ehubsim
 from ehubsim.demand import read_od
 from ehubsim.errors import InputError, ODError
-from ehubsim.modes import DEFAULT_PARAMS, Mode, mode_params
+from ehubsim.modes import DEFAULT_PARAMS, VEHICLE_MODES, Mode, mode_params
 
 DATA = Path(ehubsim.__file__).parent / "data" / "emobility"
 
@@ -48,24 +48,31 @@ def test_mode_overrides_are_validated():
 
 
 def test_live_speeds_by_mapping_and_array(grid_net):
-    before = grid_net.edge_time_s(Mode.ECAR).copy()
+    before = {m: grid_net.edge_time_s(m).copy() for m in VEHICLE_MODES}
     version = grid_net.speed_version
     try:
-        grid_net.update_speeds({"x00": 2.0, "unknown": 5.0, "x10": float("nan")})
-        i, j = grid_net.edge_index["x00"], grid_net.edge_index["x10"]
-        after = grid_net.edge_time_s(Mode.ECAR)
-        assert after[i] == pytest.approx(grid_net.length_m[i] / 2.0)
-        assert after[j] == before[j]
-        graph = grid_net.ride_graph(Mode.ECAR)
-        via_s = grid_net.via(Mode.ECAR)[1]  # junction crossings: not live
-        assert np.allclose(graph.data, after[graph.indices] + via_s)  # in place, no rebuild
+        grid_net.update_speeds({"x00": 2.0, "unknown": 5.0, "x10": float("nan"), "x01": 99.0})
+        i, j, f = (grid_net.edge_index[e] for e in ("x00", "x10", "x01"))
+        for mode in VEHICLE_MODES:  # a reading caps each mode's free-flow speed
+            after = grid_net.edge_time_s(mode)
+            free = min(grid_net.lane_speed_mps[mode][i], grid_net.params[mode].speed_mps)
+            assert after[i] == pytest.approx(grid_net.length_m[i] / min(free, 2.0))
+            assert after[j] == before[mode][j] and after[f] == before[mode][f]
+            graph = grid_net.ride_graph(mode)
+            via_s = grid_net.via(mode)[1]  # junction crossings: not live
+            assert np.allclose(graph.data, after[graph.indices] + via_s)  # in place, no rebuild
         grid_net.update_speeds(np.zeros(grid_net.n_edges))  # jammed: floor, not closed
-        assert np.isfinite(grid_net.edge_time_s(Mode.ECAR)[grid_net.allows[Mode.ECAR]]).all()
+        for mode in VEHICLE_MODES:
+            assert np.isfinite(grid_net.edge_time_s(mode)[grid_net.allows[mode]]).all()
         assert grid_net.speed_version == version + 2
         with pytest.raises(ValueError, match="shape"):
             grid_net.update_speeds([1.0, 2.0])
+        grid_net.reset_speeds()
+        for mode in VEHICLE_MODES:
+            assert np.array_equal(grid_net.edge_time_s(mode), before[mode])
+            assert np.array_equal(grid_net.ride_graph(mode).data, grid_net.arc_times(mode))
     finally:
-        grid_net.update_speeds(grid_net.lane_speed_mps[Mode.ECAR])
+        grid_net.reset_speeds()
 
 
 def test_od_lonlat_rows_snap_and_bad_files_fail(tmp_path, grid_net, range_net):

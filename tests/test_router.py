@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from ehubsim.journey import Place, Status
-from ehubsim.modes import Mode
+from ehubsim.modes import VEHICLE_MODES, Mode
 from ehubsim.preferences import Preferences
 
 from .conftest import build, stock_of
@@ -158,12 +158,29 @@ def test_live_car_speeds(grid_net, grid_oracle):
     try:
         j = router.route(o, d, prefs)
         want = grid_oracle.optimum(hubs, stock_of(state), (o.edge, o.pos_m), (d.edge, d.pos_m),
-                                   prefs, car_speed=speeds)
+                                   prefs, live=speeds)
         assert math.isclose(j.cost, want, rel_tol=1e-6)
-        grid_oracle.recompute(j, prefs, {h.id: h for h in hubs}, car_speed=speeds)
+        grid_oracle.recompute(j, prefs, {h.id: h for h in hubs}, live=speeds)
         assert j.cost > free.cost
     finally:
-        grid_net.update_speeds(grid_net.lane_speed_mps[Mode.ECAR])
+        grid_net.reset_speeds()
+
+
+def test_a_queue_measured_on_the_fast_detour_sends_the_bike_down_the_slow_street(
+        range_net, range_oracle):
+    hubs, state, router = build(range_net, range_layout(0.9))
+    assert router.route(ORIG, DEST, Preferences()).legs[1].edges == ("e0", "d1", "d2", "e2")
+    queue = {"d1": 1.0, "d2": 0.0}  # mean speeds of the vehicles on them; 0: the floor
+    range_net.update_speeds(queue)
+    try:
+        j = router.route(ORIG, DEST, Preferences())
+        want = range_oracle.optimum(hubs, stock_of(state), (ORIG.edge, ORIG.pos_m),
+                                    (DEST.edge, DEST.pos_m), Preferences(), live=queue)
+        assert math.isclose(j.cost, want, rel_tol=1e-6)
+        range_oracle.recompute(j, Preferences(), {h.id: h for h in hubs}, live=queue)
+        assert j.legs[1].mode is BIKE and j.legs[1].edges == ("e0", "e1", "e2")
+    finally:
+        range_net.reset_speeds()
 
 
 def random_layout(net, rng, k):
@@ -200,7 +217,30 @@ def test_random_instances_match_brute_force(grid_net, grid_oracle, seed):
         check(grid_oracle, hubs, state, router, o, d, prefs)
 
 
-def test_car_tables_grown_in_the_worker_equal_the_ones_grown_here(grid_net, monkeypatch):
+@pytest.mark.parametrize("seed", range(4))
+def test_random_instances_under_random_live_speeds_match_brute_force(grid_net, grid_oracle,
+                                                                     seed):
+    rng = np.random.default_rng(100 + seed)
+    hubs, state, router = build(grid_net, random_layout(grid_net, rng, int(rng.integers(3, 6))))
+    speeds = {e: float(rng.uniform(0.0, 12.0)) for e in grid_net.edge_ids}  # some at the floor
+    grid_net.update_speeds(speeds)
+    try:
+        walk_edges = [e for i, e in enumerate(grid_net.edge_ids) if grid_net.allows[Mode.WALK][i]]
+        for _ in range(6):
+            o_e, d_e = rng.choice(walk_edges, 2, replace=False)
+            o = Place(str(o_e), float(rng.uniform(0, grid_net.length_m[grid_net.edge_index[o_e]])))
+            d = Place(str(d_e), float(rng.uniform(0, grid_net.length_m[grid_net.edge_index[d_e]])))
+            prefs = Preferences({Mode.WALK: float(rng.choice([1.0, 3.0]))}, max_transitions=3)
+            j = router.route(o, d, prefs)
+            want = grid_oracle.optimum(hubs, stock_of(state), (o.edge, o.pos_m),
+                                       (d.edge, d.pos_m), prefs, live=speeds)
+            assert j.status is Status.OK and math.isclose(j.cost, want, rel_tol=1e-6)
+            grid_oracle.recompute(j, prefs, {h.id: h for h in hubs}, live=speeds)
+    finally:
+        grid_net.reset_speeds()
+
+
+def test_tables_grown_in_the_worker_equal_the_ones_grown_here(grid_net, monkeypatch):
     import ehubsim.routing.tables as exact
 
     calls = []
@@ -212,22 +252,28 @@ def test_car_tables_grown_in_the_worker_equal_the_ones_grown_here(grid_net, monk
     for n, hub in enumerate(layout):
         hub["modes"]["ecar"] = {"vehicles": 1, "docks": 2, "soc": 0.9} if n % 2 else \
             {"vehicles": 0, "docks": 2}
+        hub["modes"].setdefault("escooter", {"vehicles": 1, "docks": 2, "soc": 0.8})
     _, _, here = build(grid_net, layout)
     _, _, there = build(grid_net, layout)
-    slow = grid_net.with_speeds({e: float(rng.uniform(1, 12)) for e in grid_net.edge_ids})
-    other = grid_net.with_speeds({e: 3.0 for e in grid_net.edge_ids})
+    slow = grid_net.measured_speeds({e: float(rng.uniform(1, 12)) for e in grid_net.edge_ids})
+    other = grid_net.measured_speeds({e: 3.0 for e in grid_net.edge_ids})
     try:
         for prefetched, applied in ((slow, slow), (other, slow), (slow, other)):
-            there.prefetch_car_times(grid_net.ecar_arc_times(prefetched))
+            there.prefetch_speeds(prefetched)
             grid_net.update_speeds(applied)
             here.refresh()
             calls.clear()
             there.refresh()
-            assert there._prefetched is None  # consumed, used only if the times match
-            assert bool(calls) == (prefetched is not applied)
-            assert np.array_equal(there.ride[Mode.ECAR].T, here.ride[Mode.ECAR].T)
+            assert not there._asked and not there._awaiting  # consumed, used only if they match
+            # grown here only when the prefetched speeds are not the applied ones: one search
+            # per mode and block of roots
+            assert len(calls) == (0 if prefetched is applied else len(VEHICLE_MODES))
+            for mode in VEHICLE_MODES:
+                mine, theirs = here.ride[mode], there.ride[mode]
+                assert np.array_equal(theirs.T, mine.T) and theirs.loops == mine.loops
+                assert np.array_equal(theirs.tpred, mine.tpred)
             o, d = Place("x00", 10.0), Place("-y43", 20.0)
             assert there.route(o, d, Preferences()).legs == here.route(o, d, Preferences()).legs
     finally:
         there.close()
-        grid_net.update_speeds(grid_net.lane_speed_mps[Mode.ECAR])
+        grid_net.reset_speeds()

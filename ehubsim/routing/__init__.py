@@ -1,7 +1,7 @@
 """Routers: one file per algorithm, one entry point :func:`make_router`.
 
 Every router implements :class:`~.base.Router` (``route``, and ``nearest_dock``,
-``prefetch_car_times``, ``close`` for the closed loop), reads the live hub state and network
+``prefetch_speeds``, ``close`` for the closed loop), reads the live hub state and network
 speeds it was built with, and returns the same :class:`~ehubsim.journey.Journey`. The
 :mod:`.tables` (hub-rooted walking and riding tables) serve the exact router and the study's
 heuristics; :mod:`.layered` (the layered MILP) serves ``milp`` and ``milp-reduced``.

@@ -18,8 +18,8 @@ class Router(Protocol):
     """A routing algorithm over a network and a live hub state (``make_router`` builds one).
 
     ``route`` answers one query; the closed loop also calls ``nearest_dock`` (a rider at a full
-    hub rides on), ``prefetch_car_times`` (live car speeds that will be applied later; a router
-    may start work on them) and ``close`` (release workers)."""
+    hub rides on), ``prefetch_speeds`` (measured edge speeds that will be applied later; a
+    router may start work on them) and ``close`` (release workers)."""
 
     name: str
     exact: bool
@@ -33,7 +33,7 @@ class Router(Protocol):
         within the range of a vehicle at ``soc``; None if there is none."""
         ...
 
-    def prefetch_car_times(self, arc_times: np.ndarray) -> None: ...
+    def prefetch_speeds(self, measured: np.ndarray) -> None: ...
 
     def close(self) -> None: ...
 

@@ -83,8 +83,7 @@ class PaperRouter(TablesOnDemand):
 
     def _ride(self, mode: Mode):
         """The mode's riding graph and adjacency, rebuilt when stock or speeds change."""
-        key = (self.state.version[mode].tobytes(),
-               self.net.speed_version if mode is Mode.ECAR else 0)
+        key = (self.state.version[mode].tobytes(), self.net.speed_version)
         got = self._rides.get(mode)
         if got is None or got[0] != key:
             g = self.graphs.ride_graph(mode)

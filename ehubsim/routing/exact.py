@@ -41,7 +41,7 @@ class ExactRouter(HubTables):
 
     Parameters
     ----------
-    network : the network, with live car speeds (see :meth:`Network.update_speeds`).
+    network : the network, with live edge speeds (see :meth:`Network.update_speeds`).
     state : live hub state; the router reads stock, charge and holds from it on every query.
     """
 

@@ -56,7 +56,7 @@ class ReducedGraph:
         self._lengths = lengths
 
     def ride_length(self, mode: Mode, a: int, b: int) -> float:
-        key = (mode, a, b, self.r.net.speed_version if mode is Mode.ECAR else 0)
+        key = (mode, a, b, self.r.net.speed_version)
         if key not in self._lengths:
             self._lengths[key] = self.r.path_length(self.r.ride[mode], a, b, fastest=True)
         return self._lengths[key]
@@ -175,8 +175,8 @@ class _OnTables:
     def nearest_dock(self, mode: Mode, hub: int, soc: float) -> Leg | None:
         return self.tables.nearest_dock(mode, hub, soc)
 
-    def prefetch_car_times(self, arc_times: np.ndarray) -> None:
-        self.tables.prefetch_car_times(arc_times)
+    def prefetch_speeds(self, measured: np.ndarray) -> None:
+        self.tables.prefetch_speeds(measured)
 
     def close(self) -> None:
         self.tables.close()

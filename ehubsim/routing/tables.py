@@ -8,7 +8,8 @@ over the mode's edge graph gives the fastest hub x hub times T_s. The range of a
 fastest path fits keeps T_s; one whose shortest path (by length) does not fit is cut; the few in
 between get an exact resource-constrained shortest path (A* labelling with Pareto dominance on
 (time, distance), pruned by reverse lower bounds). Rows are recomputed when the hub's stock or
-charge changes; e-car tables when live speeds change. Legs are rebuilt from the trees.
+charge changes; a mode's whole table when live speeds change (grown ahead in a second process:
+:meth:`HubTables.prefetch_speeds`). Legs are rebuilt from the trees.
 """
 
 from __future__ import annotations
@@ -17,9 +18,13 @@ import contextlib
 import heapq
 import itertools
 import math
+import mmap
 import multiprocessing
+import os
 import signal
+import tempfile
 from dataclasses import dataclass, field
+from multiprocessing import reduction
 
 import numpy as np
 import scipy.sparse as sp
@@ -72,7 +77,7 @@ class _RideTable:
     src_edges: np.ndarray   # the distinct edges of those hubs: the roots of the trees
     src_of_hub: np.ndarray  # hub index -> index into src_edges (-1 if not offered)
     loops: dict             # hub -> (time, last edge) of the fastest return to its own edge
-    tpred: dict             # root index -> predecessor edges of its fastest tree
+    tpred: np.ndarray       # (roots, edges) predecessor edges of each root's fastest tree
     T: np.ndarray           # (k, k) fastest hub -> hub ride time, inf where impossible
     R: np.ndarray           # (k, k) T with the range of each pickup hub's best vehicle applied
     pending: np.ndarray     # (k, k) bool: R still the lower bound T, the range not yet checked
@@ -86,7 +91,7 @@ class HubTables:
 
     Parameters
     ----------
-    network : the network, with live car speeds (see :meth:`Network.update_speeds`).
+    network : the network, with live edge speeds (see :meth:`Network.update_speeds`).
     state : live hub state; stock, charge and holds are read from it at every refresh.
     """
 
@@ -106,7 +111,9 @@ class HubTables:
         self._ride_legs: dict[Mode, dict[int, dict[int, Leg]]] = {}  # mode -> a -> b -> leg
         self._min_len_rows: dict[tuple[Mode, int], np.ndarray] = {}
         self._pool = None
-        self._prefetched = None
+        self._asked: dict[Mode, tuple[np.ndarray, np.ndarray]] = {}  # sent to the worker
+        self._awaiting = False  # its answer not yet read
+        self._grown: dict | None = None  # its answer: mode -> what _grow gives
         self._walk_buf = None  # direct_walk's search arrays, made on first use
         self._direct = _Recent(_KEEP)
         self._walk_legs = _Recent(_KEEP)
@@ -267,30 +274,12 @@ class HubTables:
     # ------------------------------------------------------------------- riding
     def _setup_ride(self, mode: Mode, rows: np.ndarray) -> _RideTable:
         net = self.net
+        graph = net.ride_graph(mode)
         src_edges, inv = np.unique(self.h_edge[rows], return_inverse=True)
         src_of_hub = np.full(self.k, -1, dtype=np.int64)
         src_of_hub[rows] = inv
-        cost = net.edge_time_s(mode)
-        graph = net.ride_graph(mode)
-        T = np.full((self.k, self.k), INF)
-        loops = {}
-        # Trees are kept from the searches run here; e-car distances grown by the prefetch
-        # worker come without them (they are rebuilt at every speed reading), and its trees
-        # are grown for the rides asked for (fast_path).
-        tpred = {}
-        grown = self._take_prefetched(graph, src_edges) if mode is Mode.ECAR else None
-        for lo in range(0, len(src_edges), _CHUNK):
-            if grown is not None:
-                dist = grown[lo:lo + _CHUNK]
-            else:
-                dist, pred = shortest_rows(graph, src_edges[lo:lo + _CHUNK])
-                tpred.update({lo + i: pred[i] for i in range(len(pred))})
-            for n in np.flatnonzero((inv >= lo) & (inv < lo + _CHUNK)):
-                a = int(rows[n])
-                d = dist[inv[n] - lo]
-                T[a, rows] = self._pair_values(mode, a, rows, d, cost, graph.data)
-                loops[a] = self._loop_cost(mode, int(self.h_edge[a]), d, graph.data)
-        T[rows, rows] = INF
+        grown = self._take_prefetched(mode, rows, graph.data)
+        T, loops, tpred = grown or self._grow(mode, rows, graph.data, net.edge_time_s(mode))
         self._ride_legs[mode] = {}
         table = _RideTable(mode, rows, src_edges, src_of_hub, loops, tpred, T, T.copy(),
                            np.zeros((self.k, self.k), dtype=bool), net.speed_version,
@@ -298,6 +287,28 @@ class HubTables:
         for a in rows:
             self._apply_range(table, int(a))
         return table
+
+    def _grow(self, mode: Mode, rows: np.ndarray, arc_w: np.ndarray, cost_e: np.ndarray):
+        """(T, loops, trees) of ``mode`` for the hubs ``rows`` under arc times ``arc_w`` and
+        edge times ``cost_e``: the fastest hub x hub times, each hub's fastest return to its own
+        edge, and the predecessor edges of the fastest tree from each distinct hub edge. Reads
+        only what never changes (the net's topology, the hubs' places), so the prefetch worker
+        runs it on its own copy of these tables."""
+        g = self.net.ride_graph(mode)
+        graph = sp.csr_matrix((arc_w, g.indices, g.indptr), shape=g.shape)
+        src_edges, inv = np.unique(self.h_edge[rows], return_inverse=True)
+        T = np.full((self.k, self.k), INF)
+        loops = {}
+        trees = np.empty((len(src_edges), g.shape[0]), dtype=np.int32)
+        for lo in range(0, len(src_edges), _CHUNK):
+            dist, trees[lo:lo + _CHUNK] = shortest_rows(graph, src_edges[lo:lo + _CHUNK])
+            for n in np.flatnonzero((inv >= lo) & (inv < lo + _CHUNK)):
+                a = int(rows[n])
+                d = dist[inv[n] - lo]
+                T[a, rows] = self._pair_values(mode, a, rows, d, cost_e, arc_w)
+                loops[a] = self._loop_cost(mode, int(self.h_edge[a]), d, arc_w)
+        T[rows, rows] = INF
+        return T, loops, trees
 
     def _pair_values(self, mode, a, cols, dist_e, cost_e, arc_w) -> np.ndarray:
         """Hub a -> hubs ``cols`` values of a cost (time or length: ``cost_e`` per edge,
@@ -387,12 +398,8 @@ class HubTables:
         special = None if fastest else self._special.get((table.mode, a, b))
         if special is not None:
             return list(special[2])
-        s = table.src_of_hub[a]
+        pred = table.tpred[table.src_of_hub[a]]
         ea, eb = int(self.h_edge[a]), int(self.h_edge[b])
-        pred = table.tpred.get(s)
-        if pred is None:  # the same graph as the table's: refresh() rebuilds on new speeds
-            pred = table.tpred[s] = shortest_rows(self.net.ride_graph(table.mode),
-                                                  [int(table.src_edges[s])])[1][0]
         if ea == eb and self.h_pos[b] >= self.h_pos[a] - _EPS:
             return [ea]
         end = eb
@@ -464,34 +471,42 @@ class HubTables:
                 heapq.heappush(heap, (nt + h_t[nxt], next(counter), nt, nl, nxt, node, True))
         return None
 
-    def prefetch_car_times(self, arc_times: np.ndarray) -> None:
-        """Start growing the e-car distances for arc times the network will be given later
-        (:meth:`Network.ecar_arc_times`), in a second process, so that the rebuild after the
-        speed update costs nothing here. Used only if the times are exactly the applied ones."""
-        table = self.ride.get(Mode.ECAR)
-        if table is None or "fork" not in multiprocessing.get_all_start_methods() \
+    def prefetch_speeds(self, measured: np.ndarray) -> None:
+        """Start growing every mode's tables for measured speeds the network will be given
+        later (:meth:`Network.measured_speeds`), in a second process, so that the rebuild
+        after the speed update costs nothing here. A mode's are used only if its arc times are
+        exactly the applied ones."""
+        if not self.ride or "fork" not in multiprocessing.get_all_start_methods() \
                 or multiprocessing.current_process().daemon:
-            return  # without fork (Windows), or in a daemonic process, it stays here
+            return  # without fork (Windows), or in a daemonic process, they grow here
         if self._pool is None:
-            self._pool = _Prefetcher()
-        if self._prefetched is not None:  # an answer nobody took: drain it, keep in step
-            self._take_prefetched(None, None)
-        graph = self.net.ride_graph(Mode.ECAR)
-        if not self._pool.submit(graph.indptr, graph.indices, arc_times, table.src_edges):
+            self._pool = _Prefetcher(self)
+        if self._awaiting:  # an answer nobody took: drain it, keep in step
+            self._receive()
+        net = self.net
+        jobs = [(mode, table.rows, net.arc_times(mode, measured), net.edge_time_s(mode, measured))
+                for mode, table in self.ride.items()]
+        if not self._pool.submit(jobs):
             self.close()  # the worker is gone: grow them here from now on
             return
-        self._prefetched = (np.array(arc_times, dtype=float), table.src_edges)
+        self._asked = {mode: (rows, arc_w) for mode, rows, arc_w, _ in jobs}
+        self._awaiting = True
 
-    def _take_prefetched(self, graph, src_edges):
-        pre, self._prefetched = self._prefetched, None
-        if pre is None or self._pool is None:
-            return None
-        grown = self._pool.result()
-        if grown is None:
+    def _receive(self) -> None:
+        self._awaiting = False
+        self._grown = self._pool.result() if self._pool is not None else None
+        if self._grown is None:
             self.close()
+
+    def _take_prefetched(self, mode: Mode, rows: np.ndarray, arc_w: np.ndarray):
+        asked = self._asked.pop(mode, None)
+        if asked is None:
             return None
-        if graph is None or not np.array_equal(pre[0], graph.data) \
-                or not np.array_equal(pre[1], src_edges):
+        if self._awaiting:
+            self._receive()
+        grown = (self._grown or {}).pop(mode, None)
+        if grown is None or not np.array_equal(asked[0], rows) \
+                or not np.array_equal(asked[1], arc_w):
             return None
         return grown
 
@@ -500,13 +515,13 @@ class HubTables:
         if self._pool is not None:
             self._pool.close()
             self._pool = None
-        self._prefetched = None
+        self._asked, self._awaiting, self._grown = {}, False, None
 
     # ---------------------------------------------------------------- freshness
     def refresh(self) -> None:
         """Bring precomputed tables up to date with hub state and live speeds."""
         for mode, table in self.ride.items():
-            if mode is Mode.ECAR and table.speed_version != self.net.speed_version:
+            if table.speed_version != self.net.speed_version:
                 self.ride[mode] = self._setup_ride(mode, table.rows)
                 self._seen[mode] = self.state.version[mode].copy()
                 self._seen_changes[mode] = self.state.changes[mode]
@@ -581,7 +596,7 @@ class TablesOnDemand:
             self._tables = HubTables(self.net, self.state)
         return self._tables.nearest_dock(mode, hub, soc)
 
-    def prefetch_car_times(self, arc_times: np.ndarray) -> None:
+    def prefetch_speeds(self, measured: np.ndarray) -> None:
         """Nothing to grow ahead: each query builds its own graphs."""
 
     def close(self) -> None:
@@ -590,33 +605,46 @@ class TablesOnDemand:
 
 
 class _Prefetcher:
-    """One forked process that runs scipy's Dijkstra on the arrays it is sent, answering in
-    order over a pipe (no Pool: its handler threads can deadlock a terminate when the worker
-    has died). The worker never touches SUMO. A worker that died or does not answer within
-    ``timeout_s`` is reported as None, and the tables grow their trees in this process."""
+    """One forked process that grows ride tables (:meth:`HubTables._grow`) on its own copy of
+    the tables it was forked with, for the arc and edge times it is sent, answering in order
+    over a pipe (no Pool: its handler threads can deadlock a terminate when the worker has
+    died). The trees (~12 MB a reading on Dublin; pickled through the pipe they cost this
+    process ~30 ms) come in a nameless file whose descriptor the pipe carries; they are mapped
+    here, not copied, and a path's reconstruction touches only its own pages. The worker never
+    touches SUMO. A worker that died or does not answer within ``timeout_s`` is reported as
+    None, and the tables grow in this process."""
 
-    def __init__(self, timeout_s: float = 120.0):
+    def __init__(self, tables: HubTables, timeout_s: float = 120.0):
         ctx = multiprocessing.get_context("fork")
         self.timeout_s = timeout_s
         self.conn, child = ctx.Pipe()
-        self.proc = ctx.Process(target=_serve, args=(child,), daemon=True)
+        self.proc = ctx.Process(target=_serve, args=(child, tables), daemon=True)
         self.proc.start()
         child.close()
 
-    def submit(self, *args) -> bool:
+    def submit(self, jobs) -> bool:
         try:
-            self.conn.send(args)
+            self.conn.send(jobs)
             return True
         except (OSError, EOFError):
             return False
 
     def result(self):
         try:
-            if self.conn.poll(self.timeout_s):
-                return self.conn.recv()
+            if not self.conn.poll(self.timeout_s):
+                return None
+            got = self.conn.recv()
+            fd = reduction.recv_handle(self.conn)
         except (OSError, EOFError):
-            pass
-        return None
+            return None
+        try:
+            size = os.fstat(fd).st_size
+            trees = mmap.mmap(fd, size, prot=mmap.PROT_READ) if size else b""
+        finally:
+            os.close(fd)  # the mapping keeps the memory; it goes with the last table using it
+        return {mode: (T, loops, np.frombuffer(trees, np.int32, math.prod(shape), at)
+                       .reshape(shape))
+                for mode, (T, loops, shape, at) in got.items()}
 
     def close(self) -> None:
         with contextlib.suppress(OSError):
@@ -626,14 +654,22 @@ class _Prefetcher:
         self.proc.join(5)
 
 
-def _serve(conn) -> None:
+def _serve(conn, tables: HubTables) -> None:
     _as_worker()
     while True:
         try:
-            args = conn.recv()
+            jobs = conn.recv()
         except (EOFError, OSError):
             return
-        conn.send(_distances(*args))
+        out = {}
+        with tempfile.TemporaryFile(dir="/dev/shm" if os.path.isdir("/dev/shm") else None) as f:
+            for mode, rows, arc_w, cost_e in jobs:
+                T, loops, trees = tables._grow(mode, rows, arc_w, cost_e)
+                out[mode] = (T, loops, trees.shape, f.tell())
+                f.write(trees.tobytes())
+            f.flush()
+            conn.send(out)
+            reduction.send_handle(conn, f.fileno(), os.getppid())
 
 
 def _as_worker() -> None:
@@ -641,11 +677,3 @@ def _as_worker() -> None:
     Ctrl-C to the run, which stops it."""
     signal.signal(signal.SIGTERM, signal.SIG_DFL)
     signal.signal(signal.SIGINT, signal.SIG_IGN)
-
-
-def _distances(indptr, indices, data, sources) -> np.ndarray:
-    """Dijkstra distances from ``sources`` over a CSR graph (run in the prefetch worker)."""
-    n = len(indptr) - 1
-    return shortest_rows(sp.csr_matrix((data, indices, indptr), shape=(n, n)), sources)[0]
-
-

@@ -42,7 +42,7 @@ def network(path: Path) -> Network:
     if key not in _NETS:
         _NETS[key] = Network(path)
     net = _NETS[key]
-    net.update_speeds(net.lane_speed_mps[Mode.ECAR])  # back to each edge's limit: free flow
+    net.reset_speeds()  # free flow
     return net
 
 

@@ -19,7 +19,7 @@ profiles:
   - {name: hurried, share: 0.15, alpha: {walk: 2.0}, max_transitions: 2}
 router:
   algorithm: exact
-  speed_interval_s: 120    # every read re-solves the e-car trees; 2 min follows the traffic
+  speed_interval_s: 120    # every read re-grows the ride trees; 2 min follows the traffic
 policies:
   reservation: {ebike: none, escooter: none, ecar: hold}
   charge_interval_s: 300    # 100 W adds about 1 % of an e-bike battery in 5 min

@@ -15,6 +15,7 @@ that enters ends in exactly one final record of the ledger, whatever ends the ru
 
 from __future__ import annotations
 
+import bisect
 import contextlib
 import dataclasses
 import enum
@@ -49,6 +50,9 @@ assert _RIDE_RECHECK_S < WAIT_S / 2  # a decision-point wait must outlast the pl
 #: core (~0.15 s of it on Dublin; 30 simulated seconds take 0.3-0.9 s there), and a fixed lag
 #: keeps runs deterministic (readings more often than this: the interval)
 SPEED_LAG_S = 30.0
+#: rentals leave a hub at least this far apart: SUMO inserted two vehicles triggered at one spot
+#: in the same step on top of each other (collision at insertion, the second teleported)
+HUB_DEPARTURE_GAP_S = 3.0
 
 
 class Phase(enum.Enum):
@@ -157,6 +161,7 @@ class EhubPlugin(traci.step.StepListener):
         self._next_presence = now
         self._next_gbfs = now
         self._due: list[tuple[float, str, int]] = []  # (time, person, token) heap
+        self._leaving: dict[int, list[float]] = {}  # hub -> when its rentals leave, sorted
         ridden = np.any([self.net.allows[m] for m in VEHICLE_MODES], axis=0)
         self.bridge.watch_edge_speeds([self.net.edge_ids[i] for i in np.flatnonzero(ridden)])
         # SUMO's nonInteracting model adds a step to each edge's walk unless it takes a whole
@@ -381,8 +386,9 @@ class EhubPlugin(traci.step.StepListener):
         tr.rental = Rental(vid, sumo_id, leg.mode, a, b, soc, dock_held)
         self.rentals[sumo_id] = tr
         self.bridge.add_vehicle(sumo_id, leg.mode, leg.edges, leg.from_pos_m, leg.to_pos_m)
-        unlock = self.net.params[leg.mode].pickup_s
-        if unlock > 0 and not tr.replan_at_dock:
+        unlock = 0.0 if tr.replan_at_dock else self.net.params[leg.mode].pickup_s
+        unlock = self._leave_at(a, now, now + unlock) - now
+        if unlock > 0:
             self.bridge.append_wait(pid, f"unlocking at hub {leg.from_hub}", unlock)
         self.bridge.append_ride(pid, leg.edges[-1], sumo_id)
         self.bridge.append_wait(pid, f"docking at hub {leg.to_hub}")
@@ -395,8 +401,22 @@ class EhubPlugin(traci.step.StepListener):
         # rider is looked at every _RIDE_RECHECK_S until then (its docking wait is WAIT_S)
         cap = self.net.params[leg.mode].speed_mps
         tr.token += 1
-        first = (0.0 if tr.replan_at_dock else unlock) + leg.distance_m / cap
+        first = unlock + leg.distance_m / cap
         self._later(tr, now + min(first, _RIDE_RECHECK_S))
+
+    def _leave_at(self, hub: int, now: float, earliest: float) -> float:
+        """The first time from ``earliest`` a rental may leave ``hub``: HUB_DEPARTURE_GAP_S
+        from every other rental's departure there (booked)."""
+        times = self._leaving.setdefault(hub, [])
+        times[:] = [s for s in times if s > now - HUB_DEPARTURE_GAP_S]
+        t = earliest
+        for s in times:
+            if s >= t + HUB_DEPARTURE_GAP_S:
+                break
+            if s > t - HUB_DEPARTURE_GAP_S:
+                t = s + HUB_DEPARTURE_GAP_S
+        bisect.insort(times, t)
+        return t
 
     def _dropoff(self, tr: Traveller, now: float) -> None:
         rental = tr.rental

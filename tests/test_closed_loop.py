@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import csv
+import itertools
 import json
 import shutil
 import subprocess
@@ -15,7 +16,7 @@ import traci
 import yaml
 
 from ehubsim.errors import ScenarioError, SimulationError
-from ehubsim.plugin import SPEED_LAG_S, EhubPlugin
+from ehubsim.plugin import HUB_DEPARTURE_GAP_S, SPEED_LAG_S, EhubPlugin
 from ehubsim.runner import run
 from ehubsim.scenario import load_scenario
 
@@ -147,6 +148,32 @@ def test_a_rider_at_a_full_dock_goes_on_to_the_nearest_free_one(tmp_path):
     assert summary["full_dock_events"] == 1 and summary["completed"] == 2
     late = max(rows.values(), key=lambda r: float(r["end_s"]))
     assert late["realised_modes"] == "walk ebike ebike walk" and int(late["replans"]) >= 1
+
+
+def test_rentals_leave_a_hub_apart_even_when_their_riders_unlock_together(tmp_path):
+    # both riders reach hub A in the same step: at ten times the Dublin demand SUMO inserted
+    # two such rentals on top of each other (collision at insertion, one teleported)
+    trips = [("r1", 1, "x00", "x30", 59.6, 120), ("r2", 1, "x00", "x30", 59.7, 120),
+             ("r3", 2, "x00", "x30", 59.8, 120)]
+    a = dict(HUB_A, modes={"ebike": {"vehicles": 3, "docks": 3, "soc": 0.9}})
+    b = dict(HUB_B, modes={"ebike": {"vehicles": 0, "docks": 3}})
+    sc = scenario(tmp_path, hubs=[a, b], trips=trips, profiles=[BIKES_ONLY])
+    entered = {}
+
+    def watch(plugin, conn):
+        plugin.check_invariants()
+        for vid in conn.vehicle.getIDList():
+            if vid in plugin.rentals:
+                entered.setdefault(vid, plugin.now)
+
+    summary = run(sc, on_step=watch).summary
+    assert summary["completed"] == 3 and summary["teleported"] == 0
+    unlocked = sorted(float(json.loads(r["realised_legs"])[1]["start_s"])
+                      for r in ledger(sc).values())
+    assert unlocked[0] == unlocked[1]  # the case: two unlocks begun in the same step
+    times = sorted(entered.values())
+    assert len(times) == 3
+    assert all(b - a >= HUB_DEPARTURE_GAP_S for a, b in itertools.pairwise(times))
 
 
 def test_charge_too_low_for_the_planned_leg_replans(tmp_path):

@@ -537,7 +537,7 @@ class EhubPlugin(traci.step.StepListener):
         self.closed = True
         try:
             self.router.close()
-        except Exception as exc:  # the e-car worker may already be gone
+        except Exception as exc:  # the table worker may already be gone
             log.warning("closing the router: %s", exc)
         now = self.now
         open_at_end = len(self.active)

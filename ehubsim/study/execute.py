@@ -117,7 +117,7 @@ def _run_dask(study, base, todo, save, scheduler, workers) -> None:
     import dask
     from dask.distributed import Client, LocalCluster, as_completed
 
-    # the closed loop forks its e-car worker; Dask's worker processes are daemonic by
+    # the closed loop forks its table worker; Dask's worker processes are daemonic by
     # default, and a daemonic process may not have children
     dask.config.set({"distributed.worker.daemon": False})
     cluster = None

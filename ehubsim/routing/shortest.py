@@ -15,14 +15,16 @@ THREADS = max(1, min(4, len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaf
                      else os.cpu_count() or 1))
 
 
-def shortest_rows(graph: sp.csr_matrix, sources) -> tuple[np.ndarray, np.ndarray]:
+def shortest_rows(graph: sp.csr_matrix, sources, pred: np.ndarray | None = None
+                  ) -> tuple[np.ndarray, np.ndarray]:
     """(dist, pred) of shape (len(sources), n), as ``scipy.sparse.csgraph.dijkstra(graph,
     indices=sources, return_predecessors=True)`` gives them (the same values: the tests
-    compare)."""
+    compare); ``pred``, if given, is the int32 array the trees are written into."""
     n = graph.shape[0]
     sources = np.asarray(sources, dtype=np.int64)
     dist = np.empty((sources.size, n))
-    pred = np.empty((sources.size, n), dtype=np.int32)
+    if pred is None:
+        pred = np.empty((sources.size, n), dtype=np.int32)
     indptr = graph.indptr.astype(np.int32, copy=False)
     indices = graph.indices.astype(np.int32, copy=False)
     data = graph.data.astype(np.float64, copy=False)

@@ -301,7 +301,7 @@ class HubTables:
         loops = {}
         trees = np.empty((len(src_edges), g.shape[0]), dtype=np.int32)
         for lo in range(0, len(src_edges), _CHUNK):
-            dist, trees[lo:lo + _CHUNK] = shortest_rows(graph, src_edges[lo:lo + _CHUNK])
+            dist, _ = shortest_rows(graph, src_edges[lo:lo + _CHUNK], trees[lo:lo + _CHUNK])
             for n in np.flatnonzero((inv >= lo) & (inv < lo + _CHUNK)):
                 a = int(rows[n])
                 d = dist[inv[n] - lo]

@@ -1,5 +1,5 @@
 """The fault matrix: however a run ends, every traveller that entered has exactly one final
-record, summary.json says how it ended, the e-car worker is gone, and the exit code says why."""
+record, summary.json says how it ended, the table worker is gone, and the exit code says why."""
 
 from __future__ import annotations
 
@@ -43,7 +43,7 @@ def closed_ledger(sc, outcome):
     assert summary["outcome"] == outcome
     assert len(rows) == len({r["traveller"] for r in rows}) == summary["travellers"]
     assert summary["travellers"] == summary["spawned"] > 0
-    assert not multiprocessing.active_children()  # the forked e-car worker is gone
+    assert not multiprocessing.active_children()  # the forked table worker is gone
     return summary, rows
 
 
@@ -210,3 +210,29 @@ def test_a_decision_point_the_plugin_misses_ends_in_one_failed_record(tmp_path, 
     assert row["status"] == "failed" and row["reason"] == "left SUMO while walking to a pickup hub"
     assert WAIT_S <= float(row["end_s"]) <= WAIT_S + 30  # a 5 m walk, then the wait runs out
     assert summary["pickups"] == 0 and summary["outcome"] == "completed"
+
+
+def test_a_table_worker_killed_mid_run_changes_nothing_in_the_ledger(tmp_path):
+    """The worker only grows tables ahead: killed, the tables grow here (a new worker is
+    forked at the next reading), the same ones, so the ledger is the same byte for byte."""
+    router = {"algorithm": "exact", "speed_interval_s": 20}
+    calm = busy(tmp_path / "calm", router=router)
+    run(calm)
+    killed, workers = [], set()
+
+    def kill(plugin, conn):
+        pool = plugin.router._pool
+        if pool is not None:
+            workers.add(pool.proc.pid)
+        if plugin.now in (200, 610) and pool is not None:
+            os.kill(pool.proc.pid, signal.SIGKILL)
+            pool.proc.join(5)
+            killed.append(plugin.now)
+
+    sc = busy(tmp_path / "killed", router=router)
+    summary = run(sc, on_step=kill).summary
+    assert killed == [200, 610] and summary["outcome"] == "completed"
+    assert len(workers) == 3  # each kill was noticed and a new worker forked
+    for name in ("trips.csv", "hub_series.csv"):
+        assert (sc.output / name).read_bytes() == (calm.output / name).read_bytes(), name
+    assert not multiprocessing.active_children()

@@ -37,6 +37,7 @@ from .modes import VEHICLE_MODES, Mode
 from .network import Network
 from .preferences import Preferences
 from .routing import make_router
+from .routing.shortest import faster_routes
 from .scenario import HOLD, Scenario, load_scenario
 from .sumo_bridge import WAIT_S, SumoBridge
 
@@ -53,6 +54,8 @@ SPEED_LAG_S = 30.0
 #: rentals leave a hub at least this far apart: SUMO inserted two vehicles triggered at one spot
 #: in the same step on top of each other (collision at insertion, the second teleported)
 HUB_DEPARTURE_GAP_S = 3.0
+REROUTE_GAIN_S = 60.0  #: a rider under way is re-routed to save at least this ...
+REROUTE_SHARE = 0.2  #: ... and this share of the rest of its ride
 
 
 class Phase(enum.Enum):
@@ -70,6 +73,7 @@ class Rental:
     to_hub: int
     soc: float
     dock_held: bool
+    route: np.ndarray  # edge indices of the vehicle's route
     arrived: bool = False
 
 
@@ -127,6 +131,9 @@ class EhubPlugin(traci.step.StepListener):
         self.walk_only = {p.name: dataclasses.replace(p.prefs, banned=frozenset(VEHICLE_MODES))
                           for p in scenario.profiles}  # for those who give up on vehicles
         self.gave_up = 0
+        self.rerouted = 0  #: rides given a faster route on the way
+        self._free_time = {m: self.net.edge_time_s(m, np.full(self.net.n_edges, np.nan))
+                           for m in VEHICLE_MODES}  # each mode's edge times at free flow
         if demand is None:
             built = travellers(scenario, self.net)
             demand = built.travellers
@@ -199,6 +206,7 @@ class EhubPlugin(traci.step.StepListener):
             if self._speeds_due is not None and now >= self._speeds_due[0]:
                 self.net.update_speeds(self._speeds_due[1])
                 self._speeds_due = None
+                self._reroute()
             if now >= self._next_speed:  # applied before the next is read
                 measured = self.net.measured_speeds(self.bridge.edge_speeds())
                 self._speeds_due = (now + min(SPEED_LAG_S, self.sc.speed_interval_s), measured)
@@ -383,7 +391,8 @@ class EhubPlugin(traci.step.StepListener):
         pid = self._pid(tr.spec.id)
         tr.rides += 1
         sumo_id = f"{pid}_r{tr.rides}"
-        tr.rental = Rental(vid, sumo_id, leg.mode, a, b, soc, dock_held)
+        tr.rental = Rental(vid, sumo_id, leg.mode, a, b, soc, dock_held,
+                           np.fromiter((self.net.edge_index[e] for e in leg.edges), np.int64))
         self.rentals[sumo_id] = tr
         self.bridge.add_vehicle(sumo_id, leg.mode, leg.edges, leg.from_pos_m, leg.to_pos_m)
         unlock = 0.0 if tr.replan_at_dock else self.net.params[leg.mode].pickup_s
@@ -403,6 +412,34 @@ class EhubPlugin(traci.step.StepListener):
         tr.token += 1
         first = unlock + leg.distance_m / cap
         self._later(tr, now + min(first, _RIDE_RECHECK_S))
+
+    def _reroute(self) -> None:
+        """Riders under way whose rest of route the new speeds made REROUTE_GAIN_S slower than
+        at free flow get a faster route to the same hub, if one gains that much (and
+        REROUTE_SHARE of the rest) within their vehicle's range, as a rider with a navigation
+        app would (SUMO's own rerouting device on the rentals made SUMO 5.5x slower)."""
+        on_net = self.bridge.vehicles()
+        with np.errstate(invalid="ignore"):  # inf - inf where a mode may not go: never ridden
+            delay = {m: self.net.edge_time_s(m) - t for m, t in self._free_time.items()}
+        rides: dict[Mode, dict[str, tuple]] = {}
+        for sumo_id, tr in self.rentals.items():
+            rental = tr.rental
+            if sumo_id not in on_net or rental.arrived \
+                    or delay[rental.mode][rental.route].sum() < REROUTE_GAIN_S:
+                continue  # the whole route's delay bounds the rest's: not worth a look
+            rest = self.bridge.rest_of_route(sumo_id)
+            if rest is None or len(rest) < 2:
+                continue
+            params = self.net.params[rental.mode]
+            slack = max(params.range_m(rental.soc) - tr.plan[0].leg.distance_m, 0.0)
+            rides.setdefault(rental.mode, {})[sumo_id] = (
+                [self.net.edge_index[e] for e in rest], slack)
+        for mode, asks in rides.items():
+            for sumo_id, path in faster_routes(self.net, mode, asks, min_gain_s=REROUTE_GAIN_S,
+                                               min_share=REROUTE_SHARE).items():
+                self.bridge.set_route(sumo_id, [self.net.edge_ids[e] for e in path])
+                self.rentals[sumo_id].rental.route = np.array(path, dtype=np.int64)
+                self.rerouted += 1
 
     def _leave_at(self, hub: int, now: float, earliest: float) -> float:
         """The first time from ``earliest`` a rental may leave ``hub``: HUB_DEPARTURE_GAP_S
@@ -566,6 +603,7 @@ class EhubPlugin(traci.step.StepListener):
         counters = {
             "stockouts": c.total("stockouts"),
             "walked_after_stockouts": self.gave_up,
+            "rerouted_on_the_way": self.rerouted,
             "low_soc_replans": c.total("low_soc"),
             "full_dock_events": c.total("full_docks"),
             "pickups": c.total("pickups"),

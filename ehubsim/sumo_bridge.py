@@ -239,6 +239,23 @@ class SumoBridge:
         self.conn.vehicle.add(vid, route, typeID=self.vtype[mode], depart="triggered",
                               departPos=f"{depart_pos:.3f}", arrivalPos=f"{arrival_pos:.3f}")
 
+    def vehicles(self) -> set[str]:
+        """The vehicles on the network now (inserted, not yet arrived)."""
+        return set(self.conn.vehicle.getIDList())
+
+    def rest_of_route(self, vid: str) -> list[str] | None:
+        """A driving vehicle's route from its current edge on; None on a junction or while
+        teleporting (no current normal edge)."""
+        road = self.conn.vehicle.getRoadID(vid)
+        if not road or road.startswith(":"):
+            return None
+        return list(self.conn.vehicle.getRoute(vid))[self.conn.vehicle.getRouteIndex(vid):]
+
+    def set_route(self, vid: str, edges) -> None:
+        """Give a driving vehicle a new route from its current edge (same last edge: its
+        rider's driving stage ends there)."""
+        self.conn.vehicle.setRoute(vid, list(edges))
+
     def remove_person(self, pid: str) -> None:
         if pid in self.conn.person.getIDList():
             self.conn.person.remove(pid)

@@ -176,6 +176,23 @@ def test_rentals_leave_a_hub_apart_even_when_their_riders_unlock_together(tmp_pa
     assert all(b - a >= HUB_DEPARTURE_GAP_S for a, b in itertools.pairwise(times))
 
 
+def test_a_rider_is_rerouted_round_a_jam_measured_ahead_of_it(tmp_path, monkeypatch):
+    import ehubsim.sumo_bridge as bridge
+
+    sc = scenario(tmp_path, hubs=[HUB_A, HUB_B], trips=TWO_RIDERS[:1], profiles=[BIKES_ONLY],
+                  router={"algorithm": "exact", "speed_interval_s": 10})
+    real = bridge.SumoBridge.edge_speeds
+    jammed = lambda self: {**real(self), **({"x20": 0.0} if self.time() >= 40 else {})}  # noqa: E731
+    monkeypatch.setattr(bridge.SumoBridge, "edge_speeds", jammed)
+    summary = run(sc, on_step=checked).summary
+    assert summary["completed"] == 1 and summary["rerouted_on_the_way"] == 1
+    row = next(iter(ledger(sc).values()))
+    planned = json.loads(row["planned_legs"])[1]
+    assert planned["mode"] == "ebike" and "x20" in planned["edges"]  # planned before the jam
+    ride = json.loads(row["realised_legs"])[1]
+    assert ride["distance_m"] > planned["distance_m"] + 100  # SUMO drove the detour
+
+
 def test_charge_too_low_for_the_planned_leg_replans(tmp_path):
     a = dict(HUB_A, modes={"ebike": {"vehicles": 2, "docks": 2, "soc": [0.9, 0.055]}})
     b = dict(HUB_B, modes={"ebike": {"vehicles": 0, "docks": 3}})

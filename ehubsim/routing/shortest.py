@@ -8,6 +8,7 @@ from concurrent.futures import ThreadPoolExecutor
 
 import numpy as np
 import scipy.sparse as sp
+from scipy.sparse.csgraph import dijkstra
 
 from .._kernels import dijkstra_rows
 
@@ -41,3 +42,42 @@ def shortest_rows(graph: sp.csr_matrix, sources, pred: np.ndarray | None = None
         with ThreadPoolExecutor(len(parts)) as pool:
             list(pool.map(part, parts))
     return dist, pred
+
+
+def faster_routes(net, mode, rides, *, min_gain_s: float, min_share: float) -> dict:
+    """Routes, under the network's current speeds, that beat the rest of rides under way.
+
+    ``rides`` maps a key to (remaining edges, first the current one; slack m: how much longer the
+    rest may get, by range). A ride whose rest is at least ``min_gain_s`` slower than at free
+    flow is looked at; it gets a new route (same last edge, current edge first) when that is
+    faster by ``min_gain_s`` and by ``min_share`` of the rest, and no longer than it plus the
+    slack. One Dijkstra per destination, on the reversed graph. Returns key -> edge indices."""
+    graph, length = net.ride_graph(mode), net.ride_length_graph(mode)
+    free = net.arc_times(mode, np.full(net.n_edges, np.nan))
+    slow: dict[int, list] = {}
+    for key, (edges, slack) in rides.items():
+        if len(edges) < 2:
+            continue
+        arcs = net.arc_positions(mode, edges)
+        rest = float(graph.data[arcs].sum())
+        if rest - float(free[arcs].sum()) >= min_gain_s:
+            slow.setdefault(int(edges[-1]), []).append(
+                (key, edges, rest, float(length.data[arcs].sum()) + slack))
+    out = {}
+    if not slow:
+        return out
+    back = graph.T.tocsr()  # e -> its predecessors, same weights: a tree toward a destination
+    for target, asks in slow.items():
+        wanted = [min(rest - min_gain_s, rest * (1 - min_share)) for _, _, rest, _ in asks]
+        # bounded by the slowest acceptable answer: the search stops well short of the net
+        dist, nxt = dijkstra(back, indices=target, limit=max(wanted), return_predecessors=True)
+        for (key, edges, _, budget), want in zip(asks, wanted, strict=True):
+            e = int(edges[0])
+            if not dist[e] <= want:
+                continue
+            path = [e]
+            while path[-1] != target:
+                path.append(int(nxt[path[-1]]))
+            if float(length.data[net.arc_positions(mode, path)].sum()) <= budget:
+                out[key] = path
+    return out

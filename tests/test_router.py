@@ -277,3 +277,24 @@ def test_tables_grown_in_the_worker_equal_the_ones_grown_here(grid_net, monkeypa
     finally:
         there.close()
         grid_net.reset_speeds()
+
+
+def test_faster_routes_for_rides_under_way_respect_gain_and_range(range_net):
+    from ehubsim.routing.shortest import faster_routes
+
+    idx = range_net.edge_index
+    fast = [idx[e] for e in ("e0", "d1", "d2", "e2")]  # the 2.2 km detour at speed
+    slow = [idx[e] for e in ("e0", "e1", "e2")]  # the 1.2 km slow street
+    ask = dict(min_gain_s=60.0, min_share=0.2)
+    try:
+        assert faster_routes(range_net, BIKE, {"a": (fast, 0.0)}, **ask) == {}  # free flow
+        range_net.update_speeds({"d2": 0.0})
+        assert faster_routes(range_net, BIKE, {"a": (fast, 0.0)}, **ask) == {"a": slow}
+        range_net.reset_speeds()
+        range_net.update_speeds({"e1": 0.0})  # now the slow street jams: the detour is longer
+        assert faster_routes(range_net, BIKE, {"b": (slow, 0.0)}, **ask) == {}  # out of range
+        assert faster_routes(range_net, BIKE, {"b": (slow, 5000.0)}, **ask) == {"b": fast}
+        assert faster_routes(range_net, BIKE, {"b": (slow, 5000.0)}, min_gain_s=1e5,
+                             min_share=0.2) == {}  # not worth it
+    finally:
+        range_net.reset_speeds()

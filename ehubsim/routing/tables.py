@@ -487,7 +487,7 @@ class HubTables:
         jobs = [(mode, table.rows, net.arc_times(mode, measured), net.edge_time_s(mode, measured))
                 for mode, table in self.ride.items()]
         if not self._pool.submit(jobs):
-            self.close()  # the worker is gone: grow them here from now on
+            self.close()  # the worker is gone: these grow here, the next reading forks anew
             return
         self._asked = {mode: (rows, arc_w) for mode, rows, arc_w, _ in jobs}
         self._awaiting = True

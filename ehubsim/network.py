@@ -101,6 +101,7 @@ class Network:
         self._free = {m: np.minimum(self.lane_speed_mps[m], self.params[m].speed_mps)
                       for m in VEHICLE_MODES}
         self.speed_version = 0
+        self._free_time: dict[Mode, np.ndarray] = {}  # edge times at free flow, per mode
         self._graphs = {m: self._edge_graph(m) for m in VEHICLE_MODES}
         self._length_graphs = {m: self._edge_graph(m, length=True) for m in VEHICLE_MODES}
         self.main_component = self._components()
@@ -134,6 +135,15 @@ class Network:
         speed = self.ride_speed_mps(mode, measured)
         with np.errstate(divide="ignore"):
             return np.where(speed > 0, self.length_m / np.where(speed > 0, speed, 1.0), np.inf)
+
+    def delay_s(self, mode: Mode) -> np.ndarray:
+        """Seconds each edge takes by ``mode`` now beyond its free-flow time (0 where the mode
+        may not go): what the live speeds add."""
+        free = self._free_time.get(mode)
+        if free is None:
+            free = self._free_time[mode] = self.edge_time_s(mode, np.full(self.n_edges, np.nan))
+        now = self.edge_time_s(mode)
+        return np.where(self.allows[mode], now - np.where(self.allows[mode], free, 0.0), 0.0)
 
     def arc_times(self, mode: Mode, measured: np.ndarray | None = None) -> np.ndarray:
         """A ride graph's arc times (s, in its data order) under ``measured`` speeds

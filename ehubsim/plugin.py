@@ -132,8 +132,6 @@ class EhubPlugin(traci.step.StepListener):
                           for p in scenario.profiles}  # for those who give up on vehicles
         self.gave_up = 0
         self.rerouted = 0  #: rides given a faster route on the way
-        self._free_time = {m: self.net.edge_time_s(m, np.full(self.net.n_edges, np.nan))
-                           for m in VEHICLE_MODES}  # each mode's edge times at free flow
         if demand is None:
             built = travellers(scenario, self.net)
             demand = built.travellers
@@ -419,8 +417,7 @@ class EhubPlugin(traci.step.StepListener):
         REROUTE_SHARE of the rest) within their vehicle's range, as a rider with a navigation
         app would (SUMO's own rerouting device on the rentals made SUMO 5.5x slower)."""
         on_net = self.bridge.vehicles()
-        with np.errstate(invalid="ignore"):  # inf - inf where a mode may not go: never ridden
-            delay = {m: self.net.edge_time_s(m) - t for m, t in self._free_time.items()}
+        delay = {m: self.net.delay_s(m) for m in VEHICLE_MODES}
         rides: dict[Mode, dict[str, tuple]] = {}
         for sumo_id, tr in self.rentals.items():
             rental = tr.rental
@@ -435,7 +432,8 @@ class EhubPlugin(traci.step.StepListener):
             rides.setdefault(rental.mode, {})[sumo_id] = (
                 [self.net.edge_index[e] for e in rest], slack)
         for mode, asks in rides.items():
-            for sumo_id, path in faster_routes(self.net, mode, asks, min_gain_s=REROUTE_GAIN_S,
+            for sumo_id, path in faster_routes(self.net, mode, asks, delay[mode],
+                                               min_gain_s=REROUTE_GAIN_S,
                                                min_share=REROUTE_SHARE).items():
                 self.bridge.set_route(sumo_id, [self.net.edge_ids[e] for e in path])
                 self.rentals[sumo_id].rental.route = np.array(path, dtype=np.int64)

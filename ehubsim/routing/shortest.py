@@ -44,25 +44,25 @@ def shortest_rows(graph: sp.csr_matrix, sources, pred: np.ndarray | None = None
     return dist, pred
 
 
-def faster_routes(net, mode, rides, *, min_gain_s: float, min_share: float) -> dict:
+def faster_routes(net, mode, rides, delay=None, *, min_gain_s: float, min_share: float) -> dict:
     """Routes, under the network's current speeds, that beat the rest of rides under way.
 
     ``rides`` maps a key to (remaining edges, first the current one; slack m: how much longer the
-    rest may get, by range). A ride whose rest is at least ``min_gain_s`` slower than at free
-    flow is looked at; it gets a new route (same last edge, current edge first) when that is
-    faster by ``min_gain_s`` and by ``min_share`` of the rest, and no longer than it plus the
-    slack. One Dijkstra per destination, on the reversed graph. Returns key -> edge indices."""
+    rest may get, by range); ``delay`` is :meth:`Network.delay_s` (computed if not given). A ride
+    whose rest is at least ``min_gain_s`` slower than at free flow is looked at; it gets a new
+    route (same last edge, current edge first) when that is faster by ``min_gain_s`` and by
+    ``min_share`` of the rest, and no longer than it plus the slack. One Dijkstra per
+    destination, on the reversed graph. Returns key -> edge indices."""
     graph, length = net.ride_graph(mode), net.ride_length_graph(mode)
-    free = net.arc_times(mode, np.full(net.n_edges, np.nan))
+    delay = net.delay_s(mode) if delay is None else delay
     slow: dict[int, list] = {}
     for key, (edges, slack) in rides.items():
-        if len(edges) < 2:
-            continue
+        if len(edges) < 2 or float(delay[edges[1:]].sum()) < min_gain_s:
+            continue  # an arc's time is its target edge's and a fixed junction crossing
         arcs = net.arc_positions(mode, edges)
         rest = float(graph.data[arcs].sum())
-        if rest - float(free[arcs].sum()) >= min_gain_s:
-            slow.setdefault(int(edges[-1]), []).append(
-                (key, edges, rest, float(length.data[arcs].sum()) + slack))
+        slow.setdefault(int(edges[-1]), []).append(
+            (key, edges, rest, float(length.data[arcs].sum()) + slack))
     out = {}
     if not slow:
         return out

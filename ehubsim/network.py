@@ -380,16 +380,24 @@ def _turn_penalty_s(direction: str, state: str, signalised: bool) -> float:
     return 0.0 if signalised or state.isupper() else MINOR_LINK_PENALTY_S
 
 
-def _via(net, conn, cap_mps: float) -> tuple[float, float]:
+def _via(net, conn, vclass: str, cap_mps: float) -> tuple[float, float] | None:
     """(metres, seconds) along a connection's internal lanes, each driven at its speed limit
     or the mode's top speed (an internal junction splits them into a chain), plus SUMO's own
     routing penalties: 5 s for a turnaround, 1.5 s for a minor link without a traffic light
-    (sumo's --weights.turnaround-penalty and --weights.minor-penalty defaults)."""
+    (sumo's --weights.turnaround-penalty and --weights.minor-penalty defaults). None where
+    ``vclass`` may not take it: SUMO checks the from- and to-lane, the connection's own
+    ``allow``/``disallow`` (netconvert writes them, e.g. at joined junctions) and every
+    internal lane."""
+    if not (conn.allows(vclass) and conn.getFromLane().allows(vclass)
+            and conn.getToLane().allows(vclass)):
+        return None
     metres = 0.0
     secs = _turn_penalty_s(conn.getDirection(), conn.getState(), bool(conn.getTLSID()))
     via = conn.getViaLaneID()
     while via:
         lane = net.getLane(via)
+        if not lane.allows(vclass):
+            return None
         metres += lane.getLength()
         secs += lane.getLength() / min(lane.getSpeed(), cap_mps)
         nxt = lane.getOutgoing()
@@ -399,7 +407,7 @@ def _via(net, conn, cap_mps: float) -> tuple[float, float]:
 
 
 # ------------------------------------------------------------------ topology and its cache
-CACHE_VERSION = 1  #: bump when the topology's arrays change meaning
+CACHE_VERSION = 2  #: bump when the topology's arrays change meaning
 
 
 def load_topology(path: Path, params: Mapping[Mode, ModeParams], *, cache: bool = True) -> dict:
@@ -494,8 +502,7 @@ def _parse(path: Path, params: Mapping[Mode, ModeParams]) -> dict:
                 j = edge_index.get(to_edge.getID())
                 if j is None or not allow[j]:
                     continue
-                vias = [_via(net, c, cap) for c in conns
-                        if c.getFromLane().allows(vclass) and c.getToLane().allows(vclass)]
+                vias = [v for c in conns if (v := _via(net, c, vclass, cap)) is not None]
                 if vias:
                     pairs[(i, j)] = min(vias)
         keys = sorted(pairs)

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import csv
 import statistics
+import subprocess
 from pathlib import Path
 
 import numpy as np
@@ -93,3 +94,37 @@ def test_od_lonlat_rows_snap_and_bad_files_fail(tmp_path, grid_net, range_net):
     island.write_text("id,from_edge,to_edge,from_pos\n1,e0,z,\n2,e0,e2,9999\n")
     rows = read_od(island, range_net)
     assert "not connected" in rows[0].reason and "beyond" in rows[1].reason
+
+
+def test_a_connection_closed_to_cars_is_no_car_arc_as_in_sumo(tmp_path):
+    """netconvert writes a connection's own permissions (a joined junction of the Dublin
+    streets has turns for bikes only): the car graph must leave such a connection out, as
+    SUMO's router does, or SUMO refuses the car's route."""
+    import libsumo
+    import sumolib
+
+    (tmp_path / "n.nod.xml").write_text(
+        '<nodes><node id="A" x="0" y="0"/><node id="B" x="100" y="0"/>'
+        '<node id="C" x="200" y="0"/></nodes>')
+    road = 'numLanes="1" speed="13.9" allow="passenger bicycle scooter" sidewalkWidth="2"'
+    (tmp_path / "n.edg.xml").write_text(
+        f'<edges><edge id="a" from="A" to="B" {road}/><edge id="b" from="B" to="C" {road}/>'
+        '</edges>')
+    (tmp_path / "n.con.xml").write_text(
+        '<connections><connection from="a" to="b" fromLane="1" toLane="1" '
+        'allow="bicycle scooter"/></connections>')
+    out = tmp_path / "n.net.xml"
+    subprocess.run([sumolib.checkBinary("netconvert"), "-n", "n.nod.xml", "-e", "n.edg.xml",
+                    "-x", "n.con.xml", "-o", out.name, "--no-warnings"], cwd=tmp_path,
+                   check=True, capture_output=True)
+    net = ehubsim.Network(out)
+    a, b = net.edge_index["a"], net.edge_index["b"]
+    assert net.ride_graph(Mode.EBIKE)[a, b] > 0 and net.ride_graph(Mode.ESCOOTER)[a, b] > 0
+    assert net.ride_graph(Mode.ECAR)[a, b] == 0
+    libsumo.start([sumolib.checkBinary("sumo"), "-n", str(out), "--no-step-log"])
+    try:
+        assert list(libsumo.simulation.findRoute("a", "b", vType="DEFAULT_BIKETYPE").edges) \
+            == ["a", "b"]
+        assert not libsumo.simulation.findRoute("a", "b", vType="DEFAULT_VEHTYPE").edges
+    finally:
+        libsumo.close()

@@ -7,7 +7,10 @@ own stepping time is the figure the target is set on), routings per second, and 
 realised travel times. Both times are measured in the same process and the same run.
 ``--traci`` runs the same scenario over libsumo and then over traci in the same process and
 prints the ratio of their loop wall times (target: traci within 2x of libsumo). ``--end`` cuts
-the run short (simulated seconds).
+the run short (simulated seconds). ``--no-teleport`` turns SUMO's teleporting off
+(``--time-to-teleport -1``) and prints the longest time any vehicle stood still (sampled every
+10 s): SUMO teleports a vehicle that stood 300 s, so with teleports on a gridlock looks like
+slow traffic; with them off it shows as a standstill that grows to the end of the run.
 """
 
 from __future__ import annotations
@@ -28,9 +31,33 @@ ROOT = Path(__file__).resolve().parent.parent
 DEFAULT = ROOT / "sumo_scenarios" / "dublin_cc" / "scenario.yaml"
 
 
-def one(scenario, conn, label: str) -> dict:
+class Standstill:
+    """Every STEP_S, the longest any vehicle has stood still (SUMO's waiting time: it resets
+    when the vehicle moves) and how many have stood 300 s or more."""
+
+    STEP_S = 10
+
+    def __init__(self):
+        self.longest, self.where, self.over_300 = 0.0, "", 0
+
+    def __call__(self, plugin, conn) -> None:
+        if conn.simulation.getTime() % self.STEP_S:
+            return
+        waits = [(conn.vehicle.getWaitingTime(v), v) for v in conn.vehicle.getIDList()]
+        self.over_300 = sum(w >= 300 for w, _ in waits)
+        if waits and max(waits)[0] > self.longest:
+            self.longest, vid = max(waits)
+            self.where = f"{vid} on {conn.vehicle.getLaneID(vid)}"
+
+
+def one(scenario, conn, label: str, no_teleport: bool = False) -> dict:
+    watch = None
+    if no_teleport:
+        watch = Standstill()
+        scenario = dataclasses.replace(
+            scenario, sumo_args=(*scenario.sumo_args, "--time-to-teleport", "-1"))
     t = time.perf_counter()
-    s = run(scenario, conn=conn).summary
+    s = run(scenario, conn=conn, on_step=watch).summary
     wall = time.perf_counter() - t
     sumo, plugin = s["sumo_step_s"], s["plugin_s"]
     router = s["router_ms"]
@@ -53,6 +80,10 @@ def one(scenario, conn, label: str) -> dict:
           f"{s['walked_after_stockouts']} travellers gave up on vehicles and walked the rest")
     combos = ", ".join(f"{c} {v['share']:.1%}" for c, v in s["mode_combinations"].items())
     print(f"[{label}] journeys: {combos}")
+    if watch is not None:
+        print(f"[{label}] teleporting off: the longest any vehicle stood still was "
+              f"{watch.longest:.0f} s ({watch.where}); {watch.over_300} vehicles had stood "
+              f"300 s or more at the end")
     return s
 
 
@@ -64,6 +95,8 @@ def main(argv=None) -> int:
     ap.add_argument("--demand-scale", type=float, metavar="X",
                     help="then the same scenario with every demand rate times X (10: ten "
                     "times the travellers), beside the default")
+    ap.add_argument("--no-teleport", action="store_true",
+                    help="SUMO's teleporting off; print the longest standstill")
     args = ap.parse_args(argv)
     scenario = load_scenario(args.scenario)
     with tempfile.TemporaryDirectory() as tmp:
@@ -71,19 +104,19 @@ def main(argv=None) -> int:
             scenario = dataclasses.replace(scenario, end_s=args.end)
         if args.demand_scale:
             scenario = dataclasses.replace(scenario, output=Path(tmp) / "default")
-            a = one(scenario, libsumo, "default")
+            a = one(scenario, libsumo, "default", args.no_teleport)
             big = dataclasses.replace(
                 scenario, output=Path(tmp) / "scaled",
                 rates=tuple(dataclasses.replace(r, per_hour=r.per_hour * args.demand_scale)
                             for r in scenario.rates))
-            b = one(big, libsumo, f"demand x{args.demand_scale:g}")
+            b = one(big, libsumo, f"demand x{args.demand_scale:g}", args.no_teleport)
             print(f"demand x{args.demand_scale:g}: {b['travellers']} travellers against "
                   f"{a['travellers']}; plugin share {b['plugin_s'] / b['sumo_step_s']:.1%} "
                   f"against {a['plugin_s'] / a['sumo_step_s']:.1%} (target <= 20 %)")
             return 0
         if args.traci:
             scenario = dataclasses.replace(scenario, output=Path(tmp) / "libsumo")
-        a = one(scenario, libsumo, "libsumo")
+        a = one(scenario, libsumo, "libsumo", args.no_teleport)
         if args.traci:
             b = one(dataclasses.replace(scenario, output=Path(tmp) / "traci"), traci, "traci")
             same = (Path(tmp) / "libsumo" / "trips.csv").read_bytes() == \

@@ -36,9 +36,6 @@ STREET = "passenger taxi bus delivery emergency bicycle scooter"
 NO_CARS = "bicycle scooter"
 SHARED = "pedestrian bicycle scooter"
 
-#: edges shorter than this (m, as built) are too short to change lanes on
-SHORT_EDGE_M = 2.0
-
 NETCONVERT_OPTIONS = ["--proj.utm", "--geometry.remove", "false", "--no-warnings",
                       "--output.street-names", "--output.original-names",
                       "--offset.disable-normalization", "false"]
@@ -128,14 +125,9 @@ def build_net(csv_path: str | Path, out: str | Path) -> Path:
         plain_out = Path(tmp, "net.net.xml")
         import sumolib  # netconvert found the way sumolib finds it (SUMO_HOME, the wheel)
 
-        cmd = [sumolib.checkBinary("netconvert"), "-n", str(nod), "-e", str(edg),
-               "-o", str(plain_out), *NETCONVERT_OPTIONS]
-        subprocess.run(cmd, check=True, capture_output=True, text=True)
-        fix = lane_dead_end_connections(plain_out)
-        if fix:  # the same build again, with every lane of those edges connected
-            con = Path(tmp, "osm.con.xml")
-            con.write_text(fix)
-            subprocess.run([*cmd, "-x", str(con)], check=True, capture_output=True, text=True)
+        subprocess.run([sumolib.checkBinary("netconvert"), "-n", str(nod), "-e", str(edg),
+                        "-o", str(plain_out),
+                        *NETCONVERT_OPTIONS], check=True, capture_output=True, text=True)
         text = strip_header(plain_out.read_text())
     out.parent.mkdir(parents=True, exist_ok=True)
     if out.suffix == ".gz":
@@ -145,48 +137,6 @@ def build_net(csv_path: str | Path, out: str | Path) -> Path:
     else:
         out.write_text(text)
     return out
-
-
-def lane_dead_end_connections(net_path: Path) -> str:
-    """A connections file (plain XML) that joins every vehicle lane of each edge shorter than
-    SHORT_EDGE_M to every edge that one of its lanes leads to; "" if none is missing.
-
-    Junctions a few metres apart leave edges of under a metre between them (Leeson Street
-    Upper at the Grand Canal: 0.2 m, three lanes), and a vehicle cannot change lanes on one:
-    the lane it enters on decides where it may leave. netconvert connects the canal cycle
-    path to lane 1 and Adelaide Road only from lane 2, so a bike routed that way (by SUMO's
-    router as by ours: both route on edges) stood at the end of lane 1 until SUMO teleported
-    it, and the cycle path behind it jammed. On such an edge any lane may now take any exit.
-    The file holds all of those edges' connections (the kept ones too), so that netconvert
-    builds them as given."""
-    import sumolib
-
-    net = sumolib.net.readNet(str(net_path), withPedestrianConnections=True)
-    rows = []
-    for f in net.getEdges():
-        if f.getLength() >= SHORT_EDGE_M:
-            continue
-        lanes = [ln for ln in f.getLanes() if not _foot_only(ln)]
-        outgoing = sorted(f.getOutgoing().items(), key=lambda kv: kv[0].getID())
-        have = {(c.getFromLane().getIndex(), g.getID()) for g, cs in outgoing for c in cs}
-        missing = [(ln, g, cs) for g, cs in outgoing for ln in lanes
-                   if (ln.getIndex(), g.getID()) not in have
-                   and any(not _foot_only(c.getFromLane()) for c in cs)]
-        if len(lanes) < 2 or not missing:
-            continue
-        conns = [(c.getFromLane().getIndex(), g.getID(), c.getToLane().getIndex())
-                 for g, cs in outgoing for c in cs]
-        for ln, g, cs in missing:  # to the lane that the nearest connected lane reaches
-            near = min((c for c in cs if not _foot_only(c.getFromLane())),
-                       key=lambda c: abs(c.getFromLane().getIndex() - ln.getIndex()))
-            conns.append((ln.getIndex(), g.getID(), near.getToLane().getIndex()))
-        rows += [f'  <connection from="{f.getID()}" to="{g}" fromLane="{i}" toLane="{j}"/>'
-                 for i, g, j in sorted(conns)]
-    return "<connections>\n" + "\n".join(rows) + "\n</connections>\n" if rows else ""
-
-
-def _foot_only(lane) -> bool:
-    return lane.allows("pedestrian") and not (lane.allows("bicycle") or lane.allows("passenger"))
 
 
 def strip_header(text: str) -> str:

@@ -13,7 +13,7 @@ from scipy.sparse.csgraph import dijkstra
 from ehubsim.hubs import load_layout
 from ehubsim.modes import Mode
 from ehubsim.network import Network
-from ehubsim.osm_edges import build_net, lane_dead_end_connections
+from ehubsim.osm_edges import build_net
 
 from .conftest import ROOT
 
@@ -99,10 +99,3 @@ def test_rebuilding_the_net_reproduces_the_committed_file(tmp_path):
     out = build_net(DATA / "dcc_osm_edges.csv", tmp_path / "dcc.net.xml.gz")
     assert out.read_bytes() == (DUBLIN / "dcc.net.xml.gz").read_bytes()
     assert gzip.decompress(out.read_bytes()).startswith(b"<?xml")
-
-
-def test_no_lane_of_an_edge_too_short_to_change_lanes_on_is_a_dead_end():
-    # built without the fix, 144 such edges had 271 lanes without a way to an exit that
-    # another lane had (the canal cycle path at Leeson Street among them): none is left
-    assert lane_dead_end_connections(DUBLIN / "dcc.net.xml.gz") == ""
-

@@ -3,9 +3,10 @@
 Two kinds of graph, chosen so that every planned leg is one SUMO accepts:
 
 * Vehicle modes ride on an *edge graph*: nodes are SUMO edges, arcs are SUMO connections whose
-  from-lane and to-lane both allow the mode's vClass. The weight of an arc e -> e' is the time to
-  cross the junction on the connection's internal lanes (the shortest such connection, with
-  SUMO's own routing penalties for turnarounds and minor links) and then traverse e'. A
+  from-lane, to-lane, own permissions and internal lanes allow the mode's vClass. The weight
+  of an arc e -> e' is the time to cross the junction on the connection's internal lanes (the
+  shortest such connection, with SUMO's own routing penalties for turnarounds and minor
+  links) and then traverse e'. A
   shortest path from e_a to e_b therefore gives the time from the end of e_a to the end of e_b,
   and the edge list is a route SUMO accepts for that vClass. SUMO vehicles drive the internal
   lanes at their own speed limits (netconvert lowers them for turns); with them, a ride's

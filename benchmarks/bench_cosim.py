@@ -45,9 +45,9 @@ class Standstill:
             return
         waits = [(conn.vehicle.getWaitingTime(v), v) for v in conn.vehicle.getIDList()]
         self.over_300 = sum(w >= 300 for w, _ in waits)
-        if waits and max(waits)[0] > self.longest:
-            self.longest, vid = max(waits)
-            self.where = f"{vid} on {conn.vehicle.getLaneID(vid)}"
+        wait, vid = max(waits, default=(0.0, ""))
+        if wait > self.longest:
+            self.longest, self.where = wait, f"{vid} on {conn.vehicle.getLaneID(vid)}"
 
 
 def one(scenario, conn, label: str, no_teleport: bool = False) -> dict:

@@ -97,9 +97,9 @@ def test_od_lonlat_rows_snap_and_bad_files_fail(tmp_path, grid_net, range_net):
 
 
 def test_a_connection_closed_to_cars_is_no_car_arc_as_in_sumo(tmp_path):
-    """netconvert writes a connection's own permissions (a joined junction of the Dublin
-    streets has turns for bikes only): the car graph must leave such a connection out, as
-    SUMO's router does, or SUMO refuses the car's route."""
+    """netconvert writes a connection's own permissions (Dublin built with --junctions.join
+    has turns for bikes only): the car graph must leave such a connection out, as SUMO's
+    router does, or SUMO refuses the car's route."""
     import libsumo
     import sumolib
 

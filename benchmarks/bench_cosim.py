@@ -118,7 +118,8 @@ def main(argv=None) -> int:
             scenario = dataclasses.replace(scenario, output=Path(tmp) / "libsumo")
         a = one(scenario, libsumo, "libsumo", args.no_teleport)
         if args.traci:
-            b = one(dataclasses.replace(scenario, output=Path(tmp) / "traci"), traci, "traci")
+            b = one(dataclasses.replace(scenario, output=Path(tmp) / "traci"), traci, "traci",
+                    args.no_teleport)
             same = (Path(tmp) / "libsumo" / "trips.csv").read_bytes() == \
                 (Path(tmp) / "traci" / "trips.csv").read_bytes()
             print(f"traci / libsumo loop wall time: {b['wall_s'] / a['wall_s']:.2f}x "

@@ -1,6 +1,7 @@
 """Closed-loop benchmark: the Dublin City Centre scenario (one hour of demand, background traffic).
 
-    python benchmarks/bench_cosim.py [SCENARIO.yaml] [--traci] [--end S]
+    python benchmarks/bench_cosim.py [SCENARIO.yaml] [--traci] [--end S] [--demand-scale X]
+        [--no-teleport] [--mesosim]
 
 Prints the wall time split into SUMO stepping and plugin work (the plugin's share of SUMO's
 own stepping time is the figure the target is set on), routings per second, and planned versus
@@ -11,6 +12,7 @@ the run short (simulated seconds). ``--no-teleport`` turns SUMO's teleporting of
 (``--time-to-teleport -1``) and prints the longest time any vehicle stood still (sampled every
 10 s): SUMO teleports a vehicle that stood 300 s, so with teleports on a gridlock looks like
 slow traffic; with them off it shows as a standstill that grows to the end of the run.
+``--mesosim`` runs SUMO's mesoscopic (queue) model instead of the microscopic one, every run.
 """
 
 from __future__ import annotations
@@ -97,8 +99,13 @@ def main(argv=None) -> int:
                     "times the travellers), beside the default")
     ap.add_argument("--no-teleport", action="store_true",
                     help="SUMO's teleporting off; print the longest standstill")
+    ap.add_argument("--mesosim", action="store_true",
+                    help="SUMO's mesoscopic model (edge queues) in every run")
     args = ap.parse_args(argv)
     scenario = load_scenario(args.scenario)
+    if args.mesosim:
+        scenario = dataclasses.replace(scenario,
+                                       sumo_args=(*scenario.sumo_args, "--mesosim", "true"))
     with tempfile.TemporaryDirectory() as tmp:
         if args.end:
             scenario = dataclasses.replace(scenario, end_s=args.end)

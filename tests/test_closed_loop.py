@@ -430,3 +430,19 @@ def test_vehicles_ridden_at_the_end_are_in_use_not_lost_and_their_energy_counts(
     assert rode["ebike"]["travellers"] == 2 and rode["ecar"]["travellers"] == 0
     assert s["mode_combinations"] == {"walk + ebike": {"travellers": 2, "share": 1.0}}
     assert s["energy_used_wh"]["ebike"] > 0
+
+
+def test_the_mesoscopic_model_runs_the_same_loop(tmp_path):
+    """SUMO's queue model (--mesosim) moves vehicles edge queue by edge queue: riders still
+    ride, dock and walk on, and every record closes (the Dublin run at ten times the demand
+    uses it: no gridlock, 20x less stepping)."""
+    sc = scenario(tmp_path, sumo={"config": str(SCEN / "grid.sumocfg"),
+                                  "args": ["--mesosim", "true"]})
+    summary = run(sc, on_step=checked).summary
+    rows = ledger(sc)
+    assert set(rows) == expected_ids(sc) and summary["completed"] == 4
+    assert summary["pickups"] == summary["dropoffs"] > 0 and summary["teleported"] == 0
+    rides = [leg for r in rows.values() for leg in json.loads(r["realised_legs"])
+             if leg["mode"] != "walk"]
+    assert rides and all(leg["end_s"] > leg["start_s"] and leg["distance_m"] > 0
+                         for leg in rides)

@@ -37,7 +37,7 @@ from .modes import VEHICLE_MODES, Mode
 from .network import Network
 from .preferences import Preferences
 from .routing import make_router
-from .routing.shortest import faster_routes
+from .routing.shortest import faster_routes, route_via_exits
 from .scenario import HOLD, Scenario, load_scenario
 from .sumo_bridge import WAIT_S, SumoBridge
 
@@ -56,6 +56,12 @@ SPEED_LAG_S = 30.0
 HUB_DEPARTURE_GAP_S = 3.0
 REROUTE_GAIN_S = 60.0  #: a rider under way is re-routed to save at least this ...
 REROUTE_SHARE = 0.2  #: ... and this share of the rest of its ride
+#: every LANE_END_CHECK_S, a rental that has stood LANE_END_WAIT_S at the end of a lane that does
+#: not lead on along its route (a lane change it found no gap for) is given a route on from
+#: the lane: at ten times the Dublin demand, bikes stood for good on the 0.2 m Leeson Street
+#: Upper edge, whose lane they came in on does not lead to Adelaide Road
+LANE_END_CHECK_S = 10.0
+LANE_END_WAIT_S = 30.0
 
 
 class Phase(enum.Enum):
@@ -132,6 +138,8 @@ class EhubPlugin(traci.step.StepListener):
                           for p in scenario.profiles}  # for those who give up on vehicles
         self.gave_up = 0
         self.rerouted = 0  #: rides given a faster route on the way
+        self.lane_ends = 0  #: rides given a route on from a lane end they stood at
+        self._next_lane_check = LANE_END_CHECK_S
         if demand is None:
             built = travellers(scenario, self.net)
             demand = built.travellers
@@ -205,6 +213,9 @@ class EhubPlugin(traci.step.StepListener):
                 self.net.update_speeds(self._speeds_due[1])
                 self._speeds_due = None
                 self._reroute()
+            if now >= self._next_lane_check:
+                self._next_lane_check = now + LANE_END_CHECK_S
+                self._leave_lane_ends()
             if now >= self._next_speed:  # applied before the next is read
                 measured = self.net.measured_speeds(self.bridge.edge_speeds())
                 self._speeds_due = (now + min(SPEED_LAG_S, self.sc.speed_interval_s), measured)
@@ -439,6 +450,24 @@ class EhubPlugin(traci.step.StepListener):
                 self.rentals[sumo_id].rental.route = np.array(path, dtype=np.int64)
                 self.rerouted += 1
 
+    def _leave_lane_ends(self) -> None:
+        """Rentals standing at the end of a lane that does not lead on along their route get
+        the fastest route to the same hub that leaves through an edge their lane leads to."""
+        on_net = self.bridge.vehicles()
+        riding = [sid for sid, tr in self.rentals.items()
+                  if sid in on_net and not tr.rental.arrived]
+        if not riding:
+            return
+        index = self.net.edge_index
+        for sid, (rest, exits) in self.bridge.at_lane_ends(riding, LANE_END_WAIT_S).items():
+            rental = self.rentals[sid].rental
+            path = route_via_exits(self.net, rental.mode, [index[e] for e in rest],
+                                   [index[e] for e in exits if e in index])
+            if path is not None:
+                self.bridge.set_route(sid, [self.net.edge_ids[e] for e in path])
+                rental.route = np.array(path, dtype=np.int64)
+                self.lane_ends += 1
+
     def _leave_at(self, hub: int, now: float, earliest: float) -> float:
         """The first time from ``earliest`` a rental may leave ``hub``: HUB_DEPARTURE_GAP_S
         from every other rental's departure there (booked)."""
@@ -602,6 +631,7 @@ class EhubPlugin(traci.step.StepListener):
             "stockouts": c.total("stockouts"),
             "walked_after_stockouts": self.gave_up,
             "rerouted_on_the_way": self.rerouted,
+            "rerouted_from_lane_ends": self.lane_ends,
             "low_soc_replans": c.total("low_soc"),
             "full_dock_events": c.total("full_docks"),
             "pickups": c.total("pickups"),

@@ -251,6 +251,28 @@ class SumoBridge:
             return None
         return list(self.conn.vehicle.getRoute(vid))[self.conn.vehicle.getRouteIndex(vid):]
 
+    def at_lane_ends(self, vids, min_wait_s: float) -> dict[str, tuple[list[str], list[str]]]:
+        """Vehicles of ``vids`` that have stood ``min_wait_s`` or more on a lane none of whose
+        links leads to the next edge of their route: vid -> (rest of route from the current
+        edge, the edges the lane does lead to). SUMO holds such a vehicle at the lane's end
+        until a gap opens on a lane that leads on ("wrong lane" teleport at
+        --time-to-teleport); on a very short edge under a stream none may open. Vehicles on
+        a junction or without lanes (the mesoscopic model) are left out."""
+        v, out = self.conn.vehicle, {}
+        for vid in vids:
+            if v.getWaitingTime(vid) < min_wait_s:
+                continue
+            lane = v.getLaneID(vid)
+            if not lane or lane.startswith(":"):
+                continue
+            route, i = v.getRoute(vid), v.getRouteIndex(vid)
+            if i + 1 >= len(route):
+                continue
+            exits = sorted({link[0].rsplit("_", 1)[0] for link in self.conn.lane.getLinks(lane)})
+            if route[i + 1] not in exits:
+                out[vid] = (list(route[i:]), exits)
+        return out
+
     def set_route(self, vid: str, edges) -> None:
         """Give a driving vehicle a new route from its current edge (same last edge: its
         rider's driving stage ends there)."""

@@ -16,7 +16,13 @@ import traci
 import yaml
 
 from ehubsim.errors import ScenarioError, SimulationError
-from ehubsim.plugin import HUB_DEPARTURE_GAP_S, SPEED_LAG_S, EhubPlugin
+from ehubsim.plugin import (
+    HUB_DEPARTURE_GAP_S,
+    LANE_END_CHECK_S,
+    LANE_END_WAIT_S,
+    SPEED_LAG_S,
+    EhubPlugin,
+)
 from ehubsim.runner import run
 from ehubsim.scenario import load_scenario
 
@@ -446,3 +452,66 @@ def test_the_mesoscopic_model_runs_the_same_loop(tmp_path):
              if leg["mode"] != "walk"]
     assert rides and all(leg["end_s"] > leg["start_s"] and leg["distance_m"] > 0
                          for leg in rides)
+
+
+def lane_end_net(tmp_path) -> Path:
+    """Leeson Street at the canal, in small: the 0.2 m edge f between junctions B and C has two
+    lanes; e lands on lane 1, which leads only to h; g leaves from lane 2, which s feeds. The
+    other edges close the loop (built here by netconvert from these sources)."""
+    import sumolib
+
+    nodes = {"A": (0, 0), "B": (100, 0), "C": (106, 0), "D": (206, 0), "G": (306, 0),
+             "F": (150, 60), "H": (106, -100), "R": (150, -200), "S": (100, 100)}
+    edges = {"e": "A B 1", "f": "B C 2", "g": "C D 1", "h": "C H 1", "k": "D G 1",
+             "up": "B F 1", "down": "F D 1", "back": "G R 1", "home": "R A 1", "hr": "H R 1",
+             "s": "S B 1"}
+    road = 'speed="13.9" allow="passenger bicycle scooter pedestrian" sidewalkWidth="2"'
+    (tmp_path / "n.nod.xml").write_text("<nodes>" + "".join(
+        f'<node id="{n}" x="{x}" y="{y}"/>' for n, (x, y) in nodes.items()) + "</nodes>")
+    (tmp_path / "n.edg.xml").write_text("<edges>" + "".join(
+        f'<edge id="{e}" from="{a}" to="{b}" numLanes="{n}" {road}/>'
+        for e, (a, b, n) in ((e, v.split()) for e, v in edges.items())) + "</edges>")
+    (tmp_path / "n.con.xml").write_text("<connections>" + "".join(
+        f'<connection from="{a}" to="{b}" fromLane="{i}" toLane="{j}"/>'
+        for a, b, i, j in (("e", "f", 1, 1), ("e", "up", 1, 1), ("f", "h", 1, 1),
+                           ("f", "g", 2, 1), ("s", "f", 1, 2))) + "</connections>")
+    subprocess.run([sumolib.checkBinary("netconvert"), "-n", "n.nod.xml", "-e", "n.edg.xml",
+                    "-x", "n.con.xml", "-o", "n.net.xml", "--no-warnings"], cwd=tmp_path,
+                   check=True, capture_output=True)
+    (tmp_path / "n.sumocfg").write_text(
+        '<configuration><input><net-file value="n.net.xml"/></input>'
+        '<processing><pedestrian.model value="nonInteracting"/>'
+        '<time-to-teleport value="-1"/></processing>'
+        '<report><no-step-log value="true"/><no-warnings value="true"/></report>'
+        '</configuration>')
+    return tmp_path / "n.sumocfg"
+
+
+def test_a_rental_standing_at_a_lane_end_that_does_not_lead_on_is_routed_on(tmp_path):
+    """The plan rides e f g k (the edges connect). On f the bike must change to lane 2, which
+    is closed to bikes once it is under way (standing in for the stream that left no gap at
+    Leeson Street): SUMO holds it at the end of lane 1 for good. After LANE_END_WAIT_S the
+    plugin routes it on through h, the way its lane leads, and not back through f to g; the
+    rider docks at k. On the old code it stood there to the end of the run."""
+    cfg = lane_end_net(tmp_path)
+    hubs = [{"id": "a", "edge": "e", "pos": 20.0, "modes": {"ebike": {"vehicles": 1, "docks": 2}}},
+            {"id": "b", "edge": "k", "pos": 80.0, "modes": {"ebike": {"vehicles": 0, "docks": 2}}}]
+    biker = dict(BIKES_ONLY, alpha={"walk": 3.0})
+    sc = scenario(tmp_path / "run", hubs=hubs, trips=[("t", 0, "e", "k", 10.0, 85.0)],
+                  profiles=[biker], sumo={"config": str(cfg), "end_s": 1500})
+    stood = {}
+
+    def close_lane_2(plugin, conn):
+        plugin.check_invariants()
+        for vid in set(plugin.rentals) & set(conn.vehicle.getIDList()):
+            if not stood:
+                conn.lane.setDisallowed("f_2", ["bicycle"])
+            stood[vid] = max(stood.get(vid, 0.0), conn.vehicle.getWaitingTime(vid))
+
+    summary = run(sc, on_step=close_lane_2).summary
+    row = ledger(sc)["t"]
+    planned = json.loads(row["planned_legs"])
+    assert [leg["edges"] for leg in planned if leg["mode"] == "ebike"] == [["e", "f", "g", "k"]]
+    assert summary["rerouted_from_lane_ends"] == 1 and summary["teleported"] == 0
+    assert row["status"] == "completed" and row["realised_modes"] == "walk ebike walk"
+    assert LANE_END_WAIT_S <= stood["ehub_t_r1"] < LANE_END_WAIT_S + LANE_END_CHECK_S + 1

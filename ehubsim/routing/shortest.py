@@ -44,6 +44,29 @@ def shortest_rows(graph: sp.csr_matrix, sources, pred: np.ndarray | None = None
     return dist, pred
 
 
+def route_via_exits(net, mode, rest, exits) -> list[int] | None:
+    """The fastest route (edge indices) from the current edge ``rest[0]`` to the last edge of
+    ``rest`` that leaves through one of ``exits`` (the edges the vehicle's lane leads to) and
+    does not take the arc ``rest[0] -> rest[1]`` it cannot reach (so it does not come back to
+    the same lane end); None if there is none."""
+    graph = net.ride_graph(mode)
+    here, target = int(rest[0]), int(rest[-1])
+    back = graph.T.tocsr(copy=True)  # e -> its predecessors: a tree toward the target
+    lo, hi = back.indptr[rest[1]], back.indptr[rest[1] + 1]
+    back.data[lo:hi][back.indices[lo:hi] == here] = np.inf
+    dist, nxt = dijkstra(back, indices=target, return_predecessors=True)
+    best, path = np.inf, None
+    for e in exits:
+        arc = graph[here, e]
+        if arc > 0 and arc + dist[e] < best:
+            best, path = arc + dist[e], [here, int(e)]
+    if path is None:
+        return None
+    while path[-1] != target:
+        path.append(int(nxt[path[-1]]))
+    return path
+
+
 def faster_routes(net, mode, rides, delay=None, *, min_gain_s: float, min_share: float) -> dict:
     """Routes, under the network's current speeds, that beat the rest of rides under way.
 

@@ -452,7 +452,8 @@ class EhubPlugin(traci.step.StepListener):
 
     def _leave_lane_ends(self) -> None:
         """Rentals standing at the end of a lane that does not lead on along their route get
-        the fastest route to the same hub that leaves through an edge their lane leads to."""
+        the fastest route to the same hub that leaves through an edge their lane leads to
+        (range unchecked: standing there the ride never ends; a flat battery docks at 0)."""
         on_net = self.bridge.vehicles()
         riding = [sid for sid, tr in self.rentals.items()
                   if sid in on_net and not tr.rental.arrived]

@@ -487,7 +487,8 @@ def lane_end_net(tmp_path) -> Path:
     return tmp_path / "n.sumocfg"
 
 
-def test_a_rental_standing_at_a_lane_end_that_does_not_lead_on_is_routed_on(tmp_path):
+@pytest.mark.parametrize("conn", [libsumo, traci], ids=["libsumo", "traci"])
+def test_a_rental_standing_at_a_lane_end_that_does_not_lead_on_is_routed_on(tmp_path, conn):
     """The plan rides e f g k (the edges connect). On f the bike must change to lane 2, which
     is closed to bikes once it is under way (standing in for the stream that left no gap at
     Leeson Street): SUMO holds it at the end of lane 1 for good. After LANE_END_WAIT_S the
@@ -508,7 +509,7 @@ def test_a_rental_standing_at_a_lane_end_that_does_not_lead_on_is_routed_on(tmp_
                 conn.lane.setDisallowed("f_2", ["bicycle"])
             stood[vid] = max(stood.get(vid, 0.0), conn.vehicle.getWaitingTime(vid))
 
-    summary = run(sc, on_step=close_lane_2).summary
+    summary = run(sc, conn=conn, on_step=close_lane_2).summary
     row = ledger(sc)["t"]
     planned = json.loads(row["planned_legs"])
     assert [leg["edges"] for leg in planned if leg["mode"] == "ebike"] == [["e", "f", "g", "k"]]

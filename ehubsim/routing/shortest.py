@@ -55,13 +55,18 @@ def route_via_exits(net, mode, rest, exits) -> list[int] | None:
     lo, hi = back.indptr[rest[1]], back.indptr[rest[1] + 1]
     back.data[lo:hi][back.indices[lo:hi] == here] = np.inf
     dist, nxt = dijkstra(back, indices=target, return_predecessors=True)
-    best, path = np.inf, None
+    best, via = np.inf, None
     for e in exits:
         arc = graph[here, e]
         if arc > 0 and arc + dist[e] < best:
-            best, path = arc + dist[e], [here, int(e)]
-    if path is None:
-        return None
+            best, via = arc + dist[e], int(e)
+    return None if via is None else [here, *_toward(nxt, via, target)]
+
+
+def _toward(nxt: np.ndarray, start: int, target: int) -> list[int]:
+    """The path from ``start`` to ``target`` along a tree toward the target (``nxt``: each
+    edge's next edge, from a Dijkstra on the reversed graph)."""
+    path = [int(start)]
     while path[-1] != target:
         path.append(int(nxt[path[-1]]))
     return path
@@ -98,9 +103,7 @@ def faster_routes(net, mode, rides, delay=None, *, min_gain_s: float, min_share:
             e = int(edges[0])
             if not dist[e] <= want:
                 continue
-            path = [e]
-            while path[-1] != target:
-                path.append(int(nxt[path[-1]]))
+            path = _toward(nxt, e, target)
             if float(length.data[net.arc_positions(mode, path)].sum()) <= budget:
                 out[key] = path
     return out

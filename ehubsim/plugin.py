@@ -62,6 +62,9 @@ REROUTE_SHARE = 0.2  #: ... and this share of the rest of its ride
 #: Upper edge, whose lane they came in on does not lead to Adelaide Road
 LANE_END_CHECK_S = 10.0
 LANE_END_WAIT_S = 30.0
+#: ... and one that has stood LANE_HELD_S at the head of its lane before a link that stays
+#: closed leaves through another of the lane's links
+LANE_HELD_S = 90.0
 
 
 class Phase(enum.Enum):
@@ -460,7 +463,8 @@ class EhubPlugin(traci.step.StepListener):
         if not riding:
             return
         index = self.net.edge_index
-        for sid, (rest, exits) in self.bridge.at_lane_ends(riding, LANE_END_WAIT_S).items():
+        for sid, (rest, exits) in self.bridge.at_lane_ends(riding, LANE_END_WAIT_S,
+                                                                LANE_HELD_S).items():
             rental = self.rentals[sid].rental
             path = route_via_exits(self.net, rental.mode, [index[e] for e in rest],
                                    [index[e] for e in exits if e in index])

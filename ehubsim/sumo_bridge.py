@@ -37,6 +37,8 @@ from .modes import VEHICLE_MODES, Mode, ModeParams
 #: A wait the plugin missed ends and the traveller leaves SUMO: a failed record, not a person
 #: waiting forever.
 WAIT_S = 120.0
+#: a vehicle this close to its lane's end stands at its head (SUMO stops it ~1 m short)
+HEAD_M = 3.0
 GUI_SETTINGS = Path(__file__).parent / "data" / "gui" / "hubs.xml"  #: hubs labelled with stock
 
 
@@ -251,16 +253,20 @@ class SumoBridge:
             return None
         return list(self.conn.vehicle.getRoute(vid))[self.conn.vehicle.getRouteIndex(vid):]
 
-    def at_lane_ends(self, vids, min_wait_s: float) -> dict[str, tuple[list[str], list[str]]]:
-        """Vehicles of ``vids`` that have stood ``min_wait_s`` or more on a lane none of whose
-        links leads to the next edge of their route: vid -> (rest of route from the current
-        edge, the edges the lane does lead to). SUMO holds such a vehicle at the lane's end
-        until a gap opens on a lane that leads on ("wrong lane" teleport at
-        --time-to-teleport); on a very short edge under a stream none may open. Vehicles on
-        a junction or without lanes (the mesoscopic model) are left out."""
+    def at_lane_ends(self, vids, min_wait_s: float, held_s: float
+                     ) -> dict[str, tuple[list[str], list[str]]]:
+        """Vehicles of ``vids`` standing at the end of their lane that cannot go on along their
+        route: vid -> (rest of route from the current edge, the other edges the lane leads to).
+        Either none of the lane's links leads to the next edge and the vehicle has stood
+        ``min_wait_s`` (SUMO holds it until a gap opens on a lane that does: "wrong lane"
+        teleport at --time-to-teleport; on a very short edge under a stream none may open), or
+        it has stood ``held_s`` at the head of the lane before a link that stays closed (a
+        minor link starved by its foes, a queue spilling back). Vehicles on a junction or
+        without lanes (the mesoscopic model) are left out."""
         v, out = self.conn.vehicle, {}
         for vid in vids:
-            if v.getWaitingTime(vid) < min_wait_s:
+            wait = v.getWaitingTime(vid)
+            if wait < min_wait_s:
                 continue
             lane = v.getLaneID(vid)
             if not lane or lane.startswith(":"):
@@ -271,6 +277,9 @@ class SumoBridge:
             exits = sorted({link[0].rsplit("_", 1)[0] for link in self.conn.lane.getLinks(lane)})
             if route[i + 1] not in exits:
                 out[vid] = (list(route[i:]), exits)
+            elif (wait >= held_s and len(exits) > 1
+                  and v.getLanePosition(vid) >= self.conn.lane.getLength(lane) - HEAD_M):
+                out[vid] = (list(route[i:]), [e for e in exits if e != route[i + 1]])
         return out
 
     def set_route(self, vid: str, edges) -> None:

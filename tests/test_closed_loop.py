@@ -20,6 +20,7 @@ from ehubsim.plugin import (
     HUB_DEPARTURE_GAP_S,
     LANE_END_CHECK_S,
     LANE_END_WAIT_S,
+    LANE_HELD_S,
     SPEED_LAG_S,
     EhubPlugin,
 )
@@ -516,3 +517,36 @@ def test_a_rental_standing_at_a_lane_end_that_does_not_lead_on_is_routed_on(tmp_
     assert summary["rerouted_from_lane_ends"] == 1 and summary["teleported"] == 0
     assert row["status"] == "completed" and row["realised_modes"] == "walk ebike walk"
     assert LANE_END_WAIT_S <= stood["ehub_t_r1"] < LANE_END_WAIT_S + LANE_END_CHECK_S + 1
+
+
+@pytest.mark.parametrize("conn", [libsumo, traci], ids=["libsumo", "traci"])
+def test_a_rental_held_at_the_head_of_its_lane_leaves_by_another_link(tmp_path, conn):
+    """The plan rides e f g k. Once the bike is under way f is closed to bikes (standing in for
+    a minor link that its foes never leave a gap at, or a queue that has spilled back over it):
+    SUMO holds the bike at the head of e's lane 1 for good. After LANE_HELD_S the plugin routes
+    it out through the lane's other link, up, and on by down to k; the rider docks."""
+    cfg = lane_end_net(tmp_path)
+    hubs = [{"id": "a", "edge": "e", "pos": 20.0, "modes": {"ebike": {"vehicles": 1, "docks": 2}}},
+            {"id": "b", "edge": "k", "pos": 80.0, "modes": {"ebike": {"vehicles": 0, "docks": 2}}}]
+    biker = dict(BIKES_ONLY, alpha={"walk": 3.0})
+    sc = scenario(tmp_path / "run", hubs=hubs, trips=[("t", 0, "e", "k", 10.0, 85.0)],
+                  profiles=[biker], sumo={"config": str(cfg), "end_s": 1500})
+    stood, lanes = {}, set()
+
+    def close_f(plugin, conn):
+        plugin.check_invariants()
+        for vid in set(plugin.rentals) & set(conn.vehicle.getIDList()):
+            if not stood:
+                for lane in ("f_1", "f_2"):
+                    conn.lane.setDisallowed(lane, ["bicycle"])
+            stood[vid] = max(stood.get(vid, 0.0), conn.vehicle.getWaitingTime(vid))
+            lanes.add(conn.vehicle.getLaneID(vid))
+
+    summary = run(sc, conn=conn, on_step=close_f).summary
+    row = ledger(sc)["t"]
+    planned = json.loads(row["planned_legs"])
+    assert [leg["edges"] for leg in planned if leg["mode"] == "ebike"] == [["e", "f", "g", "k"]]
+    assert summary["rerouted_from_lane_ends"] == 1 and summary["teleported"] == 0
+    assert row["status"] == "completed" and row["realised_modes"] == "walk ebike walk"
+    assert LANE_HELD_S <= stood["ehub_t_r1"] < LANE_HELD_S + LANE_END_CHECK_S + 1
+    assert {"up_1", "down_1"} <= lanes and not any(lane.startswith("f_") for lane in lanes)

@@ -63,7 +63,8 @@ REROUTE_SHARE = 0.2  #: ... and this share of the rest of its ride
 LANE_END_CHECK_S = 10.0
 LANE_END_WAIT_S = 30.0
 #: ... and one that has stood LANE_HELD_S at the head of its lane before a link that stays
-#: closed leaves through another of the lane's links
+#: closed leaves through another of the lane's links: at ten times the demand, Bridge Street
+#: fills back from its exit onto the quay (a minor link yielding to the quay's traffic)
 LANE_HELD_S = 90.0
 
 
@@ -454,9 +455,10 @@ class EhubPlugin(traci.step.StepListener):
                 self.rerouted += 1
 
     def _leave_lane_ends(self) -> None:
-        """Rentals standing at the end of a lane that does not lead on along their route get
-        the fastest route to the same hub that leaves through an edge their lane leads to
-        (range unchecked: standing there the ride never ends; a flat battery docks at 0)."""
+        """Rentals standing at the end of a lane that does not lead on along their route, or
+        held at its head by a link that stays closed, get the fastest route to the same hub
+        that leaves through another edge their lane leads to (range unchecked: standing there
+        the ride never ends; a flat battery docks at 0)."""
         on_net = self.bridge.vehicles()
         riding = [sid for sid, tr in self.rentals.items()
                   if sid in on_net and not tr.rental.arrived]

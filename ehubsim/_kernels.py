@@ -1,4 +1,5 @@
-"""Compiled min-plus kernels (numba): the inner loops of the placement labels.
+"""Compiled kernels (numba): min-plus products (the inner loops of the placement labels, the
+router's query) and Dijkstra searches.
 
 A min-plus product over a few hundred hubs for a few hundred O-D pairs is millions of
 additions; numpy would allocate a (pairs x rows x hubs) temporary for it, a compiled loop
@@ -259,7 +260,7 @@ def dijkstra_rows(indptr, indices, data, sources, dist, pred):  # pragma: no cov
     """One Dijkstra per source over a CSR graph (4-ary heap, lazy deletion): dist[r] and
     pred[r] (-9999 where unreached, as scipy's) for ``sources[r]``. Distances and trees equal
     scipy's ``csgraph.dijkstra`` (improvement only when strictly better). The heap is written
-    out here and in :func:`walk_search`: as inlined helper functions it ran 30 % slower."""
+    out here and in :func:`search_between`: as inlined helper functions it ran 30 % slower."""
     heap_d = np.empty(indices.shape[0] + 1)
     heap_v = np.empty(indices.shape[0] + 1, dtype=np.int32)
     for r in range(sources.shape[0]):
@@ -319,18 +320,19 @@ def dijkstra_rows(indptr, indices, data, sources, dist, pred):  # pragma: no cov
 
 
 @njit(cache=True, nogil=True)
-def walk_search(indptr, indices, data, starts, start_cost, ends, end_cost, best, limit, dist,
-                pred, heap_d, heap_v):  # pragma: no cover - compiled
-    """The shortest walk between two places on edges: a Dijkstra from the two junctions of the
-    origin's edge (each at its offset) to those of the destination's edge (plus theirs), that
-    stops once nothing cheaper than ``best`` (a walk known already) or within ``limit`` can
-    follow. Returns (cost, index of the end junction used, -1 if none beat ``best``); ``pred``
-    holds the tree (-1 at the starts)."""
+def search_between(indptr, indices, data, starts, start_cost, ends, end_cost, best, limit, dist,
+                   pred, heap_d, heap_v):  # pragma: no cover - compiled
+    """The cheapest way from a few starts to a few ends of a CSR graph: a Dijkstra from the
+    ``starts`` (each at its ``start_cost``: a walk from the two junctions of the origin's edge at
+    its offset, a ride from the edges a lane leads to) that stops once nothing cheaper than
+    ``best`` (a way known already) or within ``limit`` can follow; reaching ``ends[e]`` costs
+    ``end_cost[e]`` more. Returns (cost, e of the end used, -1 if none beat ``best``); ``pred``
+    holds the tree (-1 at the starts). The heaps need room for every start and every arc."""
     for v in range(dist.shape[0]):
         dist[v] = INF
         pred[v] = -1
     size = 0
-    for i in range(2):
+    for i in range(starts.shape[0]):
         s = starts[i]
         c = start_cost[i]
         if c < dist[s]:
@@ -372,7 +374,7 @@ def walk_search(indptr, indices, data, starts, start_cost, ends, end_cost, best,
             continue
         if du >= best - 1e-9 or du > limit:
             break
-        for e in range(2):
+        for e in range(ends.shape[0]):
             if u == ends[e] and du + end_cost[e] < best - 1e-9:
                 best = du + end_cost[e]
                 found = e

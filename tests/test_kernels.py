@@ -10,7 +10,7 @@ from scipy.sparse.csgraph import dijkstra
 
 from ehubsim._kernels import minplus_vector
 from ehubsim.modes import Mode
-from ehubsim.routing.shortest import shortest_rows
+from ehubsim.routing.shortest import route_via_exits, shortest_rows
 
 
 @pytest.mark.parametrize("mode", [Mode.WALK, Mode.EBIKE, Mode.ECAR])
@@ -42,7 +42,7 @@ def test_minplus_vector_is_numpys_min_and_first_argmin():
     assert (arg[~finite] == -1).all()
 
 
-def test_the_compiled_walk_search_finds_scipys_shortest_walk(dublin_net):
+def test_the_compiled_point_to_point_search_finds_scipys_shortest_walk(dublin_net):
     """direct_walk against scipy's all-junction Dijkstra from both ends of the origin edge."""
     from ehubsim.hubs import HubState
     from ehubsim.routing.tables import HubTables
@@ -102,3 +102,36 @@ def test_kept_walks_answer_every_limit_as_a_fresh_search_would(dublin_net):
                 assert path[0] == eo and path[-1] == ed
             else:
                 assert metres > limit
+
+
+@pytest.mark.parametrize("mode", [Mode.EBIKE, Mode.ECAR])
+def test_a_route_via_other_exits_is_the_fastest_that_avoids_the_blocked_arc(dublin_net, mode):
+    """route_via_exits against scipy's Dijkstra toward the target on the reversed ride graph
+    with the blocked arc taken out: the same cost, a route that is a chain of arcs, leaves by
+    one of the exits and never takes the blocked arc."""
+    net = dublin_net
+    graph = net.ride_graph(mode)
+    rng = np.random.default_rng(11)
+    ok = np.flatnonzero(net.main_component[mode])
+    checked = 0
+    while checked < 40:
+        here, target = (int(x) for x in rng.choice(ok, 2, replace=False))
+        out = graph.indices[graph.indptr[here]:graph.indptr[here + 1]].tolist()
+        if len(out) < 2:
+            continue
+        blocked, exits = out[0], out[1:]
+        rest = [here, blocked, target]
+        path = route_via_exits(net, mode, rest, exits)
+        back = graph.T.tocsr(copy=True)
+        lo, hi = back.indptr[blocked], back.indptr[blocked + 1]
+        back.data[lo:hi][back.indices[lo:hi] == here] = np.inf
+        dist = dijkstra(back, indices=target)
+        want = min(graph[here, e] + dist[e] for e in exits)
+        if not np.isfinite(want):
+            assert path is None
+            continue
+        checked += 1
+        assert path[0] == here and path[1] in exits and path[-1] == target
+        arcs = list(itertools.pairwise(path))
+        assert (here, blocked) not in arcs
+        assert np.isclose(sum(graph[a, b] for a, b in arcs), want, rtol=1e-12, atol=1e-9)

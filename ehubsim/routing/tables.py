@@ -30,7 +30,7 @@ import numpy as np
 import scipy.sparse as sp
 from scipy.sparse.csgraph import dijkstra
 
-from .._kernels import walk_search
+from .._kernels import search_between
 from ..hubs import HubState
 from ..journey import Leg
 from ..modes import VEHICLE_MODES, Mode
@@ -255,7 +255,7 @@ class HubTables:
         indptr, indices, data, dist, pred, heap_d, heap_v = self._walk_buf
         starts = np.array([net.from_node[eo], net.to_node[eo]], dtype=np.int32)
         ends = np.array([net.from_node[ed], net.to_node[ed]], dtype=np.int32)
-        cost, end = walk_search(indptr, indices, data, starts,
+        cost, end = search_between(indptr, indices, data, starts,
                                 np.array([po, net.length_m[eo] - po]), ends,
                                 np.array([pd, net.length_m[ed] - pd]), best,
                                 float(limit_m) if math.isfinite(limit_m) else INF,

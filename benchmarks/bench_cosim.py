@@ -34,13 +34,15 @@ DEFAULT = ROOT / "sumo_scenarios" / "dublin_cc" / "scenario.yaml"
 
 
 class Standstill:
-    """Every STEP_S, the longest any vehicle has stood still (SUMO's waiting time: it resets
-    when the vehicle moves) and how many have stood 300 s or more."""
+    """Every STEP_S, the longest any vehicle and any of the plugin's rentals has stood still
+    (SUMO's waiting time: it resets when the vehicle moves) and how many have stood 300 s or
+    more."""
 
     STEP_S = 10
 
     def __init__(self):
         self.longest, self.where, self.over_300 = 0.0, "", 0
+        self.rental_longest, self.rental_where = 0.0, ""
 
     def __call__(self, plugin, conn) -> None:
         if conn.simulation.getTime() % self.STEP_S:
@@ -50,6 +52,10 @@ class Standstill:
         wait, vid = max(waits, default=(0.0, ""))
         if wait > self.longest:
             self.longest, self.where = wait, f"{vid} on {conn.vehicle.getLaneID(vid)}"
+        wait, vid = max(((w, v) for w, v in waits if v in plugin.rentals), default=(0.0, ""))
+        if wait > self.rental_longest:
+            self.rental_longest = wait
+            self.rental_where = f"{vid} on {conn.vehicle.getLaneID(vid)}"
 
 
 def one(scenario, conn, label: str, no_teleport: bool = False) -> dict:
@@ -84,8 +90,9 @@ def one(scenario, conn, label: str, no_teleport: bool = False) -> dict:
     print(f"[{label}] journeys: {combos}")
     if watch is not None:
         print(f"[{label}] teleporting off: the longest any vehicle stood still was "
-              f"{watch.longest:.0f} s ({watch.where}); {watch.over_300} vehicles had stood "
-              f"300 s or more at the end")
+              f"{watch.longest:.0f} s ({watch.where}), any rental {watch.rental_longest:.0f} s "
+              f"({watch.rental_where}); {watch.over_300} vehicles had stood 300 s or more at "
+              f"the end")
     return s
 
 

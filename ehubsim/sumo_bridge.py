@@ -145,6 +145,7 @@ class SumoBridge:
         self._traci = not _is_libsumo(conn)
         self._error = conn.exceptions.TraCIException if self._traci else conn.TraCIException
         self._speed_edges: list[str] = []
+        self._lane_length: dict[str, float] = {}  #: lanes looked at: a net's lengths are fixed
         for mode in VEHICLE_MODES:
             p = params[mode]
             base = "DEFAULT_VEHTYPE" if p.vclass in ("passenger", "taxi", "evehicle") \
@@ -255,15 +256,15 @@ class SumoBridge:
 
     def at_lane_ends(self, vids, min_wait_s: float, held_s: float
                      ) -> dict[str, tuple[list[str], list[str]]]:
-        """Vehicles of ``vids`` standing at the end of their lane that cannot go on along their
+        """Vehicles of ``vids`` standing at the head of their lane that cannot go on along their
         route: vid -> (rest of route from the current edge, the other edges the lane leads to).
         Either none of the lane's links leads to the next edge and the vehicle has stood
         ``min_wait_s`` (SUMO holds it until a gap opens on a lane that does: "wrong lane"
         teleport at --time-to-teleport; on a very short edge under a stream none may open), or
-        it has stood ``held_s`` at the head of the lane before a link that stays closed (a
-        minor link starved by its foes, a queue spilling back). Vehicles on a junction or
-        without lanes (the mesoscopic model) are left out."""
-        v, out = self.conn.vehicle, {}
+        it has stood ``held_s`` before a link that stays closed (a minor link starved by its
+        foes, a queue spilling back). Vehicles on a junction or without lanes (the mesoscopic
+        model) are left out, and those queued behind another: the head goes first."""
+        v, lane_api, out = self.conn.vehicle, self.conn.lane, {}
         for vid in vids:
             wait = v.getWaitingTime(vid)
             if wait < min_wait_s:
@@ -271,14 +272,18 @@ class SumoBridge:
             lane = v.getLaneID(vid)
             if not lane or lane.startswith(":"):
                 continue
+            length = self._lane_length.get(lane)
+            if length is None:
+                length = self._lane_length[lane] = lane_api.getLength(lane)
+            if v.getLanePosition(vid) < length - HEAD_M:
+                continue
             route, i = v.getRoute(vid), v.getRouteIndex(vid)
             if i + 1 >= len(route):
                 continue
-            exits = sorted({link[0].rsplit("_", 1)[0] for link in self.conn.lane.getLinks(lane)})
+            exits = sorted({link[0].rsplit("_", 1)[0] for link in lane_api.getLinks(lane)})
             if route[i + 1] not in exits:
                 out[vid] = (list(route[i:]), exits)
-            elif (wait >= held_s and len(exits) > 1
-                  and v.getLanePosition(vid) >= self.conn.lane.getLength(lane) - HEAD_M):
+            elif wait >= held_s and len(exits) > 1:
                 out[vid] = (list(route[i:]), [e for e in exits if e != route[i + 1]])
         return out
 

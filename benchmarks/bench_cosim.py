@@ -18,6 +18,7 @@ slow traffic; with them off it shows as a standstill that grows to the end of th
 from __future__ import annotations
 
 import argparse
+import csv
 import dataclasses
 import tempfile
 import time
@@ -58,15 +59,44 @@ class Standstill:
             self.rental_where = f"{vid} on {conn.vehicle.getLaneID(vid)}"
 
 
+class Invariants:
+    """Every STEP_S the plugin's stock and charge invariants (outside the plugin's timing: the
+    hook runs after its step)."""
+
+    STEP_S = 60
+
+    def __init__(self, then=None):
+        self.then, self.checks = then, 0
+
+    def __call__(self, plugin, conn) -> None:
+        if conn.simulation.getTime() % self.STEP_S == 0:
+            plugin.check_invariants()
+            self.checks += 1
+        if self.then is not None:
+            self.then(plugin, conn)
+
+
+def one_record_each(scenario, summary) -> int:
+    """The ledger has exactly one record per traveller that entered the run."""
+    with (scenario.output / "trips.csv").open(newline="") as fh:
+        ids = [row["traveller"] for row in csv.DictReader(fh)]
+    if len(ids) != len(set(ids)) or len(ids) != summary["travellers"]:
+        raise AssertionError(f"{len(ids)} records ({len(set(ids))} travellers) for "
+                             f"{summary['travellers']} travellers")
+    return len(ids)
+
+
 def one(scenario, conn, label: str, no_teleport: bool = False) -> dict:
     watch = None
     if no_teleport:
         watch = Standstill()
         scenario = dataclasses.replace(
             scenario, sumo_args=(*scenario.sumo_args, "--time-to-teleport", "-1"))
+    hook = Invariants(watch)
     t = time.perf_counter()
-    s = run(scenario, conn=conn, on_step=watch).summary
+    s = run(scenario, conn=conn, on_step=hook).summary
     wall = time.perf_counter() - t
+    records = one_record_each(scenario, s)
     sumo, plugin = s["sumo_step_s"], s["plugin_s"]
     router = s["router_ms"]
     print(f"[{label}] scenario {scenario.path.name}: {s['travellers']} travellers over "
@@ -88,6 +118,8 @@ def one(scenario, conn, label: str, no_teleport: bool = False) -> dict:
           f"{s['walked_after_stockouts']} travellers gave up on vehicles and walked the rest")
     combos = ", ".join(f"{c} {v['share']:.1%}" for c, v in s["mode_combinations"].items())
     print(f"[{label}] journeys: {combos}")
+    print(f"[{label}] invariants: stock and charge held at all {hook.checks} checks (every "
+          f"{Invariants.STEP_S} s); {records} records for {s['travellers']} travellers, one each")
     if watch is not None:
         print(f"[{label}] teleporting off: the longest any vehicle stood still was "
               f"{watch.longest:.0f} s ({watch.where}), any rental {watch.rental_longest:.0f} s "

@@ -256,10 +256,10 @@ class HubTables:
         starts = np.array([net.from_node[eo], net.to_node[eo]], dtype=np.int32)
         ends = np.array([net.from_node[ed], net.to_node[ed]], dtype=np.int32)
         cost, end = search_between(indptr, indices, data, starts,
-                                np.array([po, net.length_m[eo] - po]), ends,
-                                np.array([pd, net.length_m[ed] - pd]), best,
-                                float(limit_m) if math.isfinite(limit_m) else INF,
-                                dist, pred, heap_d, heap_v)
+                                   np.array([po, net.length_m[eo] - po]), ends,
+                                   np.array([pd, net.length_m[ed] - pd]), best,
+                                   float(limit_m) if math.isfinite(limit_m) else INF,
+                                   dist, pred, heap_d, heap_v)
         if end >= 0:
             best = float(cost)
             nodes = [int(ends[end])]

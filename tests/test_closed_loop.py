@@ -488,43 +488,10 @@ def lane_end_net(tmp_path) -> Path:
     return tmp_path / "n.sumocfg"
 
 
-@pytest.mark.parametrize("conn", [libsumo, traci], ids=["libsumo", "traci"])
-def test_a_rental_standing_at_a_lane_end_that_does_not_lead_on_is_routed_on(tmp_path, conn):
-    """The plan rides e f g k (the edges connect). On f the bike must change to lane 2, which
-    is closed to bikes once it is under way (standing in for the stream that left no gap at
-    Leeson Street): SUMO holds it at the end of lane 1 for good. After LANE_END_WAIT_S the
-    plugin routes it on through h, the way its lane leads, and not back through f to g; the
-    rider docks at k. On the old code it stood there to the end of the run."""
-    cfg = lane_end_net(tmp_path)
-    hubs = [{"id": "a", "edge": "e", "pos": 20.0, "modes": {"ebike": {"vehicles": 1, "docks": 2}}},
-            {"id": "b", "edge": "k", "pos": 80.0, "modes": {"ebike": {"vehicles": 0, "docks": 2}}}]
-    biker = dict(BIKES_ONLY, alpha={"walk": 3.0})
-    sc = scenario(tmp_path / "run", hubs=hubs, trips=[("t", 0, "e", "k", 10.0, 85.0)],
-                  profiles=[biker], sumo={"config": str(cfg), "end_s": 1500})
-    stood = {}
-
-    def close_lane_2(plugin, conn):
-        plugin.check_invariants()
-        for vid in set(plugin.rentals) & set(conn.vehicle.getIDList()):
-            if not stood:
-                conn.lane.setDisallowed("f_2", ["bicycle"])
-            stood[vid] = max(stood.get(vid, 0.0), conn.vehicle.getWaitingTime(vid))
-
-    summary = run(sc, conn=conn, on_step=close_lane_2).summary
-    row = ledger(sc)["t"]
-    planned = json.loads(row["planned_legs"])
-    assert [leg["edges"] for leg in planned if leg["mode"] == "ebike"] == [["e", "f", "g", "k"]]
-    assert summary["rerouted_from_lane_ends"] == 1 and summary["teleported"] == 0
-    assert row["status"] == "completed" and row["realised_modes"] == "walk ebike walk"
-    assert LANE_END_WAIT_S <= stood["ehub_t_r1"] < LANE_END_WAIT_S + LANE_END_CHECK_S + 1
-
-
-@pytest.mark.parametrize("conn", [libsumo, traci], ids=["libsumo", "traci"])
-def test_a_rental_held_at_the_head_of_its_lane_leaves_by_another_link(tmp_path, conn):
-    """The plan rides e f g k. Once the bike is under way f is closed to bikes (standing in for
-    a minor link that its foes never leave a gap at, or a queue that has spilled back over it):
-    SUMO holds the bike at the head of e's lane 1 for good. After LANE_HELD_S the plugin routes
-    it out through the lane's other link, up, and on by down to k; the rider docks."""
+def ride_e_f_g_k_closing(tmp_path, conn, closed: tuple[str, ...]):
+    """One bike ride from hub a on e to hub b on k on :func:`lane_end_net` (planned e f g k);
+    once the bike is under way the ``closed`` lanes are closed to bikes. Returns the summary,
+    the ledger row, the longest the bike stood and the lanes it was seen on."""
     cfg = lane_end_net(tmp_path)
     hubs = [{"id": "a", "edge": "e", "pos": 20.0, "modes": {"ebike": {"vehicles": 1, "docks": 2}}},
             {"id": "b", "edge": "k", "pos": 80.0, "modes": {"ebike": {"vehicles": 0, "docks": 2}}}]
@@ -533,20 +500,45 @@ def test_a_rental_held_at_the_head_of_its_lane_leaves_by_another_link(tmp_path, 
                   profiles=[biker], sumo={"config": str(cfg), "end_s": 1500})
     stood, lanes = {}, set()
 
-    def close_f(plugin, conn):
+    def close(plugin, conn):
         plugin.check_invariants()
         for vid in set(plugin.rentals) & set(conn.vehicle.getIDList()):
             if not stood:
-                for lane in ("f_1", "f_2"):
+                for lane in closed:
                     conn.lane.setDisallowed(lane, ["bicycle"])
             stood[vid] = max(stood.get(vid, 0.0), conn.vehicle.getWaitingTime(vid))
             lanes.add(conn.vehicle.getLaneID(vid))
 
-    summary = run(sc, conn=conn, on_step=close_f).summary
+    summary = run(sc, conn=conn, on_step=close).summary
     row = ledger(sc)["t"]
     planned = json.loads(row["planned_legs"])
     assert [leg["edges"] for leg in planned if leg["mode"] == "ebike"] == [["e", "f", "g", "k"]]
+    return summary, row, stood["ehub_t_r1"], lanes
+
+
+@pytest.mark.parametrize("conn", [libsumo, traci], ids=["libsumo", "traci"])
+def test_a_rental_standing_at_a_lane_end_that_does_not_lead_on_is_routed_on(tmp_path, conn):
+    """On f the bike must change to lane 2, which is closed to bikes once it is under way
+    (standing in for the stream that left no gap at Leeson Street): SUMO holds it at the end of
+    lane 1 for good. After LANE_END_WAIT_S the plugin routes it on through h, the way its lane
+    leads, and not back through f to g; the rider docks at k. On the old code it stood there to
+    the end of the run."""
+    summary, row, stood, lanes = ride_e_f_g_k_closing(tmp_path, conn, ("f_2",))
     assert summary["rerouted_from_lane_ends"] == 1 and summary["teleported"] == 0
     assert row["status"] == "completed" and row["realised_modes"] == "walk ebike walk"
-    assert LANE_HELD_S <= stood["ehub_t_r1"] < LANE_HELD_S + LANE_END_CHECK_S + 1
+    assert LANE_END_WAIT_S <= stood < LANE_END_WAIT_S + LANE_END_CHECK_S + 1
+    assert {"f_1", "h_1"} <= lanes and "g_1" not in lanes
+
+
+@pytest.mark.parametrize("conn", [libsumo, traci], ids=["libsumo", "traci"])
+def test_a_rental_held_at_the_head_of_its_lane_leaves_by_another_link(tmp_path, conn):
+    """Once the bike is under way f is closed to bikes (standing in for a minor link that its
+    foes never leave a gap at, or a queue that has spilled back over it): SUMO holds the bike
+    at the head of e's lane 1 for good. After LANE_HELD_S the plugin routes it out through the
+    lane's other link, up, and on by down to k; the rider docks. On the old code it stood there
+    to the end of the run."""
+    summary, row, stood, lanes = ride_e_f_g_k_closing(tmp_path, conn, ("f_1", "f_2"))
+    assert summary["rerouted_from_lane_ends"] == 1 and summary["teleported"] == 0
+    assert row["status"] == "completed" and row["realised_modes"] == "walk ebike walk"
+    assert LANE_HELD_S <= stood < LANE_HELD_S + LANE_END_CHECK_S + 1
     assert {"up_1", "down_1"} <= lanes and not any(lane.startswith("f_") for lane in lanes)

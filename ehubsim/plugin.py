@@ -431,13 +431,11 @@ class EhubPlugin(traci.step.StepListener):
         at free flow get a faster route to the same hub, if one gains that much (and
         REROUTE_SHARE of the rest) within their vehicle's range, as a rider with a navigation
         app would (SUMO's own rerouting device on the rentals made SUMO 5.5x slower)."""
-        on_net = self.bridge.vehicles()
         delay = {m: self.net.delay_s(m) for m in VEHICLE_MODES}
         rides: dict[Mode, dict[str, tuple]] = {}
-        for sumo_id, tr in self.rentals.items():
+        for sumo_id, tr in self._under_way():
             rental = tr.rental
-            if sumo_id not in on_net or rental.arrived \
-                    or delay[rental.mode][rental.route].sum() < REROUTE_GAIN_S:
+            if delay[rental.mode][rental.route].sum() < REROUTE_GAIN_S:
                 continue  # the whole route's delay bounds the rest's: not worth a look
             rest = self.bridge.rest_of_route(sumo_id)
             if rest is None or len(rest) < 2:
@@ -454,14 +452,18 @@ class EhubPlugin(traci.step.StepListener):
                 self.rentals[sumo_id].rental.route = np.array(path, dtype=np.int64)
                 self.rerouted += 1
 
+    def _under_way(self) -> list[tuple[str, Traveller]]:
+        """(SUMO vehicle id, rider) of the rentals on the network and not yet arrived."""
+        on_net = self.bridge.vehicles()
+        return [(sid, tr) for sid, tr in self.rentals.items()
+                if sid in on_net and not tr.rental.arrived]
+
     def _leave_lane_ends(self) -> None:
         """Rentals standing at the end of a lane that does not lead on along their route, or
         held at its head by a link that stays closed, get the fastest route to the same hub
         that leaves through another edge their lane leads to (range unchecked: standing there
         the ride never ends; a flat battery docks at 0)."""
-        on_net = self.bridge.vehicles()
-        riding = [sid for sid, tr in self.rentals.items()
-                  if sid in on_net and not tr.rental.arrived]
+        riding = [sid for sid, _ in self._under_way()]
         if not riding:
             return
         index = self.net.edge_index

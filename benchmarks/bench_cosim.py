@@ -5,7 +5,8 @@
 
 Prints the wall time split into SUMO stepping and plugin work (the plugin's share of SUMO's
 own stepping time is the figure the target is set on), routings per second, and planned versus
-realised travel times. Both times are measured in the same process and the same run.
+realised travel times, and how many planned rides turn round next to a hub. Both times are
+measured in the same process and the same run.
 ``--traci`` runs the same scenario over libsumo and then over traci in the same process and
 prints the ratio of their loop wall times (target: traci within 2x of libsumo). ``--end`` cuts
 the run short (simulated seconds). ``--no-teleport`` turns SUMO's teleporting off
@@ -20,6 +21,7 @@ from __future__ import annotations
 import argparse
 import csv
 import dataclasses
+import json
 import tempfile
 import time
 from pathlib import Path
@@ -27,6 +29,7 @@ from pathlib import Path
 import libsumo
 import traci
 
+from ehubsim.network import Network
 from ehubsim.runner import run
 from ehubsim.scenario import load_scenario
 
@@ -86,6 +89,25 @@ def one_record_each(scenario, summary) -> int:
     return len(ids)
 
 
+def turning_round(scenario) -> tuple[int, int]:
+    """(ride legs, of them those planned to turn round at the junction next to their first or
+    last hub): a hub is one edge of its street, so a ride that sets off the other way turns
+    round at the end of that edge, on the link that yields to every other."""
+    net = Network(scenario.net_file, scenario.params)
+    ends = {e: (net.from_node[i], net.to_node[i]) for e, i in net.edge_index.items()}
+    rides = turns = 0
+    with (scenario.output / "trips.csv").open(newline="") as fh:
+        for row in csv.DictReader(fh):
+            for leg in json.loads(row["planned_legs"]):
+                edges = leg["edges"]
+                if leg["mode"] == "walk":
+                    continue
+                rides += 1
+                pairs = [edges[:2], edges[-2:]] if len(edges) > 1 else []
+                turns += any(ends[a][::-1] == ends[b] for a, b in pairs)
+    return rides, turns
+
+
 def one(scenario, conn, label: str, no_teleport: bool = False) -> dict:
     watch = None
     if no_teleport:
@@ -118,6 +140,9 @@ def one(scenario, conn, label: str, no_teleport: bool = False) -> dict:
           f"{s['walked_after_stockouts']} travellers gave up on vehicles and walked the rest")
     combos = ", ".join(f"{c} {v['share']:.1%}" for c, v in s["mode_combinations"].items())
     print(f"[{label}] journeys: {combos}")
+    rides, turns = turning_round(scenario)
+    print(f"[{label}] planned rides turning round next to their first or last hub: {turns} of "
+          f"{rides} ({turns / max(rides, 1):.0%})")
     print(f"[{label}] invariants: stock and charge held at all {hook.checks} checks (every "
           f"{Invariants.STEP_S} s); {records} records for {s['travellers']} travellers, one each")
     if watch is not None:

@@ -99,10 +99,10 @@ def turning_round(scenario) -> tuple[int, int]:
     with (scenario.output / "trips.csv").open(newline="") as fh:
         for row in csv.DictReader(fh):
             for leg in json.loads(row["planned_legs"]):
-                edges = leg["edges"]
                 if leg["mode"] == "walk":
                     continue
                 rides += 1
+                edges = leg["edges"]
                 pairs = [edges[:2], edges[-2:]] if len(edges) > 1 else []
                 turns += any(ends[a][::-1] == ends[b] for a, b in pairs)
     return rides, turns

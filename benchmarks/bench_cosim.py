@@ -89,22 +89,21 @@ def one_record_each(scenario, summary) -> int:
     return len(ids)
 
 
-def turning_round(scenario) -> tuple[int, int]:
-    """(ride legs, of them those planned to turn round at the junction next to their first or
-    last hub): a hub is one edge of its street, so a ride that sets off the other way turns
-    round at the end of that edge, on the link that yields to every other."""
+def turning_round(scenario, records) -> tuple[int, int]:
+    """(ride legs of the run's ``records``, of them those planned to turn round at the junction
+    next to their first or last hub): a hub is one edge of its street, so a ride that sets off
+    the other way turns round at the end of that edge, on the link that yields to every other."""
     net = Network(scenario.net_file, scenario.params)
     ends = {e: (net.from_node[i], net.to_node[i]) for e, i in net.edge_index.items()}
     rides = turns = 0
-    with (scenario.output / "trips.csv").open(newline="") as fh:
-        for row in csv.DictReader(fh):
-            for leg in json.loads(row["planned_legs"]):
-                if leg["mode"] == "walk":
-                    continue
-                rides += 1
-                edges = leg["edges"]
-                pairs = [edges[:2], edges[-2:]] if len(edges) > 1 else []
-                turns += any(ends[a][::-1] == ends[b] for a, b in pairs)
+    for row in records:
+        for leg in json.loads(row["planned_legs"]):
+            if leg["mode"] == "walk":
+                continue
+            rides += 1
+            edges = leg["edges"]
+            pairs = [edges[:2], edges[-2:]] if len(edges) > 1 else []
+            turns += any(ends[a][::-1] == ends[b] for a, b in pairs)
     return rides, turns
 
 
@@ -116,7 +115,8 @@ def one(scenario, conn, label: str, no_teleport: bool = False) -> dict:
             scenario, sumo_args=(*scenario.sumo_args, "--time-to-teleport", "-1"))
     hook = Invariants(watch)
     t = time.perf_counter()
-    s = run(scenario, conn=conn, on_step=hook).summary
+    result = run(scenario, conn=conn, on_step=hook)
+    s = result.summary
     wall = time.perf_counter() - t
     records = one_record_each(scenario, s)
     sumo, plugin = s["sumo_step_s"], s["plugin_s"]
@@ -140,7 +140,7 @@ def one(scenario, conn, label: str, no_teleport: bool = False) -> dict:
           f"{s['walked_after_stockouts']} travellers gave up on vehicles and walked the rest")
     combos = ", ".join(f"{c} {v['share']:.1%}" for c, v in s["mode_combinations"].items())
     print(f"[{label}] journeys: {combos}")
-    rides, turns = turning_round(scenario)
+    rides, turns = turning_round(scenario, result.records)
     print(f"[{label}] planned rides turning round next to their first or last hub: {turns} of "
           f"{rides} ({turns / max(rides, 1):.0%})")
     print(f"[{label}] invariants: stock and charge held at all {hook.checks} checks (every "

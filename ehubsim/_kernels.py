@@ -256,23 +256,35 @@ def layered_query(wo_c, wd_c, rides, walk_s, pick, drop, alpha, aw, change, tmax
 
 
 @njit(cache=True, nogil=True)
-def dijkstra_rows(indptr, indices, data, sources, dist, pred):  # pragma: no cover - compiled
-    """One Dijkstra per source over a CSR graph (4-ary heap, lazy deletion): dist[r] and
-    pred[r] (-9999 where unreached, as scipy's) for ``sources[r]``. Distances and trees equal
-    scipy's ``csgraph.dijkstra`` (improvement only when strictly better). The heap is written
-    out here and in :func:`search_between`: as inlined helper functions it ran 30 % slower."""
-    heap_d = np.empty(indices.shape[0] + 1)
-    heap_v = np.empty(indices.shape[0] + 1, dtype=np.int32)
-    for r in range(sources.shape[0]):
+def dijkstra_rows(indptr, indices, data, seeds, seed_cost, dist, pred
+                  ):  # pragma: no cover - compiled
+    """One Dijkstra per row of ``seeds`` over a CSR graph (4-ary heap, lazy deletion): dist[r]
+    and pred[r] (-9999 where unreached and at the seeds, as scipy's) from the seeds of row r
+    (negative: none), each starting at its ``seed_cost``. With one seed per row at cost 0 the
+    distances and trees equal scipy's ``csgraph.dijkstra`` (improvement only when strictly
+    better). The heap is written out here and in :func:`search_between`: as inlined helper
+    functions it ran 30 % slower."""
+    heap_d = np.empty(indices.shape[0] + seeds.shape[1])
+    heap_v = np.empty(indices.shape[0] + seeds.shape[1], dtype=np.int32)
+    for r in range(seeds.shape[0]):
         d = dist[r]
         p = pred[r]
         d[:] = INF
         p[:] = -9999
-        s = sources[r]
-        d[s] = 0.0
-        heap_d[0] = 0.0
-        heap_v[0] = s
-        size = 1
+        size = 0
+        for t in range(seeds.shape[1]):  # the seeds: a heap of few entries, kept sorted
+            s = seeds[r, t]
+            if s < 0 or seed_cost[r, t] >= d[s]:
+                continue
+            d[s] = seed_cost[r, t]
+            i = size
+            size += 1
+            while i > 0 and heap_d[i - 1] > d[s]:
+                heap_d[i] = heap_d[i - 1]
+                heap_v[i] = heap_v[i - 1]
+                i -= 1
+            heap_d[i] = d[s]
+            heap_v[i] = s
         while size > 0:
             du = heap_d[0]
             u = heap_v[0]

@@ -96,6 +96,7 @@ class Network:
             zip(self._walk_u.tolist(), self._walk_v.tolist(), strict=True), walk_edge.tolist(),
             strict=True))
         self._walk_len = self.length_m[walk_edge] if walk_edge.size else np.zeros(0)
+        self.opposite = _opposites(self.from_node, self.to_node, self.length_m)
 
         # the last measured mean speed of each edge (m/s); NaN: none, the edge is free-flowing
         self._measured = np.full(self.n_edges, np.nan)
@@ -201,6 +202,20 @@ class Network:
         arcs = self._length_graphs[mode].data[self.arc_positions(mode, edges)].sum()
         return float(self.length_m[edges[0]] - from_pos + arcs
                      - (self.length_m[edges[-1]] - to_pos))
+
+    def far_side(self, edges: np.ndarray, pos: np.ndarray, mode: Mode
+                 ) -> tuple[np.ndarray, np.ndarray]:
+        """The same points of two-way streets seen from their other edge: (edge, position) on
+        the :attr:`opposite` edge at the same distance from each junction (-1 and NaN where
+        the street has no opposite edge that ``mode`` and pedestrians may both use)."""
+        edges = np.asarray(edges, dtype=np.int64)
+        other = self.opposite[edges]
+        ok = (other >= 0) & self.allows[mode][np.maximum(other, 0)] \
+            & self.allows[Mode.WALK][np.maximum(other, 0)]
+        other = np.where(ok, other, -1)
+        back = self.length_m[np.maximum(other, 0)]
+        mirrored = np.clip(back - np.asarray(pos, dtype=float), 0.0, back)
+        return other, np.where(ok, mirrored, np.nan)
 
     def walk_arcs(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Undirected junction arcs (u, v, length_m) of the walking graph."""
@@ -371,6 +386,25 @@ class Network:
 
     def __repr__(self) -> str:
         return f"Network({self.path.name!r}, edges={self.n_edges}, junctions={self.n_nodes})"
+
+
+def _opposites(from_node: np.ndarray, to_node: np.ndarray, length: np.ndarray) -> np.ndarray:
+    """Per edge, the edge of the same street the other way (from its end junction back to
+    its start, of a length within 5 % or 2 m of its own; the nearest in length where there are
+    several), -1 where there is none: the two edges of a two-way street."""
+    out = np.full(from_node.size, -1, dtype=np.int64)
+    by_ends: dict[tuple[int, int], list[int]] = {}
+    for e, key in enumerate(zip(from_node.tolist(), to_node.tolist(), strict=True)):
+        by_ends.setdefault(key, []).append(e)
+    for e, (u, v) in enumerate(zip(from_node.tolist(), to_node.tolist(), strict=True)):
+        back = by_ends.get((v, u), [])
+        near = [f for f in back if f != e
+                and abs(length[f] - length[e]) <= max(2.0, 0.05 * length[e])]
+        if near:
+            out[e] = min(near, key=lambda f: (abs(length[f] - length[e]), f))
+    mutual = out >= 0
+    mutual[mutual] = out[out[mutual]] == np.flatnonzero(mutual)
+    return np.where(mutual, out, -1)
 
 
 def _turn_penalty_s(direction: str, state: str, signalised: bool) -> float:

@@ -66,6 +66,10 @@ LANE_END_WAIT_S = 30.0
 #: closed leaves through another of the lane's links: at ten times the demand, Bridge Street
 #: fills back from its exit onto the quay (a minor link yielding to the quay's traffic)
 LANE_HELD_S = 90.0
+#: a rider crossing the street at a hub to a ride on (or from) its other edge: a walking stage
+#: of this duration (SUMO cannot walk across an edge's width; a 1 s stage over the two edges
+#: took 3 steps in the nonInteracting model: one per edge, and the stage's own)
+CROSS_S = 1.0
 
 
 class Phase(enum.Enum):
@@ -358,6 +362,8 @@ class EhubPlugin(traci.step.StepListener):
         if leg.mode.is_vehicle:
             self._pickup(tr, now)
             return
+        if not initial:
+            self._cross(pid, leg.edges[0], leg.from_pos_m)
         self.bridge.append_walk(pid, leg.edges, leg.to_pos_m)
         if len(tr.plan) > 1:
             self.bridge.append_wait(pid, f"at hub {leg.to_hub}")
@@ -408,6 +414,7 @@ class EhubPlugin(traci.step.StepListener):
                            np.fromiter((self.net.edge_index[e] for e in leg.edges), np.int64))
         self.rentals[sumo_id] = tr
         self.bridge.add_vehicle(sumo_id, leg.mode, leg.edges, leg.from_pos_m, leg.to_pos_m)
+        self._cross(pid, leg.edges[0], leg.from_pos_m)
         unlock = 0.0 if tr.replan_at_dock else self.net.params[leg.mode].pickup_s
         unlock = self._leave_at(a, now, now + unlock) - now
         if unlock > 0:
@@ -425,6 +432,12 @@ class EhubPlugin(traci.step.StepListener):
         tr.token += 1
         first = unlock + leg.distance_m / cap
         self._later(tr, now + min(first, _RIDE_RECHECK_S))
+
+    def _cross(self, pid: str, edge: str, pos: float) -> None:
+        """A rider at a hub whose next leg starts on the street's other edge crosses to it."""
+        road, index = self.bridge.road(pid), self.net.edge_index
+        if road != edge and road in index and self.net.opposite[index[road]] == index[edge]:
+            self.bridge.append_walk(pid, (road, edge), pos, duration_s=CROSS_S)
 
     def _reroute(self) -> None:
         """Riders under way whose rest of route the new speeds made REROUTE_GAIN_S slower than
@@ -495,7 +508,8 @@ class EhubPlugin(traci.step.StepListener):
         rental = tr.rental
         mode, b = rental.mode, rental.to_hub
         pid = self._pid(tr.spec.id)
-        if not rental.arrived or self.bridge.road(pid) != self.state.hubs[b].edge:
+        docked_on = self.net.edge_ids[rental.route[-1]]  # the hub's own edge or its other
+        if not rental.arrived or self.bridge.road(pid) != docked_on:
             # SUMO dropped the rider elsewhere: its vehicle was removed on the way
             self.bridge.remove_person(pid)
             self._finish(tr, "failed", "removed by SUMO mid-ride", now)

@@ -222,8 +222,10 @@ class SumoBridge:
         self.conn.person.add(pid, edge, pos, depart=-3)  # -3: "now"
         self.conn.person.setSpeedFactor(pid, float(speed_factor))
 
-    def append_walk(self, pid: str, edges, arrival_pos: float) -> None:
-        self.conn.person.appendWalkingStage(pid, list(edges), float(arrival_pos))
+    def append_walk(self, pid: str, edges, arrival_pos: float, duration_s: float = -1.0
+                    ) -> None:
+        self.conn.person.appendWalkingStage(pid, list(edges), float(arrival_pos),
+                                            duration=float(duration_s))
 
     def append_wait(self, pid: str, description: str, duration_s: float = WAIT_S) -> None:
         self.conn.person.appendWaitingStage(pid, float(duration_s), description)

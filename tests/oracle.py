@@ -43,6 +43,26 @@ class Oracle:
             return max(min(free, live[e]), 0.5)
         return free
 
+    def sides(self, mode: Mode, hub) -> list[tuple[str, float]]:
+        """Where a ride of ``mode`` may leave or reach the hub: its point, and on a two-way
+        street the same point of the edge back (same junctions reversed, a length within 5 %
+        or 2 m, the nearest; the pair mutual; the mode and pedestrians allowed on it)."""
+        out = [(hub.edge, hub.pos_m)]
+        e = self.edges[hub.edge]
+        other = self._back(e)
+        if other is not None and self._back(other) is e and self.allows(mode, other.getID()) \
+                and self.allows(Mode.WALK, other.getID()):
+            out.append((other.getID(), min(max(other.getLength() - hub.pos_m, 0.0),
+                                           other.getLength())))
+        return out
+
+    def _back(self, e):
+        near = [f for f in self.edges.values() if f is not e
+                and f.getFromNode() is e.getToNode() and f.getToNode() is e.getFromNode()
+                and abs(f.getLength() - e.getLength()) <= max(2.0, 0.05 * e.getLength())]
+        return min(near, key=lambda f: (abs(f.getLength() - e.getLength()), f.getID()),
+                   default=None)
+
     def allows(self, mode: Mode, e: str) -> bool:
         vc = self.params[mode].vclass
         return any(ln.allows(vc) for ln in self.edges[e].getLanes())
@@ -142,6 +162,7 @@ class Oracle:
         ws = P[Mode.WALK].speed_mps
         aw = prefs.factor(Mode.WALK)
         place = {h.id: (h.edge, h.pos_m) for h in hubs}
+        by_id = {h.id: h for h in hubs}
         best = aw * self.walk_dist(o, d) / ws
         D = lambda a, b: P[a].dropoff_s + P[b].pickup_s  # noqa: E731
         modes = [m for m in VEHICLE_MODES if prefs.allows(m)]
@@ -152,8 +173,9 @@ class Oracle:
             if key not in rides:
                 soc, _ = stock[(h1, m)]
                 budget = P[m].range_m(soc)
-                r = self.ride(m, place[h1], place[h2], budget, live) if budget > 0 else None
-                rides[key] = r
+                found = [r for a in self.sides(m, by_id[h1]) for b in self.sides(m, by_id[h2])
+                         if budget > 0 and (r := self.ride(m, a, b, budget, live)) is not None]
+                rides[key] = min(found, default=None)
             return rides[key]
 
         def pickups(h, arrived):
@@ -210,8 +232,8 @@ class Oracle:
                 assert leg.energy_wh == 0
             else:
                 hub_a, hub_b = hubs_by_id[leg.from_hub], hubs_by_id[leg.to_hub]
-                assert (leg.edges[0], leg.from_pos_m) == (hub_a.edge, hub_a.pos_m)
-                assert (leg.edges[-1], leg.to_pos_m) == (hub_b.edge, hub_b.pos_m)
+                assert _at(leg.edges[0], leg.from_pos_m, self.sides(leg.mode, hub_a))
+                assert _at(leg.edges[-1], leg.to_pos_m, self.sides(leg.mode, hub_b))
                 assert leg.mode in hub_a.modes and leg.mode in hub_b.modes
                 for e, f in itertools.pairwise(leg.edges):
                     assert self.connected(leg.mode, e, f), (e, f)
@@ -231,8 +253,16 @@ class Oracle:
                 time += ch
                 hub = prev.to_hub or leg.from_hub
                 assert hub is not None, "mode change away from a hub"
-        for a, b in itertools.pairwise(legs):
-            assert a.edges[-1] == b.edges[0] and math.isclose(a.to_pos_m, b.from_pos_m)
+        for a, b in itertools.pairwise(legs):  # one place, or a hub's point on either edge
+            if a.edges[-1] == b.edges[0]:
+                assert math.isclose(a.to_pos_m, b.from_pos_m)
+                continue
+            hub = hubs_by_id[a.to_hub if a.mode is not Mode.WALK else b.from_hub]
+            assert a.to_hub in (None, hub.id) and b.from_hub in (None, hub.id)
+            for leg, edge, pos in ((a, a.edges[-1], a.to_pos_m), (b, b.edges[0], b.from_pos_m)):
+                places = [(hub.edge, hub.pos_m)] if leg.mode is Mode.WALK else \
+                    self.sides(leg.mode, hub)
+                assert _at(edge, pos, places), (a, b)
         assert math.isclose(journey.cost, cost, rel_tol=1e-6, abs_tol=1e-6)
         assert math.isclose(journey.travel_time_s, time, rel_tol=1e-6, abs_tol=1e-6)
         return cost, time
@@ -269,3 +299,7 @@ class Oracle:
         t = sum(m / self.speed(mode, e, live) for e, m in pieces) + sum(
             s for _, s in crossings)
         return dist, t
+
+
+def _at(edge, pos, places) -> bool:
+    return any(edge == e and math.isclose(pos, p, abs_tol=1e-6) for e, p in places)

@@ -83,6 +83,14 @@ def test_every_traveller_ends_in_one_record_and_stock_balances(tmp_path):
     for r in rows.values():
         assert float(r["realised_travel_time_s"]) > 0
         assert r["realised_modes"].split()[0] == r["realised_modes"].split()[-1] == "walk"
+    # c docks its bike at "middle" on x20 and its scooter leaves from the other edge of that
+    # street, -x20, at the same point: the rider crosses, SUMO drives the planned route
+    planned = next(leg for leg in json.loads(rows["c"]["planned_legs"])
+                   if leg["mode"] == "escooter")
+    ridden = next(leg for leg in json.loads(rows["c"]["realised_legs"])
+                  if leg["mode"] == "escooter")
+    assert planned["from_edge"] == "-x20" and planned["from_hub"] == "middle"
+    assert abs(ridden["distance_m"] - planned["distance_m"]) < 1.0
 
 
 def test_a_fixed_seed_reproduces_the_committed_ledger(tmp_path):

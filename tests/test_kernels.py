@@ -6,6 +6,7 @@ import itertools
 
 import numpy as np
 import pytest
+import scipy.sparse as sp
 from scipy.sparse.csgraph import dijkstra
 
 from ehubsim._kernels import minplus_vector
@@ -25,6 +26,31 @@ def test_compiled_dijkstra_equals_scipy_distances_and_trees(dublin_net, grid_net
                                    return_predecessors=True)
         assert np.array_equal(dist, want)
         assert np.array_equal(pred, want_pred)
+
+
+def test_compiled_dijkstra_from_two_seeds_equals_scipy_from_a_super_source(dublin_net):
+    # both sides of a street at once: scipy from a new node joined to the two seeds by arcs
+    # of their start costs gives the same distances (the super source's own column dropped)
+    graph = dublin_net.ride_graph(Mode.EBIKE)
+    n = graph.shape[0]
+    rng = np.random.default_rng(8)
+    seeds = rng.choice(n, (20, 2), replace=False)
+    seeds[::4, 1] = -1  # a one-sided hub
+    costs = rng.uniform(0.0, 30.0, seeds.shape)
+    dist, pred = shortest_rows(graph, seeds, costs=costs)
+    for r in range(seeds.shape[0]):
+        ok = seeds[r] >= 0
+        extra = sp.csr_matrix((costs[r][ok] + 1e-300, (np.zeros(ok.sum(), dtype=int),
+                                                       seeds[r][ok] + 1)), shape=(n + 1, n + 1))
+        big = extra + sp.csr_matrix((graph.data, graph.indices + 1,
+                                     np.concatenate([[0], graph.indptr])), shape=(n + 1, n + 1))
+        want = dijkstra(big, directed=True, indices=0)[1:]
+        assert np.allclose(dist[r], want, rtol=0, atol=1e-9)
+        for s in seeds[r][ok]:  # a seed is a root unless the other reaches it cheaper
+            assert pred[r, s] == -9999 or dist[r, s] < costs[r][seeds[r] == s][0]
+        reached = np.isfinite(dist[r]) & (pred[r] >= 0)
+        w = np.asarray(graph[pred[r][reached], np.flatnonzero(reached)]).ravel()
+        assert np.allclose(dist[r][pred[r][reached]] + w, dist[r][reached], atol=1e-9)
 
 
 def test_minplus_vector_is_numpys_min_and_first_argmin():

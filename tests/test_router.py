@@ -298,3 +298,28 @@ def test_faster_routes_for_rides_under_way_respect_gain_and_range(range_net):
                              min_share=0.2) == {}  # not worth it
     finally:
         range_net.reset_speeds()
+
+
+@pytest.mark.parametrize("algorithm", ["exact", "milp", "milp-reduced", "paper-reduced"])
+def test_a_hub_on_a_two_way_street_serves_both_of_its_edges(grid_net, grid_oracle, algorithm):
+    # a sits 20 m into x10 (j10 -> j20) and b lies behind it, west of j10: the ride leaves
+    # from the other edge -x10 at the same point instead of riding on to j20 and turning
+    # round there, and reaches b on its own edge y00 after the left turn at j00
+    layout = [{"id": "a", "edge": "x10", "pos": 20, "modes": {"ebike": {"vehicles": 1,
+                                                                         "docks": 2}}},
+              {"id": "b", "edge": "y00", "pos": 100, "modes": {"ebike": {"vehicles": 0,
+                                                                          "docks": 2}}}]
+    hubs, state, router = build(grid_net, layout, algorithm)
+    o, d = Place("x10", 20), Place("y00", 150)
+    j = router.route(o, d, Preferences())
+    assert j.status is Status.OK and j.modes == (Mode.WALK, BIKE, Mode.WALK)
+    grid_oracle.recompute(j, Preferences(), {h.id: h for h in hubs})
+    want = grid_oracle.optimum(hubs, stock_of(state), (o.edge, o.pos_m), (d.edge, d.pos_m),
+                               Preferences())
+    assert math.isclose(j.cost, want, rel_tol=1e-6)
+    ride = j.legs[1]
+    length = float(grid_net.length_m[grid_net.edge_index["-x10"]])
+    assert ride.edges[:2] == ("-x10", "-x00") and math.isclose(ride.from_pos_m, length - 20)
+    assert ride.edges[-1] == "y00" and ride.to_pos_m == 100
+    # the walk reaches the hub at its own point; the ride leaves from the other edge there
+    assert j.legs[0].edges[-1] == "x10" and j.legs[0].to_pos_m == 20

@@ -27,7 +27,7 @@ from ..journey import Leg, Place, Status
 from ..modes import VEHICLE_MODES, Mode
 from ..network import Network
 from ..preferences import Preferences
-from ._legs import change_time_s
+from ._legs import change_time_s, hub_sides, side_pos
 
 log = logging.getLogger("ehubsim")
 
@@ -396,6 +396,7 @@ class FullGraphs:
         pair_edge = np.array([network.walk_pair_edge[(int(a), int(b))]
                               for a, b in zip(u, v, strict=True)], dtype=np.int64)
         self._walk_base = (u, v, length, pair_edge)
+        self.sides = {m: hub_sides(network, self.h_edge, self.h_pos, m) for m in VEHICLE_MODES}
 
     def walk_graph(self, o: Place, d: Place) -> LayerGraph:
         net, k = self.net, self.k
@@ -464,22 +465,24 @@ class FullGraphs:
         arr = np.where(drop, E + k + np.arange(k), -1)
         src, dst, tim, lens, edges = [coo.row], [coo.col], [coo.data], [lgraph.data], \
             [coo.col]
-        he, hp = self.h_edge, self.h_pos
+        he, hp = self.sides[mode]  # (k, 2): both sides of a two-way street
         extra = []
         for a in np.flatnonzero(pick):
-            ea = int(he[a])
-            rest = net.length_m[ea] - hp[a]
-            extra.append((dep[a], ea, rest / speed[ea], rest, ea))
+            for ea, pa in zip(he[a], hp[a], strict=True):
+                if ea >= 0:
+                    rest = net.length_m[ea] - pa
+                    extra.append((dep[a], ea, rest / speed[ea], rest, ea))
         for b in np.flatnonzero(drop):  # across the junction and on to the hub's position
-            eb = int(he[b])
-            for n in range(indptr[eb], indptr[eb + 1]):
-                extra.append((int(pred[n]), arr[b], via_s[arc[n]] + hp[b] / speed[eb],
-                              via_m[arc[n]] + hp[b], eb))
+            for eb, pb in zip(he[b], hp[b], strict=True):
+                for n in range(indptr[eb], indptr[eb + 1]) if eb >= 0 else ():
+                    extra.append((int(pred[n]), arr[b], via_s[arc[n]] + pb / speed[eb],
+                                  via_m[arc[n]] + pb, eb))
         for a in np.flatnonzero(pick):
             for b in np.flatnonzero(drop):
-                if a != b and he[a] == he[b] and hp[b] >= hp[a]:
-                    d = hp[b] - hp[a]
-                    extra.append((dep[a], arr[b], d / speed[he[a]], d, he[a]))
+                for (ea, pa), (eb, pb) in itertools.product(zip(he[a], hp[a], strict=True),
+                                                            zip(he[b], hp[b], strict=True)):
+                    if a != b and ea >= 0 and ea == eb and pb >= pa:
+                        extra.append((dep[a], arr[b], (pb - pa) / speed[ea], pb - pa, ea))
         ex = np.array(extra, dtype=float).reshape(-1, 5)
         src.append(ex[:, 0].astype(np.int64))
         dst.append(ex[:, 1].astype(np.int64))
@@ -515,8 +518,10 @@ class FullGraphs:
             else:
                 a = int(np.flatnonzero(graph.dep == first)[0])
                 b = int(np.flatnonzero(graph.arr == last)[0])
-                out.append(Leg(graph.mode, tuple(ids[e] for e in edges), float(self.h_pos[a]),
-                               float(self.h_pos[b]), dist, secs,
+                sides = self.sides[graph.mode]
+                out.append(Leg(graph.mode, tuple(ids[e] for e in edges),
+                               side_pos(*sides, a, edges[0]), side_pos(*sides, b, edges[-1]),
+                               dist, secs,
                                self.net.params[graph.mode].energy_wh(dist), hub_ids[a],
                                hub_ids[b]))
         return out

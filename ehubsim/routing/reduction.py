@@ -61,6 +61,17 @@ class ReducedGraph:
             self._lengths[key] = self.r.path_length(self.r.ride[mode], a, b, fastest=True)
         return self._lengths[key]
 
+    def path(self, mode: Mode, a: int, b: int) -> list[int]:
+        key = (mode, a, b, self.r.net.speed_version, "path")
+        if key not in self._lengths:
+            self._lengths[key] = self.r.fast_path(self.r.ride[mode], a, b, fastest=True)
+        return self._lengths[key]
+
+    def joins(self, mode: Mode, a: int, b: int, c: int) -> bool:
+        """Whether a rental passing through hub b from a on to c stays on one edge there
+        (it may reach b on one side of the street and the ride on leave from the other)."""
+        return self.path(mode, a, b)[-1] == self.path(mode, b, c)[0]
+
     def ride_ok(self, mode: Mode):
         state = self.r.state
         return state.best_soc[mode] >= 0, state.free_docks[mode] > 0
@@ -132,14 +143,17 @@ class ReducedGraph:
                     path, m = self.walk_piece(u, v)
                     s = m / r.walk_speed
                 else:
-                    path = r.fast_path(r.ride[mode], u, v, fastest=True)
+                    path = self.path(mode, u, v)
                     m, s = self.ride_length(mode, u, v), float(r.ride[mode].T[u, v])
                 edges += path if not edges else path[1:] if path[0] == edges[-1] else path
                 metres += m
                 secs += s
             first, last = group[0][0], group[-1][1]
-            fp = self.o.pos_m if first == "O" else float(r.h_pos[first])
-            tp = self.d.pos_m if last == "D" else float(r.h_pos[last])
+            if mode is Mode.WALK:
+                fp = self.o.pos_m if first == "O" else float(r.h_pos[first])
+                tp = self.d.pos_m if last == "D" else float(r.h_pos[last])
+            else:  # a ride leaves and reaches its hubs on the side of the street it uses
+                fp, tp = r.pos_on(mode, first, edges[0]), r.pos_on(mode, last, edges[-1])
             fh = None if first == "O" else r.hub_ids[first]
             th = None if last == "D" else r.hub_ids[last]
             energy = 0.0 if mode is Mode.WALK else net.params[mode].energy_wh(metres)
@@ -276,6 +290,8 @@ class ReducedPaperRouter(_OnTables):
                         t = float(r.ride[m].T[node, nxt])
                         if not math.isfinite(t):
                             continue
+                        if not change and not g.joins(m, path[-1][0], node, nxt):
+                            continue  # passing through, it would jump across the street
                         budget = net.params[m].range_m(state.best_soc[m][node]) if change \
                             else left.get(m, 0.0)
                         need = g.ride_length(m, node, nxt)

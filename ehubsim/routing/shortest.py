@@ -16,25 +16,30 @@ THREADS = max(1, min(4, len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaf
                      else os.cpu_count() or 1))
 
 
-def shortest_rows(graph: sp.csr_matrix, sources, pred: np.ndarray | None = None
-                  ) -> tuple[np.ndarray, np.ndarray]:
+def shortest_rows(graph: sp.csr_matrix, sources, pred: np.ndarray | None = None,
+                  costs=None) -> tuple[np.ndarray, np.ndarray]:
     """(dist, pred) of shape (len(sources), n), as ``scipy.sparse.csgraph.dijkstra(graph,
     indices=sources, return_predecessors=True)`` gives them (the same values: the tests
-    compare); ``pred``, if given, is the int32 array the trees are written into."""
+    compare); ``pred``, if given, is the int32 array the trees are written into. A 2-D
+    ``sources`` gives each row several sources (negative: none) that start at ``costs``
+    (same shape): one search from both sides of a hub's street."""
     n = graph.shape[0]
     sources = np.asarray(sources, dtype=np.int64)
-    dist = np.empty((sources.size, n))
+    if sources.ndim == 1:
+        sources = sources[:, None]
+    costs = np.zeros(sources.shape) if costs is None else np.asarray(costs, dtype=float)
+    dist = np.empty((sources.shape[0], n))
     if pred is None:
-        pred = np.empty((sources.size, n), dtype=np.int32)
+        pred = np.empty((sources.shape[0], n), dtype=np.int32)
     indptr = graph.indptr.astype(np.int32, copy=False)
     indices = graph.indices.astype(np.int32, copy=False)
     data = graph.data.astype(np.float64, copy=False)
 
     def part(rows: slice) -> None:  # slices: views the kernel writes into
-        dijkstra_rows(indptr, indices, data, sources[rows], dist[rows], pred[rows])
+        dijkstra_rows(indptr, indices, data, sources[rows], costs[rows], dist[rows], pred[rows])
 
     parts = [slice(int(p[0]), int(p[-1]) + 1)
-             for p in np.array_split(np.arange(sources.size), THREADS) if p.size]
+             for p in np.array_split(np.arange(sources.shape[0]), THREADS) if p.size]
     if len(parts) <= 1:
         for p in parts:
             part(p)

@@ -2,8 +2,9 @@
 
 Per layout, one multi-source Dijkstra from every hub over the walking junction graph gives hub ->
 junction distances (so origin/destination -> hub is a gather per query) and the hub x hub
-walking matrix W; per vehicle mode s, one multi-source Dijkstra by time from every hub's edge
-over the mode's edge graph gives the fastest hub x hub times T_s. The range of a pickup hub a
+walking matrix W; per vehicle mode s, one Dijkstra by time from every hub (from both sides of
+its street where it is two-way: :func:`._legs.hub_sides`) over the mode's edge graph gives the
+fastest hub x hub times T_s. The range of a pickup hub a
 (budget B_a = range of its best-charged free vehicle) is applied per row in R_s: a pair whose
 fastest path fits keeps T_s; one whose shortest path (by length) does not fit is cut; the few in
 between get an exact resource-constrained shortest path (A* labelling with Pareto dominance on
@@ -35,6 +36,7 @@ from ..hubs import HubState
 from ..journey import Leg
 from ..modes import VEHICLE_MODES, Mode
 from ..network import Network
+from ._legs import hub_sides, side_pos
 from .shortest import shortest_rows
 
 INF = math.inf
@@ -73,12 +75,12 @@ class _RideTable:
     """Precomputed riding data of one vehicle mode."""
 
     mode: Mode
-    rows: np.ndarray        # hub indices offering the mode
-    src_edges: np.ndarray   # the distinct edges of those hubs: the roots of the trees
-    src_of_hub: np.ndarray  # hub index -> index into src_edges (-1 if not offered)
-    loops: dict             # hub -> (time, last edge) of the fastest return to its own edge
-    tpred: np.ndarray       # (roots, edges) predecessor edges of each root's fastest tree
+    rows: np.ndarray        # hub indices offering the mode: the roots of the trees
+    src_of_hub: np.ndarray  # hub index -> its row of tpred (-1 if not offered)
+    loops: dict             # hub -> {side edge: (time, last edge) of the fastest return to it}
+    tpred: np.ndarray       # (rows, edges) predecessor edges of each hub's fastest tree
     T: np.ndarray           # (k, k) fastest hub -> hub ride time, inf where impossible
+    side: np.ndarray        # (k, k) the side (0 own edge, 1 the other) of b the fastest reaches
     R: np.ndarray           # (k, k) T with the range of each pickup hub's best vehicle applied
     pending: np.ndarray     # (k, k) bool: R still the lower bound T, the range not yet checked
     speed_version: int
@@ -105,6 +107,7 @@ class HubTables:
         self.h_edge = np.array([network.edge_index[h.edge] for h in state.hubs], dtype=np.int64)
         self.h_pos = np.array([h.pos_m for h in state.hubs], dtype=float)
         self.walk_speed = network.params[Mode.WALK].speed_mps
+        self.sides = {m: hub_sides(network, self.h_edge, self.h_pos, m) for m in VEHICLE_MODES}
         self._setup_walk()
         self.ride: dict[Mode, _RideTable] = {}
         self._special: dict[tuple[Mode, int, int], tuple[float, float, tuple[int, ...]]] = {}
@@ -275,13 +278,13 @@ class HubTables:
     def _setup_ride(self, mode: Mode, rows: np.ndarray) -> _RideTable:
         net = self.net
         graph = net.ride_graph(mode)
-        src_edges, inv = np.unique(self.h_edge[rows], return_inverse=True)
         src_of_hub = np.full(self.k, -1, dtype=np.int64)
-        src_of_hub[rows] = inv
+        src_of_hub[rows] = np.arange(rows.size)
         grown = self._take_prefetched(mode, rows, graph.data)
-        T, loops, tpred = grown or self._grow(mode, rows, graph.data, net.edge_time_s(mode))
+        T, side, loops, tpred = grown or self._grow(mode, rows, graph.data,
+                                                    net.edge_time_s(mode))
         self._ride_legs[mode] = {}
-        table = _RideTable(mode, rows, src_edges, src_of_hub, loops, tpred, T, T.copy(),
+        table = _RideTable(mode, rows, src_of_hub, loops, tpred, T, side, T.copy(),
                            np.zeros((self.k, self.k), dtype=bool), net.speed_version,
                            float(net.params[mode].speed_mps))
         for a in rows:
@@ -289,43 +292,72 @@ class HubTables:
         return table
 
     def _grow(self, mode: Mode, rows: np.ndarray, arc_w: np.ndarray, cost_e: np.ndarray):
-        """(T, loops, trees) of ``mode`` for the hubs ``rows`` under arc times ``arc_w`` and
-        edge times ``cost_e``: the fastest hub x hub times, each hub's fastest return to its own
-        edge, and the predecessor edges of the fastest tree from each distinct hub edge. Reads
-        only what never changes (the net's topology, the hubs' places), so the prefetch worker
-        runs it on its own copy of these tables."""
+        """(T, side, loops, trees) of ``mode`` for the hubs ``rows`` under arc times ``arc_w``
+        and edge times ``cost_e``: the fastest hub x hub times and the side of the street they
+        reach, each hub's fastest return to its sides' edges, and the predecessor edges of the
+        fastest tree from each hub (rooted at both its sides). Reads only what never changes
+        (the net's topology, the hubs' places), so the prefetch worker runs it on its own copy
+        of these tables."""
         g = self.net.ride_graph(mode)
         graph = sp.csr_matrix((arc_w, g.indices, g.indptr), shape=g.shape)
-        src_edges, inv = np.unique(self.h_edge[rows], return_inverse=True)
+        seeds, costs = self._starts(mode, rows, cost_e)
         T = np.full((self.k, self.k), INF)
+        side = np.zeros((self.k, self.k), dtype=np.int8)
         loops = {}
-        trees = np.empty((len(src_edges), g.shape[0]), dtype=np.int32)
-        for lo in range(0, len(src_edges), _CHUNK):
-            dist, _ = shortest_rows(graph, src_edges[lo:lo + _CHUNK], trees[lo:lo + _CHUNK])
-            for n in np.flatnonzero((inv >= lo) & (inv < lo + _CHUNK)):
+        trees = np.empty((rows.size, g.shape[0]), dtype=np.int32)
+        for lo in range(0, rows.size, _CHUNK):
+            hi = min(lo + _CHUNK, rows.size)
+            dist, _ = shortest_rows(graph, seeds[lo:hi], trees[lo:hi], costs[lo:hi])
+            for n in range(lo, hi):
                 a = int(rows[n])
-                d = dist[inv[n] - lo]
-                T[a, rows] = self._pair_values(mode, a, rows, d, cost_e, arc_w)
-                loops[a] = self._loop_cost(mode, int(self.h_edge[a]), d, arc_w)
+                d = dist[n - lo]
+                loops[a] = {int(e): self._loop_cost(mode, int(e), d, arc_w)
+                            for e in seeds[n] if e >= 0}
+                T[a, rows], side[a, rows] = self._pair_values(mode, a, rows, d, cost_e,
+                                                              loops[a])
         T[rows, rows] = INF
-        return T, loops, trees
+        return T, side, loops, trees
 
-    def _pair_values(self, mode, a, cols, dist_e, cost_e, arc_w) -> np.ndarray:
-        """Hub a -> hubs ``cols`` values of a cost (time or length: ``cost_e`` per edge,
-        ``arc_w`` per arc), given the costs ``dist_e`` from the end of a's edge to the end of
-        every edge."""
+    def _starts(self, mode: Mode, rows: np.ndarray, cost_e: np.ndarray):
+        """(seeds, costs) of shape (len(rows), 2): each hub's side edges (-1: none) and the cost
+        (``cost_e`` per edge) from its point to the end of each."""
+        edges, pos = self.sides[mode]
+        seeds = edges[rows]
+        e = np.maximum(seeds, 0)
+        length = self.net.length_m[e]
+        costs = np.where(seeds >= 0, cost_e[e] * (length - np.nan_to_num(pos[rows])) / length,
+                         0.0)
+        return seeds, costs
+
+    def _pair_values(self, mode, a, cols, dist_e, cost_e, loops):
+        """(values, sides) from hub a to hubs ``cols`` of a cost (time or length: ``cost_e``
+        per edge), given the costs ``dist_e`` from a's point to the end of every edge and
+        ``loops`` (side edge of a -> cheapest return to its end): the cheaper side of each b,
+        its own on a tie."""
         net = self.net
-        ea, pa = int(self.h_edge[a]), self.h_pos[a]
-        eb, pb = self.h_edge[cols], self.h_pos[cols]
-        la, lb = net.length_m[ea], net.length_m[eb]
-        start = cost_e[ea] * (la - pa) / la
-        end = cost_e[eb] * (lb - pb) / lb
-        val = start + dist_e[eb] - end
-        back = (eb == ea) & (pb < pa - _EPS)
-        if back.any():
-            loop = self._loop_cost(mode, ea, dist_e, arc_w)[0]
-            val = np.where(back, start + loop - end, val)
-        return val
+        edges, pos = self.sides[mode]
+        best = np.full(len(cols), INF)
+        side = np.zeros(len(cols), dtype=np.int8)
+        for s in (0, 1):
+            eb = edges[cols, s]
+            ok = eb >= 0
+            e = np.maximum(eb, 0)
+            pb = np.where(ok, pos[cols, s], 0.0)
+            lb = net.length_m[e]
+            end = cost_e[e] * (lb - pb) / lb
+            val = dist_e[e] - end
+            for t in (0, 1):  # b behind a on one of a's edges: once round the block
+                ea = edges[a, t]
+                if ea < 0:
+                    continue
+                back = ok & (eb == ea) & (pb < pos[a, t] - _EPS)
+                if back.any():
+                    val = np.where(back, loops[int(ea)][0] - end, val)
+            val = np.where(ok, val, INF)
+            better = val < best
+            best = np.where(better, val, best)
+            side = np.where(better, s, side).astype(np.int8)
+        return best, side
 
     def _loop_cost(self, mode, ea, dist_e, arc_w):
         """Cheapest return to the end of edge ea after leaving it: (cost, predecessor edge)."""
@@ -383,32 +415,39 @@ class HubTables:
         """Length (m) of the ride path from hub a to hub b: the range-constrained one where
         the fastest does not fit, or (``fastest``) always the fastest (kept with the table)."""
         if not fastest and (table.mode, a, b) in self._special:
-            edges = self.fast_path(table, a, b)
-            return self.net.ride_length(table.mode, edges, self.h_pos[a], self.h_pos[b])
+            return self._metres(table.mode, a, b, self.fast_path(table, a, b))
         length = table.fast_len.get((a, b))
         if length is None:
-            edges = self.fast_path(table, a, b, fastest=True)
-            length = table.fast_len[(a, b)] = self.net.ride_length(
-                table.mode, edges, self.h_pos[a], self.h_pos[b])
+            length = table.fast_len[(a, b)] = self._metres(
+                table.mode, a, b, self.fast_path(table, a, b, fastest=True))
         return length
 
+    def _metres(self, mode: Mode, a: int, b: int, edges) -> float:
+        return self.net.ride_length(mode, edges, self.pos_on(mode, a, edges[0]),
+                                    self.pos_on(mode, b, edges[-1]))
+
+    def pos_on(self, mode: Mode, hub: int, edge: int) -> float:
+        """Where ``hub`` is on ``edge``, one of its sides for ``mode``."""
+        return side_pos(*self.sides[mode], hub, edge)
+
     def fast_path(self, table: _RideTable, a: int, b: int, *, fastest: bool = False):
-        """Edge indices of the ride from hub a to hub b: the fastest (the tree of a's edge),
-        unless the range binds and ``fastest`` is not set."""
+        """Edge indices of the ride from hub a to hub b: the fastest (a's tree), unless the
+        range binds and ``fastest`` is not set."""
         special = None if fastest else self._special.get((table.mode, a, b))
         if special is not None:
             return list(special[2])
+        edges, pos = self.sides[table.mode]
+        s = int(table.side[a, b])
+        eb, pb = int(edges[b, s]), pos[b, s]
+        end, tail = eb, []
+        for t in (0, 1):
+            if edges[a, t] == eb:
+                if pb >= pos[a, t] - _EPS:
+                    return [eb]
+                end, tail = table.loops[a][eb][1], [eb]  # round the block back to it
         pred = table.tpred[table.src_of_hub[a]]
-        ea, eb = int(self.h_edge[a]), int(self.h_edge[b])
-        if ea == eb and self.h_pos[b] >= self.h_pos[a] - _EPS:
-            return [ea]
-        end = eb
-        tail = []
-        if ea == eb:  # ride around the block back to the same edge
-            end = table.loops[a][1]
-            tail = [eb]
         path = [end]
-        while path[-1] != ea:
+        while pred[path[-1]] >= 0:
             path.append(int(pred[path[-1]]))
         path.reverse()
         return path + tail
@@ -419,9 +458,12 @@ class HubTables:
         if key not in self._min_len_rows:
             net = self.net
             graph = net.ride_length_graph(mode)
-            dist = dijkstra(graph, directed=True, indices=int(self.h_edge[a]))
+            seeds, costs = self._starts(mode, np.array([a]), net.length_m)
+            dist = shortest_rows(graph, seeds, costs=costs)[0][0]
+            loops = {int(e): self._loop_cost(mode, int(e), dist, graph.data)
+                     for e in seeds[0] if e >= 0}
             cols = np.arange(self.k)
-            vals = self._pair_values(mode, a, cols, dist, net.length_m, graph.data)
+            vals = self._pair_values(mode, a, cols, dist, net.length_m, loops)[0]
             vals[~np.array([self.state.offers(i, mode) for i in cols])] = INF
             self._min_len_rows[key] = vals
         return self._min_len_rows[key]
@@ -429,46 +471,62 @@ class HubTables:
     def _rcsp(self, mode: Mode, a: int, b: int, budget_m: float):
         """Fastest ride a -> b of length <= budget: (time s, length m, edge path) or None.
 
-        Exact A* labelling: labels (time, length) per edge with Pareto dominance; reverse
-        Dijkstra lower bounds on remaining time and length prune the search."""
+        Exact A* labelling from both sides of a to either side of b: labels (time, length) at
+        the end of an edge with Pareto dominance; reverse Dijkstra lower bounds on remaining
+        time and length (the least over b's sides) prune the search; a label that reaches b
+        queues its finished ride, which is the answer once nothing cheaper can follow."""
         net = self.net
-        graph = net.ride_graph(mode)
+        graph, lgraph = net.ride_graph(mode), net.ride_length_graph(mode)
         time_e = net.edge_time_s(mode)
-        ea, eb = int(self.h_edge[a]), int(self.h_edge[b])
-        pa, pb = self.h_pos[a], self.h_pos[b]
-        la, lb = net.length_m[ea], net.length_m[eb]
-        h_t = dijkstra(graph.T.tocsr(), directed=True, indices=eb)
-        lgraph = net.ride_length_graph(mode)
-        h_l = dijkstra(lgraph.T.tocsr(), directed=True, indices=eb)
-        end_t, end_l = time_e[eb] * (lb - pb) / lb, lb - pb
-        must_move = ea == eb and pb < pa - _EPS
-        t0, l0 = time_e[ea] * (la - pa) / la, la - pa
+        edges, pos = self.sides[mode]
+        ends = [(int(edges[b, s]), float(pos[b, s])) for s in (0, 1) if edges[b, s] >= 0]
+        h_t, h_l = np.full(net.n_edges, INF), np.full(net.n_edges, INF)
+        rev_t, rev_l = graph.T.tocsr(), lgraph.T.tocsr()
+        for eb, pb in ends:
+            lb = net.length_m[eb]
+            h_t = np.minimum(h_t, dijkstra(rev_t, indices=eb) - time_e[eb] * (lb - pb) / lb)
+            h_l = np.minimum(h_l, dijkstra(rev_l, indices=eb) - (lb - pb))
         counter = itertools.count()
         labels: dict[int, list[tuple[float, float]]] = {}
-        heap = [(t0 + (0.0 if must_move else h_t[ea]), next(counter), t0, l0, ea, None,
-                 not must_move)]
+        heap = []
+        for t in (0, 1):
+            ea, pa = int(edges[a, t]), float(pos[a, t])
+            if ea >= 0 and math.isfinite(h_t[ea]):
+                la = net.length_m[ea]
+                t0, l0 = time_e[ea] * (la - pa) / la, la - pa
+                heapq.heappush(heap, (t0 + h_t[ea], next(counter), t0, l0, ea, None, pa, None))
+        # a label: (bound, tie, time, length, edge, parent, the position it left from on this
+        # edge (None once it has left it), its finished ride (time, length) or None)
         while heap:
-            _, _, t, length, e, parent, moved = heapq.heappop(heap)
+            _, _, t, length, e, parent, left_at, done = heapq.heappop(heap)
             node = (e, parent)
-            if e == eb and moved:
+            if done is not None:
                 path = []
                 while node is not None:
                     path.append(node[0])
                     node = node[1]
-                return (float(t - end_t), float(length - end_l), tuple(reversed(path)))
+                return (float(done[0]), float(done[1]), tuple(reversed(path)))
+            for eb, pb in ends:  # b on this edge, ahead of the point the ride left from
+                if e == eb and (left_at is None or pb >= left_at - _EPS):
+                    lb = net.length_m[eb]
+                    done_t, done_l = t - time_e[eb] * (lb - pb) / lb, length - (lb - pb)
+                    if done_l <= budget_m + _EPS:
+                        heapq.heappush(heap, (done_t, next(counter), t, length, e, parent,
+                                              None, (done_t, done_l)))
             lo, hi = graph.indptr[e], graph.indptr[e + 1]
             for nxt, w, lw in zip(graph.indices[lo:hi], graph.data[lo:hi], lgraph.data[lo:hi],
                                   strict=True):
                 nxt = int(nxt)
                 nt, nl = t + w, length + lw
-                if nl + h_l[nxt] - end_l > budget_m + _EPS or not math.isfinite(h_t[nxt]):
+                if nl + h_l[nxt] > budget_m + _EPS or not math.isfinite(h_t[nxt]):
                     continue
                 front = labels.setdefault(nxt, [])
                 if any(ft <= nt + _EPS and fl <= nl + _EPS for ft, fl in front):
                     continue
                 front[:] = [(ft, fl) for ft, fl in front if not (nt <= ft and nl <= fl)]
                 front.append((nt, nl))
-                heapq.heappush(heap, (nt + h_t[nxt], next(counter), nt, nl, nxt, node, True))
+                heapq.heappush(heap, (nt + h_t[nxt], next(counter), nt, nl, nxt, node, None,
+                                      None))
         return None
 
     def prefetch_speeds(self, measured: np.ndarray) -> None:
@@ -577,8 +635,8 @@ class HubTables:
             time_s = float(table.T[a, b])
             metres = self.path_length(table, a, b)
         net = self.net
-        return Leg(mode, tuple(net.edge_ids[e] for e in path), float(self.h_pos[a]),
-                   float(self.h_pos[b]), metres, float(time_s),
+        return Leg(mode, tuple(net.edge_ids[e] for e in path), self.pos_on(mode, a, path[0]),
+                   self.pos_on(mode, b, path[-1]), metres, float(time_s),
                    net.params[mode].energy_wh(metres), self.hub_ids[a], self.hub_ids[b])
 
 
@@ -642,9 +700,9 @@ class _Prefetcher:
             trees = mmap.mmap(fd, size, prot=mmap.PROT_READ) if size else b""
         finally:
             os.close(fd)  # the mapping keeps the memory; it goes with the last table using it
-        return {mode: (T, loops, np.frombuffer(trees, np.int32, math.prod(shape), at)
+        return {mode: (T, side, loops, np.frombuffer(trees, np.int32, math.prod(shape), at)
                        .reshape(shape))
-                for mode, (T, loops, shape, at) in got.items()}
+                for mode, (T, side, loops, shape, at) in got.items()}
 
     def close(self) -> None:
         with contextlib.suppress(OSError):
@@ -664,8 +722,8 @@ def _serve(conn, tables: HubTables) -> None:
         out = {}
         with tempfile.TemporaryFile(dir="/dev/shm" if os.path.isdir("/dev/shm") else None) as f:
             for mode, rows, arc_w, cost_e in jobs:
-                T, loops, trees = tables._grow(mode, rows, arc_w, cost_e)
-                out[mode] = (T, loops, trees.shape, f.tell())
+                T, side, loops, trees = tables._grow(mode, rows, arc_w, cost_e)
+                out[mode] = (T, side, loops, trees.shape, f.tell())
                 f.write(trees.tobytes())
             f.flush()
             conn.send(out)

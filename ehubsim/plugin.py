@@ -66,9 +66,10 @@ LANE_END_WAIT_S = 30.0
 #: closed leaves through another of the lane's links: at ten times the demand, Bridge Street
 #: fills back from its exit onto the quay (a minor link yielding to the quay's traffic)
 LANE_HELD_S = 90.0
-#: a rider crossing the street at a hub to a ride on (or from) its other edge: a walking stage
-#: of this duration (SUMO cannot walk across an edge's width; a 1 s stage over the two edges
-#: took 3 steps in the nonInteracting model: one per edge, and the stage's own)
+#: a rider crossing the street at a hub to a ride on (or from) its other edge walks it in this
+#: time: SUMO boards no vehicle on another edge, and walks [e, e'] back along e to its start
+#: and on e' from its end (not the shorter way, and a stage's duration is spread over the length
+#: the other way), so the stage gets the speed that covers that walk in CROSS_S
 CROSS_S = 1.0
 
 
@@ -435,9 +436,11 @@ class EhubPlugin(traci.step.StepListener):
 
     def _cross(self, pid: str, edge: str, pos: float) -> None:
         """A rider at a hub whose next leg starts on the street's other edge crosses to it."""
-        road, index = self.bridge.road(pid), self.net.edge_index
+        road, at = self.bridge.place(pid)
+        index = self.net.edge_index
         if road != edge and road in index and self.net.opposite[index[road]] == index[edge]:
-            self.bridge.append_walk(pid, (road, edge), pos, duration_s=CROSS_S)
+            metres = at + float(self.net.length_m[index[edge]]) - pos
+            self.bridge.append_walk(pid, (road, edge), pos, speed_mps=max(metres, 1.0) / CROSS_S)
 
     def _reroute(self) -> None:
         """Riders under way whose rest of route the new speeds made REROUTE_GAIN_S slower than

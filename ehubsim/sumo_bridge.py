@@ -181,6 +181,10 @@ class SumoBridge:
     def road(self, pid: str) -> str:
         return self.conn.person.getRoadID(pid)
 
+    def place(self, pid: str) -> tuple[str, float]:
+        """(edge, position) where the person is."""
+        return self.conn.person.getRoadID(pid), self.conn.person.getLanePosition(pid)
+
     def last_stage(self, pid: str) -> tuple[float, float]:
         """(length m, travel time s) of the person's previous stage as SUMO carried it out."""
         stage = self.conn.person.getStage(pid, -1)
@@ -222,10 +226,10 @@ class SumoBridge:
         self.conn.person.add(pid, edge, pos, depart=-3)  # -3: "now"
         self.conn.person.setSpeedFactor(pid, float(speed_factor))
 
-    def append_walk(self, pid: str, edges, arrival_pos: float, duration_s: float = -1.0
+    def append_walk(self, pid: str, edges, arrival_pos: float, speed_mps: float = -1.0
                     ) -> None:
         self.conn.person.appendWalkingStage(pid, list(edges), float(arrival_pos),
-                                            duration=float(duration_s))
+                                            speed=float(speed_mps))
 
     def append_wait(self, pid: str, description: str, duration_s: float = WAIT_S) -> None:
         self.conn.person.appendWaitingStage(pid, float(duration_s), description)

@@ -16,6 +16,8 @@ import traci
 import yaml
 
 from ehubsim.errors import ScenarioError, SimulationError
+from ehubsim.modes import Mode
+from ehubsim.network import Network
 from ehubsim.plugin import (
     HUB_DEPARTURE_GAP_S,
     LANE_END_CHECK_S,
@@ -550,3 +552,32 @@ def test_a_rental_held_at_the_head_of_its_lane_leaves_by_another_link(tmp_path, 
     assert row["status"] == "completed" and row["realised_modes"] == "walk ebike walk"
     assert LANE_HELD_S <= stood < LANE_HELD_S + LANE_END_CHECK_S + 1
     assert {"up_1", "down_1"} <= lanes and not any(lane.startswith("f_") for lane in lanes)
+
+
+def test_riders_cross_the_street_at_a_hub_to_ride_from_and_dock_on_its_other_edge(tmp_path):
+    # A sits at the very end of x10 (j10 -> j20) and B on -y00 (j01 -> j00): the ride west
+    # leaves from A's other edge -x10 at 0 and reaches B's other edge y00 after the left turn
+    # at j00; the rider crosses at both hubs (at Dublin's db048, at the end of its edge, riders
+    # once waited there for good: SUMO walked the crossing the long way round at a crawl)
+    net = Network(ROOT / "tests" / "nets" / "grid.net.xml")
+    end = float(net.length_m[net.edge_index["x10"]])
+    a = {"id": "A", "edge": "x10", "pos": end, "modes": {"ebike": {"vehicles": 1, "docks": 1,
+                                                                   "soc": 0.9}}}
+    b = {"id": "B", "edge": "-y00", "pos": float(net.length_m[net.edge_index["-y00"]]) - 100,
+         "modes": {"ebike": {"vehicles": 0, "docks": 1}}}
+    sc = scenario(tmp_path, hubs=[a, b], trips=[("r1", 1, "x10", "y00", end - 30, 150)],
+                  profiles=[BIKES_ONLY])
+    summary = run(sc, on_step=checked).summary
+    row = ledger(sc)["r1"]
+    assert summary["completed"] == 1 and summary["teleported"] == 0
+    planned = json.loads(row["planned_legs"])
+    ride = planned[1]
+    assert ride["edges"][0] == "-x10" and ride["from_pos_m"] == 0.0
+    assert ride["edges"][-1] == "y00" and ride["to_pos_m"] == 100.0
+    _, ridden, after = json.loads(row["realised_legs"])
+    assert ridden["mode"] == "ebike" and abs(ridden["distance_m"] - ride["distance_m"]) < 1.0
+    # crossing takes seconds: the ride leg (crossing, unlock, ride) and the last walk
+    # (docking, crossing, walk) take about as long as planned
+    pickup, dropoff = net.params[Mode.EBIKE].pickup_s, net.params[Mode.EBIKE].dropoff_s
+    assert ridden["end_s"] - ridden["start_s"] < pickup + ride["time_s"] * 1.3 + 10
+    assert after["end_s"] - after["start_s"] < dropoff + planned[2]["time_s"] + 15

@@ -308,13 +308,10 @@ class HubTables:
         for lo in range(0, rows.size, _CHUNK):
             hi = min(lo + _CHUNK, rows.size)
             dist, _ = shortest_rows(graph, seeds[lo:hi], trees[lo:hi], costs[lo:hi])
-            for n in range(lo, hi):
-                a = int(rows[n])
-                d = dist[n - lo]
-                loops[a] = {int(e): self._loop_cost(mode, int(e), d, arc_w)
-                            for e in seeds[n] if e >= 0}
-                T[a, rows], side[a, rows] = self._pair_values(mode, a, rows, d, cost_e,
-                                                              loops[a])
+            vals, sides, back = self._pair_values(mode, rows[lo:hi], rows, dist, cost_e, arc_w)
+            T[rows[lo:hi, None], rows] = vals
+            side[rows[lo:hi, None], rows] = sides
+            loops.update(zip(rows[lo:hi].tolist(), back, strict=True))
         T[rows, rows] = INF
         return T, side, loops, trees
 
@@ -329,15 +326,19 @@ class HubTables:
                          0.0)
         return seeds, costs
 
-    def _pair_values(self, mode, a, cols, dist_e, cost_e, loops):
-        """(values, sides) from hub a to hubs ``cols`` of a cost (time or length: ``cost_e``
-        per edge), given the costs ``dist_e`` from a's point to the end of every edge and
-        ``loops`` (side edge of a -> cheapest return to its end): the cheaper side of each b,
-        its own on a tie."""
+    def _pair_values(self, mode, arows, cols, dist, cost_e, arc_w):
+        """(values, sides, loops) from the hubs ``arows`` to the hubs ``cols`` of a cost (time
+        or length: ``cost_e`` per edge, ``arc_w`` per arc), given ``dist`` (row per hub of
+        ``arows``): the costs from its point to the end of every edge. Each b is reached on its
+        cheaper side (its own on a tie); where b lies behind a on one of a's edges the ride goes
+        once round the block, and loops[n] keeps, per such edge, (cost, predecessor edge) of
+        the cheapest return to its end."""
         net = self.net
         edges, pos = self.sides[mode]
-        best = np.full(len(cols), INF)
-        side = np.zeros(len(cols), dtype=np.int8)
+        ea, pa = edges[arows], pos[arows]
+        best = np.full((len(arows), len(cols)), INF)
+        side = np.zeros(best.shape, dtype=np.int8)
+        loops: list[dict] = [{} for _ in arows]
         for s in (0, 1):
             eb = edges[cols, s]
             ok = eb >= 0
@@ -345,19 +346,19 @@ class HubTables:
             pb = np.where(ok, pos[cols, s], 0.0)
             lb = net.length_m[e]
             end = cost_e[e] * (lb - pb) / lb
-            val = dist_e[e] - end
-            for t in (0, 1):  # b behind a on one of a's edges: once round the block
-                ea = edges[a, t]
-                if ea < 0:
-                    continue
-                back = ok & (eb == ea) & (pb < pos[a, t] - _EPS)
-                if back.any():
-                    val = np.where(back, loops[int(ea)][0] - end, val)
-            val = np.where(ok, val, INF)
+            val = dist[:, e] - end
+            for t in (0, 1):
+                back = ok & (eb == ea[:, t, None]) & (pb < pa[:, t, None] - _EPS)
+                for n in np.flatnonzero(back.any(axis=1)):
+                    edge = int(ea[n, t])
+                    if edge not in loops[n]:
+                        loops[n][edge] = self._loop_cost(mode, edge, dist[n], arc_w)
+                    val[n] = np.where(back[n], loops[n][edge][0] - end, val[n])
+            val[:, ~ok] = INF
             better = val < best
-            best = np.where(better, val, best)
-            side = np.where(better, s, side).astype(np.int8)
-        return best, side
+            best[better] = val[better]
+            side[better] = s
+        return best, side, loops
 
     def _loop_cost(self, mode, ea, dist_e, arc_w):
         """Cheapest return to the end of edge ea after leaving it: (cost, predecessor edge)."""
@@ -459,11 +460,10 @@ class HubTables:
             net = self.net
             graph = net.ride_length_graph(mode)
             seeds, costs = self._starts(mode, np.array([a]), net.length_m)
-            dist = shortest_rows(graph, seeds, costs=costs)[0][0]
-            loops = {int(e): self._loop_cost(mode, int(e), dist, graph.data)
-                     for e in seeds[0] if e >= 0}
+            dist = shortest_rows(graph, seeds, costs=costs)[0]
             cols = np.arange(self.k)
-            vals = self._pair_values(mode, a, cols, dist, net.length_m, loops)[0]
+            vals = self._pair_values(mode, np.array([a]), cols, dist, net.length_m,
+                                     graph.data)[0][0]
             vals[~np.array([self.state.offers(i, mode) for i in cols])] = INF
             self._min_len_rows[key] = vals
         return self._min_len_rows[key]

@@ -91,8 +91,9 @@ def one_record_each(scenario, summary) -> int:
 
 def turning_round(scenario, records) -> tuple[int, int]:
     """(ride legs of the run's ``records``, of them those planned to turn round at the junction
-    next to their first or last hub): a hub is one edge of its street, so a ride that sets off
-    the other way turns round at the end of that edge, on the link that yields to every other."""
+    next to their first or last hub, on the link that yields to every other): a hub serves both
+    edges of a two-way street, so only a ride from or to a hub on a one-way street (or one
+    whose other edge the mode may not use) still does."""
     net = Network(scenario.net_file, scenario.params)
     ends = {e: (net.from_node[i], net.to_node[i]) for e, i in net.edge_index.items()}
     rides = turns = 0

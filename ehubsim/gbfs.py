@@ -345,7 +345,8 @@ class FeedWriter:
                 "num_docks_available": sum(max(n, 0) for _, n in free),
                 "vehicle_docks_available": [{"vehicle_type_ids": [m.value], "count": max(n, 0)}
                                             for m, n in free],
-                "is_installed": True, "is_renting": True, "is_returning": True,
+                "is_installed": True, "is_returning": True,
+                "is_renting": not all(st.closed(i, m) for m in h.modes),
                 "last_reported": stamp})
             for m in h.modes:
                 held = set(st.held_vehicles(i, m))

@@ -282,6 +282,7 @@ class HubState:
         self.free_docks = {m: np.zeros(k, dtype=np.int64) for m in VEHICLE_MODES}
         self.version = {m: np.zeros(k, dtype=np.int64) for m in VEHICLE_MODES}
         self.changes = dict.fromkeys(VEHICLE_MODES, 0)  # per mode: the sum of its versions
+        self._closed: set[tuple[int, Mode]] = set()  # hub modes taking no new rentals
         for i, hub in enumerate(self.hubs):
             for mode, spec in hub.modes.items():
                 slot = _Slot(spec.docks, spec.charge_power_w)
@@ -303,8 +304,21 @@ class HubState:
         return len(slot.docked) if slot else 0
 
     def available(self, hub: int, mode: Mode) -> int:
+        """Vehicles a traveller may unlock now: docked, not held, the hub mode not closed."""
         slot = self._slots.get((hub, mode))
-        return len(slot.docked) - len(slot.held) if slot else 0
+        if slot is None or (hub, mode) in self._closed:
+            return 0
+        return len(slot.docked) - len(slot.held)
+
+    def closed(self, hub: int, mode: Mode) -> bool:
+        return (hub, mode) in self._closed
+
+    def close(self, hub: int, mode: Mode, closed: bool = True) -> None:
+        """Close a hub mode to new rentals, or open it again: its free vehicles are then not
+        available (held ones still are; returns are taken as ever)."""
+        if self.closed(hub, mode) != closed:
+            (self._closed.add if closed else self._closed.discard)((hub, mode))
+            self._refresh(hub, mode)
 
     def docks(self, hub: int, mode: Mode) -> int:
         slot = self._slots.get((hub, mode))
@@ -347,7 +361,7 @@ class HubState:
 
     def _refresh(self, hub: int, mode: Mode) -> None:
         slot = self._slots[(hub, mode)]
-        best = self._best(slot)
+        best = None if (hub, mode) in self._closed else self._best(slot)
         self.best_soc[mode][hub] = self.soc[best] if best else -1.0
         self.free_docks[mode][hub] = slot.docks - len(slot.docked) - slot.dock_holds
         self.version[mode][hub] += 1
@@ -432,9 +446,10 @@ class HubState:
 
 class HubCounters:
     """What happened at each hub and mode during a run: pickups, drop-offs, stock-outs,
-    replans for a charge too low (``low_soc``) and riders turned away by a full hub."""
+    replans for a charge too low (``low_soc``), riders turned away by a full hub and by a hub
+    closed while SUMO cannot let its rentals out (``closed``)."""
 
-    EVENTS = ("pickups", "dropoffs", "stockouts", "low_soc", "full_docks")
+    EVENTS = ("pickups", "dropoffs", "stockouts", "low_soc", "full_docks", "closed")
 
     def __init__(self, slots):
         self._counts = {slot: dict.fromkeys(self.EVENTS, 0) for slot in slots}

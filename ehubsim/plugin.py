@@ -71,6 +71,11 @@ LANE_HELD_S = 90.0
 #: and on e' from its end (not the shorter way, and a stage's duration is spread over the length
 #: the other way), so the stage gets the speed that covers that walk in CROSS_S
 CROSS_S = 1.0
+#: a hub mode whose rental SUMO has not inserted EXIT_WAIT_S after its unlocking ended (a queue
+#: standing over the hub's point on the street: at ten times the Dublin demand, db019 at the
+#: stop line of a right-before-left junction held 200 riders so) takes no new rentals until SUMO
+#: has inserted it; those planned from it replan there, and it goes on taking returns
+EXIT_WAIT_S = 120.0
 
 
 class Phase(enum.Enum):
@@ -149,6 +154,8 @@ class EhubPlugin(traci.step.StepListener):
         self.rerouted = 0  #: rides given a faster route on the way
         self.lane_ends = 0  #: rides given a route on from a lane end they stood at
         self._next_lane_check = LANE_END_CHECK_S
+        self._closed_exits: set[tuple[int, Mode]] = set()
+        self.exits_closed = 0
         if demand is None:
             built = travellers(scenario, self.net)
             demand = built.travellers
@@ -225,6 +232,7 @@ class EhubPlugin(traci.step.StepListener):
             if now >= self._next_lane_check:
                 self._next_lane_check = now + LANE_END_CHECK_S
                 self._leave_lane_ends()
+                self._watch_exits()
             if now >= self._next_speed:  # applied before the next is read
                 measured = self.net.measured_speeds(self.bridge.edge_speeds())
                 self._speeds_due = (now + min(SPEED_LAG_S, self.sc.speed_interval_s), measured)
@@ -387,13 +395,14 @@ class EhubPlugin(traci.step.StepListener):
         params = self.net.params[mode]
         if planned.vehicle is None:
             if self.state.available(a, mode) == 0:
-                self.counts.add(a, mode, "stockouts")
+                closed = self.state.closed(a, mode)
+                self.counts.add(a, mode, "closed" if closed else "stockouts")
                 tr.stockouts += 1
                 patience = self.patience[tr.spec.profile]
                 if patience is not None and tr.stockouts >= patience:  # walks the rest
                     self.gave_up += tr.prefs is not self.walk_only[tr.spec.profile]
                     tr.prefs = self.walk_only[tr.spec.profile]
-                self._replan(tr, a, now, "stock-out")
+                self._replan(tr, a, now, "hub closed" if closed else "stock-out")
                 return
             best = float(self.state.best_soc[mode][a])
             if params.range_m(best) < leg.distance_m - 1e-6:
@@ -492,6 +501,25 @@ class EhubPlugin(traci.step.StepListener):
                 self.bridge.set_route(sid, [self.net.edge_ids[e] for e in path])
                 rental.route = np.array(path, dtype=np.int64)
                 self.lane_ends += 1
+
+    def _watch_exits(self) -> None:
+        """Close the hub modes whose rentals SUMO has not inserted EXIT_WAIT_S after their
+        unlocking, and open again those it has inserted since."""
+        on_net = self.bridge.vehicles()
+        stuck = set()
+        for sid, tr in self.rentals.items():
+            rental = tr.rental
+            if rental.arrived or sid in on_net or tr.current is None:
+                continue
+            unlocked = tr.current.start_s + self.net.params[rental.mode].pickup_s
+            if self.now - unlocked > EXIT_WAIT_S + HUB_DEPARTURE_GAP_S:
+                stuck.add((rental.from_hub, rental.mode))
+        for key in sorted(self._closed_exits - stuck, key=lambda k: (k[0], k[1].value)):
+            self.state.close(*key, closed=False)
+        for key in sorted(stuck - self._closed_exits, key=lambda k: (k[0], k[1].value)):
+            self.state.close(*key)
+            self.exits_closed += 1
+        self._closed_exits = stuck
 
     def _leave_at(self, hub: int, now: float, earliest: float) -> float:
         """The first time from ``earliest`` a rental may leave ``hub``: HUB_DEPARTURE_GAP_S
@@ -660,6 +688,8 @@ class EhubPlugin(traci.step.StepListener):
             "rerouted_from_lane_ends": self.lane_ends,
             "low_soc_replans": c.total("low_soc"),
             "full_dock_events": c.total("full_docks"),
+            "hubs_closed_while_rentals_wait": self.exits_closed,
+            "turned_away_at_closed_hubs": c.total("closed"),
             "pickups": c.total("pickups"),
             "dropoffs": c.total("dropoffs"),
             "vehicles_in_use_at_end": {m.value: self.lost[(m, "in use at the end")]

@@ -19,6 +19,7 @@ from ehubsim.errors import ScenarioError, SimulationError
 from ehubsim.modes import Mode
 from ehubsim.network import Network
 from ehubsim.plugin import (
+    EXIT_WAIT_S,
     HUB_DEPARTURE_GAP_S,
     LANE_END_CHECK_S,
     LANE_END_WAIT_S,
@@ -581,3 +582,31 @@ def test_riders_cross_the_street_at_a_hub_to_ride_from_and_dock_on_its_other_edg
     pickup, dropoff = net.params[Mode.EBIKE].pickup_s, net.params[Mode.EBIKE].dropoff_s
     assert ridden["end_s"] - ridden["start_s"] < pickup + ride["time_s"] * 1.3 + 10
     assert after["end_s"] - after["start_s"] < dropoff + planned[2]["time_s"] + 15
+
+
+def test_a_hub_whose_rentals_sumo_cannot_let_out_closes_until_it_does(tmp_path):
+    # a car stands 400 s over hub A's point on x00: r1's bike cannot be inserted there, so
+    # EXIT_WAIT_S after its unlocking A closes to new rentals (r2, spawned then, walks) and
+    # opens again once SUMO has let the bike out
+    trips = [("r1", 1, "x00", "x30", 55, 120), ("r2", 200, "x00", "x30", 56, 120)]
+    sc = scenario(tmp_path, hubs=[HUB_A, HUB_B], trips=trips, profiles=[BIKES_ONLY])
+    seen = []
+
+    def block(plugin, conn):
+        plugin.check_invariants()
+        if plugin.now == 1:
+            conn.route.add("blocked", ["x00", "x10"])
+            conn.vehicle.add("blocker", "blocked", depart="now", departPos="62",
+                             departLane="1")
+            conn.vehicle.setStop("blocker", "x00", pos=63.0, laneIndex=1, duration=400)
+        seen.append((plugin.now, plugin.state.closed(0, Mode.EBIKE)))
+
+    summary = run(sc, on_step=block).summary
+    rows = ledger(sc)
+    closed = [t for t, c in seen if c]
+    assert closed and 1 + 30 + EXIT_WAIT_S < closed[0] <= 200 < closed[-1] < 420
+    assert not seen[-1][1]  # open again
+    assert rows["r2"]["planned_modes"] == "walk"
+    assert rows["r1"]["status"] == "completed" and rows["r1"]["realised_modes"] == \
+        "walk ebike walk"
+    assert summary["hubs_closed_while_rentals_wait"] == 1 and summary["completed"] == 2

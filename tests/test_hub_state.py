@@ -60,3 +60,16 @@ def test_router_sees_holds(state, grid_net):
     assert state.best_soc[BIKE][0] == -1.0
     j = router.route(Place("x00", 10), Place("x33", 10), Preferences())
     assert BIKE not in j.modes
+
+
+def test_a_closed_hub_mode_rents_nothing_new_but_keeps_holds_and_returns(state):
+    held = state.hold_vehicle(0, BIKE)
+    version = state.version[BIKE][0]
+    state.close(0, BIKE)
+    assert state.closed(0, BIKE) and state.version[BIKE][0] > version  # routers refresh
+    assert state.available(0, BIKE) == 0 and state.best_soc[BIKE][0] == -1.0
+    assert state.take(0, BIKE, held) == held  # a held vehicle is still handed over
+    state.dock(0, BIKE, "x", 0.7)  # returns are taken
+    assert state.stock(0, BIKE) == 3 and state.best_soc[BIKE][0] == -1.0
+    state.close(0, BIKE, closed=False)
+    assert state.available(0, BIKE) == 3 and state.best_soc[BIKE][0] == 0.7

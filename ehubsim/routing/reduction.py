@@ -44,7 +44,7 @@ INF = math.inf
 class ReducedGraph:
     """The k + 2 node graph of one query, from an exact router's precomputed tables."""
 
-    def __init__(self, router: HubTables, o: Place, d: Place, lengths: dict):
+    def __init__(self, router: HubTables, o: Place, d: Place, kept: dict):
         self.r = router
         net = router.net
         router.refresh()
@@ -53,19 +53,19 @@ class ReducedGraph:
         self.wo, self.wd = router.place_walk(self.eo, o.pos_m), router.place_walk(self.ed, d.pos_m)
         self.direct_m, self.direct_path = router.direct_walk((self.eo, o.pos_m),
                                                               (self.ed, d.pos_m), INF)
-        self._lengths = lengths
+        self._kept = kept
 
     def ride_length(self, mode: Mode, a: int, b: int) -> float:
         key = (mode, a, b, self.r.net.speed_version)
-        if key not in self._lengths:
-            self._lengths[key] = self.r.path_length(self.r.ride[mode], a, b, fastest=True)
-        return self._lengths[key]
+        if key not in self._kept:
+            self._kept[key] = self.r.path_length(self.r.ride[mode], a, b, fastest=True)
+        return self._kept[key]
 
     def path(self, mode: Mode, a: int, b: int) -> list[int]:
         key = (mode, a, b, self.r.net.speed_version, "path")
-        if key not in self._lengths:
-            self._lengths[key] = self.r.fast_path(self.r.ride[mode], a, b, fastest=True)
-        return self._lengths[key]
+        if key not in self._kept:
+            self._kept[key] = self.r.fast_path(self.r.ride[mode], a, b, fastest=True)
+        return self._kept[key]
 
     def joins(self, mode: Mode, a: int, b: int, c: int) -> bool:
         """Whether a rental passing through hub b from a on to c stays on one edge there
@@ -181,7 +181,7 @@ class _OnTables:
         self.net = network
         self.state = state
         self.tables = tables or HubTables(network, state)
-        self._lengths: dict = {}  # fastest ride lengths between hubs, kept across queries
+        self._kept: dict = {}  # fastest ride lengths and paths between hubs, across queries
 
     def _invalid(self, origin: Place, destination: Place) -> Journey | None:
         return invalid_query(self.net, origin, destination, self.name, self.exact)
@@ -210,7 +210,7 @@ class ReducedMilpRouter(_OnTables):
         t0 = time.perf_counter()
         if (bad := self._invalid(origin, destination)) is not None:
             return bad
-        g = ReducedGraph(self.tables, origin, destination, self._lengths)
+        g = ReducedGraph(self.tables, origin, destination, self._kept)
         walk = g.walk_layer()
         rides = {m: lay for m in VEHICLE_MODES if prefs.allows(m)
                  and (lay := g.ride_layer(m)) is not None}
@@ -242,7 +242,7 @@ class ReducedPaperRouter(_OnTables):
         t0 = time.perf_counter()
         if (bad := self._invalid(origin, destination)) is not None:
             return bad
-        g = ReducedGraph(self.tables, origin, destination, self._lengths)
+        g = ReducedGraph(self.tables, origin, destination, self._kept)
         r, net, state = self.tables, self.net, self.state
         k = r.k
         ws = r.walk_speed

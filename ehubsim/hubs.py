@@ -316,9 +316,13 @@ class HubState:
     def close(self, hub: int, mode: Mode, closed: bool = True) -> None:
         """Close a hub mode to new rentals, or open it again: its free vehicles are then not
         available (held ones still are; returns are taken as ever)."""
-        if self.closed(hub, mode) != closed:
-            (self._closed.add if closed else self._closed.discard)((hub, mode))
-            self._refresh(hub, mode)
+        if self.closed(hub, mode) == closed:
+            return
+        if closed:
+            self._closed.add((hub, mode))
+        else:
+            self._closed.discard((hub, mode))
+        self._refresh(hub, mode)
 
     def docks(self, hub: int, mode: Mode) -> int:
         slot = self._slots.get((hub, mode))

@@ -231,8 +231,9 @@ class EhubPlugin(traci.step.StepListener):
                 self._reroute()
             if now >= self._next_lane_check:
                 self._next_lane_check = now + LANE_END_CHECK_S
-                self._leave_lane_ends()
-                self._watch_exits()
+                on_net = self.bridge.vehicles()
+                self._leave_lane_ends(on_net)
+                self._watch_exits(on_net)
             if now >= self._next_speed:  # applied before the next is read
                 measured = self.net.measured_speeds(self.bridge.edge_speeds())
                 self._speeds_due = (now + min(SPEED_LAG_S, self.sc.speed_interval_s), measured)
@@ -445,10 +446,9 @@ class EhubPlugin(traci.step.StepListener):
 
     def _cross(self, pid: str, edge: str, pos: float) -> None:
         """A rider at a hub whose next leg starts on the street's other edge crosses to it."""
-        road, at = self.bridge.place(pid)
-        index = self.net.edge_index
+        road, index = self.bridge.road(pid), self.net.edge_index
         if road != edge and road in index and self.net.opposite[index[road]] == index[edge]:
-            metres = at + float(self.net.length_m[index[edge]]) - pos
+            metres = self.bridge.lane_pos(pid) + float(self.net.length_m[index[edge]]) - pos
             self.bridge.append_walk(pid, (road, edge), pos, speed_mps=max(metres, 1.0) / CROSS_S)
 
     def _reroute(self) -> None:
@@ -477,18 +477,19 @@ class EhubPlugin(traci.step.StepListener):
                 self.rentals[sumo_id].rental.route = np.array(path, dtype=np.int64)
                 self.rerouted += 1
 
-    def _under_way(self) -> list[tuple[str, Traveller]]:
-        """(SUMO vehicle id, rider) of the rentals on the network and not yet arrived."""
-        on_net = self.bridge.vehicles()
+    def _under_way(self, on_net: set[str] | None = None) -> list[tuple[str, Traveller]]:
+        """(SUMO vehicle id, rider) of the rentals on the network (``on_net``, else SUMO's
+        list now) and not yet arrived."""
+        on_net = self.bridge.vehicles() if on_net is None else on_net
         return [(sid, tr) for sid, tr in self.rentals.items()
                 if sid in on_net and not tr.rental.arrived]
 
-    def _leave_lane_ends(self) -> None:
+    def _leave_lane_ends(self, on_net: set[str]) -> None:
         """Rentals standing at the end of a lane that does not lead on along their route, or
         held at its head by a link that stays closed, get the fastest route to the same hub
         that leaves through another edge their lane leads to (range unchecked: standing there
         the ride never ends; a flat battery docks at 0)."""
-        riding = [sid for sid, _ in self._under_way()]
+        riding = [sid for sid, _ in self._under_way(on_net)]
         if not riding:
             return
         index = self.net.edge_index
@@ -502,10 +503,9 @@ class EhubPlugin(traci.step.StepListener):
                 rental.route = np.array(path, dtype=np.int64)
                 self.lane_ends += 1
 
-    def _watch_exits(self) -> None:
-        """Close the hub modes whose rentals SUMO has not inserted EXIT_WAIT_S after their
-        unlocking, and open again those it has inserted since."""
-        on_net = self.bridge.vehicles()
+    def _watch_exits(self, on_net: set[str]) -> None:
+        """Close the hub modes whose rentals SUMO has not inserted (not in ``on_net``)
+        EXIT_WAIT_S after their unlocking, and open again those it has inserted since."""
         stuck = set()
         for sid, tr in self.rentals.items():
             rental = tr.rental

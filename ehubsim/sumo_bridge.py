@@ -181,9 +181,9 @@ class SumoBridge:
     def road(self, pid: str) -> str:
         return self.conn.person.getRoadID(pid)
 
-    def place(self, pid: str) -> tuple[str, float]:
-        """(edge, position) where the person is."""
-        return self.conn.person.getRoadID(pid), self.conn.person.getLanePosition(pid)
+    def lane_pos(self, pid: str) -> float:
+        """The person's position along its edge."""
+        return self.conn.person.getLanePosition(pid)
 
     def last_stage(self, pid: str) -> tuple[float, float]:
         """(length m, travel time s) of the person's previous stage as SUMO carried it out."""

@@ -76,11 +76,18 @@ CROSS_S = 1.0
 #: stop line of a right-before-left junction held 200 riders so) takes no new rentals until SUMO
 #: has inserted it; those planned from it replan there, and it goes on taking returns
 EXIT_WAIT_S = 120.0
+#: a bike or scooter whose rider has stood DISMOUNT_S (SUMO's waiting time: not moved since) on
+#: a street with a footway is got off and walked there to the drop-off hub, as riders do in a
+#: queue that does not move: at ten times the Dublin demand, with no signal on the net, queues
+#: round junctions a few metres apart locked for good, rentals most of the vehicles in them
+DISMOUNT_S = 120.0
+PUSHED = (Mode.EBIKE, Mode.ESCOOTER)  #: the modes a rider can get off and walk
 
 
 class Phase(enum.Enum):
     TO_PICKUP = "walking to a pickup hub"
     RIDING = "riding"
+    PUSHING = "walking a vehicle to its drop-off hub"
     FINAL_WALK = "walking to the destination"
 
 
@@ -95,6 +102,7 @@ class Rental:
     dock_held: bool
     route: np.ndarray  # edge indices of the vehicle's route
     arrived: bool = False
+    walked_m: float = 0.0  # the walk to the drop-off hub of a rider who got off on the way
 
 
 @dataclass
@@ -153,6 +161,7 @@ class EhubPlugin(traci.step.StepListener):
         self.gave_up = 0
         self.rerouted = 0  #: rides given a faster route on the way
         self.lane_ends = 0  #: rides given a route on from a lane end they stood at
+        self.dismounted = 0  #: riders who got off in a queue that stood and walked on
         self._next_lane_check = LANE_END_CHECK_S
         self._closed_exits: set[tuple[int, Mode]] = set()
         self.exits_closed = 0
@@ -232,7 +241,7 @@ class EhubPlugin(traci.step.StepListener):
             if now >= self._next_lane_check:
                 self._next_lane_check = now + LANE_END_CHECK_S
                 on_net = self.bridge.vehicles()
-                self._leave_lane_ends(on_net)
+                self._standing(on_net)
                 self._watch_exits(on_net)
             if now >= self._next_speed:  # applied before the next is read
                 measured = self.net.measured_speeds(self.bridge.edge_speeds())
@@ -294,7 +303,7 @@ class EhubPlugin(traci.step.StepListener):
             if tr is None or token != tr.token:
                 continue  # finished, or its stage changed since this entry was made
             remaining = self.bridge.remaining_stages(pid)
-            at_hub = remaining == 1 and tr.phase in (Phase.TO_PICKUP, Phase.RIDING)
+            at_hub = remaining == 1 and tr.phase is not Phase.FINAL_WALK
             if not at_hub:  # the stage goes on: look again soon
                 riding = tr.phase is Phase.RIDING and not tr.rental.arrived
                 self._later(tr, now + (_RIDE_RECHECK_S if riding else _RECHECK_S))
@@ -484,17 +493,19 @@ class EhubPlugin(traci.step.StepListener):
         return [(sid, tr) for sid, tr in self.rentals.items()
                 if sid in on_net and not tr.rental.arrived]
 
-    def _leave_lane_ends(self, on_net: set[str]) -> None:
+    def _standing(self, on_net: set[str]) -> None:
         """Rentals standing at the end of a lane that does not lead on along their route, or
         held at its head by a link that stays closed, get the fastest route to the same hub
         that leaves through another edge their lane leads to (range unchecked: standing there
-        the ride never ends; a flat battery docks at 0)."""
+        the ride never ends; a flat battery docks at 0). Bike and scooter riders who have
+        stood DISMOUNT_S get off and walk."""
         riding = [sid for sid, _ in self._under_way(on_net)]
         if not riding:
             return
+        waits = self.bridge.standing(riding, LANE_END_WAIT_S)
         index = self.net.edge_index
-        for sid, (rest, exits) in self.bridge.at_lane_ends(riding, LANE_END_WAIT_S,
-                                                                LANE_HELD_S).items():
+        for sid, (rest, exits) in self.bridge.at_lane_ends(waits, LANE_END_WAIT_S,
+                                                            LANE_HELD_S).items():
             rental = self.rentals[sid].rental
             path = route_via_exits(self.net, rental.mode, [index[e] for e in rest],
                                    [index[e] for e in exits if e in index])
@@ -502,6 +513,41 @@ class EhubPlugin(traci.step.StepListener):
                 self.bridge.set_route(sid, [self.net.edge_ids[e] for e in path])
                 rental.route = np.array(path, dtype=np.int64)
                 self.lane_ends += 1
+        for sid, wait in waits.items():
+            if wait >= DISMOUNT_S and self.rentals[sid].rental.mode in PUSHED:
+                self._dismount(sid)
+
+    def _dismount(self, sid: str) -> None:
+        """The rider of ``sid`` gets off where it stands, if the street has a footway, and walks
+        the vehicle to the drop-off hub (docking it there as after a ride)."""
+        walkable = self.net.allows[Mode.WALK]
+        place = next((p for p in self.bridge.vehicle_places(sid)
+                      if walkable[self.net.edge_index[p[0]]]), None)
+        if place is None:
+            return  # on a cycle path: looked at again in LANE_END_CHECK_S
+        tr = self.rentals[sid]
+        rental, now = tr.rental, self.now
+        hub = self.state.hubs[rental.to_hub]
+        walk = self._route(tr.record, Place(*place), Place(hub.edge, hub.pos_m),
+                           self.walk_only[tr.spec.profile])
+        if not walk.ok:
+            return
+        (leg,) = walk.legs
+        pid = self._pid(tr.spec.id)
+        self.bridge.dismount(pid, sid, leg.edges, leg.to_pos_m, f"docking at hub {hub.id}")
+        del self.rentals[sid]
+        params = self.net.params[rental.mode]
+        driven_m, _ = self.bridge.last_stage(pid)
+        energy = params.energy_wh(driven_m)
+        rental.soc = max(rental.soc - energy / params.battery_wh, 0.0)
+        rental.walked_m = leg.distance_m
+        self._close_leg(tr, now, driven_m, energy)
+        tr.current = RealisedLeg(Mode.WALK, now, to_hub=hub.id, vehicle=rental.vehicle)
+        tr.phase = Phase.PUSHING
+        tr.token += 1
+        self.dismounted += 1
+        speed = self.net.params[Mode.WALK].speed_mps * tr.spec.walk_speed_factor
+        self._later(tr, now + leg.distance_m / speed + self._edge_step_s * (len(leg.edges) - 1))
 
     def _watch_exits(self, on_net: set[str]) -> None:
         """Close the hub modes whose rentals SUMO has not inserted (not in ``on_net``)
@@ -538,19 +584,23 @@ class EhubPlugin(traci.step.StepListener):
     def _dropoff(self, tr: Traveller, now: float) -> None:
         rental = tr.rental
         mode, b = rental.mode, rental.to_hub
-        pid = self._pid(tr.spec.id)
-        docked_on = self.net.edge_ids[rental.route[-1]]  # the hub's own edge or its other
-        if not rental.arrived or self.bridge.road(pid) != docked_on:
-            # SUMO dropped the rider elsewhere: its vehicle was removed on the way
-            self.bridge.remove_person(pid)
-            self._finish(tr, "failed", "removed by SUMO mid-ride", now)
-            return
-        del self.rentals[rental.sumo_id]
         params = self.net.params[mode]
-        driven_m, _ = self.bridge.last_stage(self._pid(tr.spec.id))  # as SUMO drove it
-        energy = params.energy_wh(driven_m)
-        soc = max(rental.soc - energy / params.battery_wh, 0.0)
-        self._close_leg(tr, now, driven_m, energy)
+        pid = self._pid(tr.spec.id)
+        if tr.phase is Phase.PUSHING:  # walked here: the ride's leg and charge are closed
+            soc = rental.soc
+            self._close_leg(tr, now, rental.walked_m)
+        else:
+            docked_on = self.net.edge_ids[rental.route[-1]]  # the hub's own edge or its other
+            if not rental.arrived or self.bridge.road(pid) != docked_on:
+                # SUMO dropped the rider elsewhere: its vehicle was removed on the way
+                self.bridge.remove_person(pid)
+                self._finish(tr, "failed", "removed by SUMO mid-ride", now)
+                return
+            del self.rentals[rental.sumo_id]
+            driven_m, _ = self.bridge.last_stage(pid)  # as SUMO drove it
+            energy = params.energy_wh(driven_m)
+            soc = max(rental.soc - energy / params.battery_wh, 0.0)
+            self._close_leg(tr, now, driven_m, energy)
         if rental.dock_held or self.state.can_dock(b, mode):
             self.state.dock(b, mode, rental.vehicle, soc, held=rental.dock_held)
             self.counts.add(b, mode, "dropoffs")
@@ -686,6 +736,7 @@ class EhubPlugin(traci.step.StepListener):
             "walked_after_stockouts": self.gave_up,
             "rerouted_on_the_way": self.rerouted,
             "rerouted_from_lane_ends": self.lane_ends,
+            "got_off_in_standing_queues": self.dismounted,
             "low_soc_replans": c.total("low_soc"),
             "full_dock_events": c.total("full_docks"),
             "hubs_closed_while_rentals_wait": self.exits_closed,

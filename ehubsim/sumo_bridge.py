@@ -260,19 +260,25 @@ class SumoBridge:
             return None
         return list(self.conn.vehicle.getRoute(vid))[self.conn.vehicle.getRouteIndex(vid):]
 
-    def at_lane_ends(self, vids, min_wait_s: float, held_s: float
+    def standing(self, vids, min_wait_s: float) -> dict[str, float]:
+        """vid -> seconds stood, for the vehicles of ``vids`` that have stood ``min_wait_s``
+        (SUMO's waiting time: since the vehicle last moved faster than 0.1 m/s)."""
+        wait = self.conn.vehicle.getWaitingTime
+        return {vid: w for vid in vids if (w := wait(vid)) >= min_wait_s}
+
+    def at_lane_ends(self, waits: dict[str, float], min_wait_s: float, held_s: float
                      ) -> dict[str, tuple[list[str], list[str]]]:
-        """Vehicles of ``vids`` standing at the head of their lane that cannot go on along their
-        route: vid -> (rest of route from the current edge, the other edges the lane leads to).
-        Either none of the lane's links leads to the next edge and the vehicle has stood
-        ``min_wait_s`` (SUMO holds it until a gap opens on a lane that does: "wrong lane"
-        teleport at --time-to-teleport; on a very short edge under a stream none may open), or
-        it has stood ``held_s`` before a link that stays closed (a minor link starved by its
-        foes, a queue spilling back). Vehicles on a junction or without lanes (the mesoscopic
-        model) are left out, and those queued behind another: the head goes first."""
+        """Vehicles of ``waits`` (vid -> seconds stood, :meth:`standing`) standing at the head
+        of their lane that cannot go on along their route: vid -> (rest of route from the
+        current edge, the other edges the lane leads to). Either none of the lane's links leads
+        to the next edge and the vehicle has stood ``min_wait_s`` (SUMO holds it until a gap
+        opens on a lane that does: "wrong lane" teleport at --time-to-teleport; on a very short
+        edge under a stream none may open), or it has stood ``held_s`` before a link that stays
+        closed (a minor link starved by its foes, a queue spilling back). Vehicles on a junction
+        or without lanes (the mesoscopic model) are left out, and those queued behind another:
+        the head goes first."""
         v, lane_api, out = self.conn.vehicle, self.conn.lane, {}
-        for vid in vids:
-            wait = v.getWaitingTime(vid)
+        for vid, wait in waits.items():
             if wait < min_wait_s:
                 continue
             lane = v.getLaneID(vid)
@@ -292,6 +298,35 @@ class SumoBridge:
             elif wait >= held_s and len(exits) > 1:
                 out[vid] = (list(route[i:]), [e for e in exits if e != route[i + 1]])
         return out
+
+    def vehicle_places(self, vid: str) -> list[tuple[str, float]]:
+        """Where a vehicle stands as (edge, position) on a normal edge: its edge; on a junction,
+        the last edge of its route at its end, then the next at 0 (SUMO places a rider who
+        gets off on a junction at the end of the walk's first edge, so a walk from the next
+        edge at 0 skipped that edge); none while teleporting."""
+        v = self.conn.vehicle
+        road = v.getRoadID(vid)
+        if not road:
+            return []
+        if not road.startswith(":"):
+            return [(road, float(v.getLanePosition(vid)))]
+        route, i = v.getRoute(vid), v.getRouteIndex(vid)
+        last = (route[i], float(self.conn.lane.getLength(f"{route[i]}_0")))
+        return [last, (route[i + 1], 0.0)] if i + 1 < len(route) else [last]
+
+    def dismount(self, pid: str, vid: str, edges, arrival_pos: float, description: str) -> None:
+        """The rider of ``vid`` gets off where the vehicle stands, walks ``edges`` (the first is
+        the vehicle's) to ``arrival_pos`` and waits there (``description``); the vehicle
+        leaves the network. Aborting the driving stage ends it at the vehicle's position, with
+        the length driven (``last_stage``), but the stage after it stays on the edge it was
+        appended on, the ride's last (the rider would jump there), so that one is replaced
+        first; removing the vehicle with its rider aboard drops the rider at the ride's end."""
+        person = self.conn.person
+        person.removeStage(pid, 1)  # the docking wait that followed the ride
+        person.appendWalkingStage(pid, list(edges), float(arrival_pos))
+        person.appendWaitingStage(pid, WAIT_S, description)
+        person.removeStage(pid, 0)  # off the vehicle, where it stands
+        self.conn.vehicle.remove(vid)
 
     def set_route(self, vid: str, edges) -> None:
         """Give a driving vehicle a new route from its current edge (same last edge: its

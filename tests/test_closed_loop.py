@@ -19,6 +19,7 @@ from ehubsim.errors import ScenarioError, SimulationError
 from ehubsim.modes import Mode
 from ehubsim.network import Network
 from ehubsim.plugin import (
+    DISMOUNT_S,
     EXIT_WAIT_S,
     HUB_DEPARTURE_GAP_S,
     LANE_END_CHECK_S,
@@ -610,3 +611,85 @@ def test_a_hub_whose_rentals_sumo_cannot_let_out_closes_until_it_does(tmp_path):
     assert rows["r1"]["status"] == "completed" and rows["r1"]["realised_modes"] == \
         "walk ebike walk"
     assert summary["hubs_closed_while_rentals_wait"] == 1 and summary["completed"] == 2
+
+
+@pytest.mark.parametrize(("mode", "street"), [("ebike", "x20"), ("ecar", "x21")])
+def test_a_rider_whose_vehicle_stands_in_a_queue_that_does_not_move_gets_off_and_walks(
+        tmp_path, mode, street):
+    """A car stops 400 s on the one road lane of a street on r1's ride from A to B. The bike
+    rider gets off DISMOUNT_S after the bike stood, where it stands, and walks it on the footway
+    to B, where it docks with the charge of the metres ridden (the ride's leg ends there, a walk
+    with the vehicle follows). A car cannot be walked: its driver waits and drives on. On the
+    old code the bike stood behind the car to the end of the stop."""
+    spec = {"vehicles": 1, "docks": 1, "soc": 0.9}
+    hubs = [{"id": "A", "edge": "x00", "pos": 60, "modes": {mode: spec}},
+            {"id": "B", "edge": "x30", "pos": 100, "modes": {mode: {"vehicles": 0, "docks": 1}}}]
+    only = {"name": "rider", "share": 1.0, "alpha": {"walk": 3.0},
+            "ban": [m for m in ("ebike", "escooter", "ecar") if m != mode]}
+    sc = scenario(tmp_path, hubs=hubs, trips=[("r1", 1, "x00", "x30", 55, 120)],
+                  profiles=[only])
+    stood, seen = [], {}
+
+    def block(plugin, conn):
+        plugin.check_invariants()
+        seen["plugin"] = plugin
+        if plugin.now == 1:
+            conn.route.add("blocked", [street])
+            conn.vehicle.add("blocker", "blocked", depart="now", departPos="80", departLane="1")
+            conn.vehicle.setStop("blocker", street, pos=81.0, laneIndex=1, duration=400)
+        if "ehub_r1_r1" in conn.vehicle.getIDList():
+            stood.append((plugin.now, conn.vehicle.getWaitingTime("ehub_r1_r1")))
+
+    summary, row, plugin = run(sc, on_step=block).summary, ledger(sc)["r1"], seen["plugin"]
+    assert row["status"] == "completed" and summary["pickups"] == summary["dropoffs"] == 1
+    legs = json.loads(row["realised_legs"])
+    ride = next(leg for leg in json.loads(row["planned_legs"]) if leg["mode"] == mode)
+    params = plugin.net.params[Mode(mode)]
+    assert street in ride["edges"]
+    if mode == "ecar":
+        assert summary["got_off_in_standing_queues"] == 0
+        assert row["realised_modes"] == "walk ecar walk"
+        assert max(w for _, w in stood) > 2 * DISMOUNT_S
+        return
+    assert row["realised_modes"] == "walk ebike walk walk"
+    assert summary["got_off_in_standing_queues"] == 1
+    _, rode, walked, _ = legs
+    assert walked["vehicle"] == rode["vehicle"] == "A/ebike/0" and walked["to_hub"] == "B"
+    assert walked["energy_wh"] == 0 and 100 < walked["distance_m"] < 300
+    assert 0 < rode["distance_m"] < ride["distance_m"] - 100
+    assert plugin.state.soc["A/ebike/0"] == pytest.approx(  # the ledger rounds metres
+        0.9 - params.energy_wh(rode["distance_m"]) / params.battery_wh, abs=1e-6)
+    # off the road within a check of DISMOUNT_S standing, long before the car leaves at 401
+    longest = max(w for _, w in stood)
+    assert DISMOUNT_S <= longest < DISMOUNT_S + LANE_END_CHECK_S + 1
+    assert rode["end_s"] == stood[-1][0] + 1 < 330
+    assert plugin.state.stock(1, Mode.EBIKE) == 1
+
+
+def test_a_rider_standing_on_a_junction_gets_off_at_the_edge_it_came_from(tmp_path):
+    """The bike is held still inside junction j10 (between x00 and x10): after DISMOUNT_S the
+    rider gets off, walks from the end of x00 (SUMO places the walk there) to B and docks;
+    the walk is as long as planned, so the plugin's look at its end is on time."""
+    sc = scenario(tmp_path, hubs=[HUB_A, HUB_B], trips=[("r1", 1, "x00", "x30", 55, 120)],
+                  profiles=[BIKES_ONLY])
+    held, roads = {}, []
+
+    def hold(plugin, conn):
+        plugin.check_invariants()
+        if "ehub_r1_r1" in conn.vehicle.getIDList() and not held \
+                and conn.vehicle.getRoadID("ehub_r1_r1").startswith(":"):
+            held["at"] = plugin.now
+            conn.vehicle.setSpeed("ehub_r1_r1", 0.0)
+        if held and "ehub_r1" in conn.person.getIDList():
+            roads.append(conn.person.getRoadID("ehub_r1"))
+
+    summary = run(sc, on_step=hold).summary
+    row = ledger(sc)["r1"]
+    assert row["status"] == "completed" and row["realised_modes"] == "walk ebike walk walk"
+    assert summary["got_off_in_standing_queues"] == 1 and summary["dropoffs"] == 1
+    _, rode, walked, _ = json.loads(row["realised_legs"])
+    assert 0 <= rode["end_s"] - held["at"] - DISMOUNT_S <= 2 * LANE_END_CHECK_S
+    net = Network(ROOT / "tests" / "nets" / "grid.net.xml")
+    walk_s = walked["distance_m"] / net.params[Mode.WALK].speed_mps
+    assert walked["distance_m"] > 400 and walked["end_s"] - walked["start_s"] > 0.8 * walk_s
+    assert "x00" in roads  # walked back from the edge it came from

@@ -52,7 +52,10 @@ assert _RIDE_RECHECK_S < WAIT_S / 2  # a decision-point wait must outlast the pl
 #: keeps runs deterministic (readings more often than this: the interval)
 SPEED_LAG_S = 30.0
 #: rentals leave a hub at least this far apart: SUMO inserted two vehicles triggered at one spot
-#: in the same step on top of each other (collision at insertion, the second teleported)
+#: in the same step on top of each other (collision at insertion, the second teleported); and a
+#: rider boards only once SUMO has inserted the rental that left before it from the same edge:
+#: at ten times the Dublin demand 18 riders unlocked at db032 while a queue stood over its point,
+#: and SUMO inserted their bikes all in one step when it cleared, on top of each other
 HUB_DEPARTURE_GAP_S = 3.0
 REROUTE_GAIN_S = 60.0  #: a rider under way is re-routed to save at least this ...
 REROUTE_SHARE = 0.2  #: ... and this share of the rest of its ride
@@ -86,6 +89,7 @@ PUSHED = (Mode.EBIKE, Mode.ESCOOTER)  #: the modes a rider can get off and walk
 
 class Phase(enum.Enum):
     TO_PICKUP = "walking to a pickup hub"
+    UNLOCKING = "unlocking a vehicle at a hub"
     RIDING = "riding"
     PUSHING = "walking a vehicle to its drop-off hub"
     FINAL_WALK = "walking to the destination"
@@ -101,6 +105,7 @@ class Rental:
     soc: float
     dock_held: bool
     route: np.ndarray  # edge indices of the vehicle's route
+    exit: tuple[int, str] = (-1, "")  # (hub, edge) it leaves from
     arrived: bool = False
     walked_m: float = 0.0  # the walk to the drop-off hub of a rider who got off on the way
 
@@ -200,6 +205,8 @@ class EhubPlugin(traci.step.StepListener):
         self._next_gbfs = now
         self._due: list[tuple[float, str, int]] = []  # (time, person, token) heap
         self._leaving: dict[int, list[float]] = {}  # hub -> when its rentals leave, sorted
+        self._inserting: dict[tuple[int, str], str] = {}  # (hub, edge) -> rental boarded there
+        # and not yet inserted by SUMO
         ridden = np.any([self.net.allows[m] for m in VEHICLE_MODES], axis=0)
         self.bridge.watch_edge_speeds([self.net.edge_ids[i] for i in np.flatnonzero(ridden)])
         # SUMO's nonInteracting model adds a step to each edge's walk unless it takes a whole
@@ -265,6 +272,10 @@ class EhubPlugin(traci.step.StepListener):
 
     # ---------------------------------------------------------------- events
     def _vehicles(self, ev) -> None:
+        for vid in ev.departed:
+            rider = self.rentals.get(vid)
+            if rider is not None and self._inserting.get(rider.rental.exit) == vid:
+                del self._inserting[rider.rental.exit]
         for vid in ev.teleporting:
             rider = self.rentals.get(vid)
             if rider is not None:
@@ -303,6 +314,9 @@ class EhubPlugin(traci.step.StepListener):
             if tr is None or token != tr.token:
                 continue  # finished, or its stage changed since this entry was made
             remaining = self.bridge.remaining_stages(pid)
+            if tr.phase is Phase.UNLOCKING:
+                self._board(tr, now, remaining)
+                continue
             at_hub = remaining == 1 and tr.phase is not Phase.FINAL_WALK
             if not at_hub:  # the stage goes on: look again soon
                 riding = tr.phase is Phase.RIDING and not tr.rental.arrived
@@ -379,7 +393,7 @@ class EhubPlugin(traci.step.StepListener):
             tr.plan.pop(0)  # a zero-length walk between two rentals at one hub
         leg = tr.plan[0].leg
         if leg.mode.is_vehicle:
-            self._pickup(tr, now)
+            self._pickup(tr, now, wait_s)
             return
         if not initial:
             self._cross(pid, leg.edges[0], leg.from_pos_m)
@@ -398,7 +412,7 @@ class EhubPlugin(traci.step.StepListener):
         if not initial:
             self.bridge.end_stage(pid)
 
-    def _pickup(self, tr: Traveller, now: float) -> None:
+    def _pickup(self, tr: Traveller, now: float, wait_s: float = 0.0) -> None:
         planned = tr.plan[0]
         leg = planned.leg
         a, b, mode = self.hub_index[leg.from_hub], self.hub_index[leg.to_hub], leg.mode
@@ -423,42 +437,74 @@ class EhubPlugin(traci.step.StepListener):
         self.counts.add(a, mode, "pickups")
         dock_held = planned.dock
         planned.vehicle, planned.dock = None, False  # the rental carries them on
-        self._ride(tr, leg, vid, self.state.soc[vid], a, b, dock_held, now)
+        self._ride(tr, leg, vid, self.state.soc[vid], a, b, dock_held, now, wait_s)
 
     def _ride(self, tr, leg: Leg, vid: str, soc: float, a: int, b: int, dock_held: bool,
-              now: float) -> None:
+              now: float, wait_s: float = 0.0) -> None:
+        """Hand SUMO the rental and the rider's ride; the rider is free at the hub after
+        ``wait_s`` (docking), then crosses the street if the ride leaves from its other edge,
+        unlocks and boards."""
         pid = self._pid(tr.spec.id)
         tr.rides += 1
         sumo_id = f"{pid}_r{tr.rides}"
         tr.rental = Rental(vid, sumo_id, leg.mode, a, b, soc, dock_held,
                            np.fromiter((self.net.edge_index[e] for e in leg.edges), np.int64))
+        tr.rental.exit = (a, leg.edges[0])
         self.rentals[sumo_id] = tr
         self.bridge.add_vehicle(sumo_id, leg.mode, leg.edges, leg.from_pos_m, leg.to_pos_m)
-        self._cross(pid, leg.edges[0], leg.from_pos_m)
+        ready = now + wait_s + self._cross(pid, leg.edges[0], leg.from_pos_m)
         unlock = 0.0 if tr.replan_at_dock else self.net.params[leg.mode].pickup_s
-        unlock = self._leave_at(a, now, now + unlock) - now
-        if unlock > 0:
-            self.bridge.append_wait(pid, f"unlocking at hub {leg.from_hub}", unlock)
+        board = self._leave_at(a, now, ready + unlock)
+        hold = board > ready or tr.rental.exit in self._inserting
+        if hold:  # a decision point: the plugin ends it at ``board``, or once the exit is free
+            self.bridge.append_wait(pid, f"unlocking at hub {leg.from_hub}",
+                                    board - ready + WAIT_S)
         self.bridge.append_ride(pid, leg.edges[-1], sumo_id)
         self.bridge.append_wait(pid, f"docking at hub {leg.to_hub}")
         self.bridge.end_stage(pid)
-        tr.phase = Phase.RIDING
         tr.current = RealisedLeg(leg.mode, now, from_hub=leg.from_hub, to_hub=leg.to_hub,
                                  vehicle=vid)
+        tr.token += 1
+        if hold:
+            tr.phase = Phase.UNLOCKING
+            self._later(tr, board)
+        else:
+            self._boarded(tr, now)
+
+    def _board(self, tr: Traveller, now: float, remaining: int | None) -> None:
+        """A rider unlocking at a hub boards, unless it is still crossing (its unlocking wait,
+        the ride and the docking wait remain once it is not) or the rental that left before it
+        from the same edge is not on the network yet."""
+        if remaining == 3 and tr.rental.exit not in self._inserting:
+            self.bridge.end_stage(self._pid(tr.spec.id))
+            self._boarded(tr, now)
+        elif remaining == 2:  # held past its wait's end (WAIT_S): SUMO boarded it itself
+            self._boarded(tr, now)
+        elif remaining is not None and remaining > 2:
+            self._later(tr, now + _RECHECK_S)
+        else:
+            self._finish(tr, "failed", f"left SUMO while {tr.phase.value}", now)
+
+    def _boarded(self, tr: Traveller, now: float) -> None:
+        self._inserting.setdefault(tr.rental.exit, tr.rental.sumo_id)
+        tr.phase = Phase.RIDING
+        tr.token += 1
         # the vehicle type's top speed is the mode's planning cap: no ride is faster than this;
         # a vehicle removed between steps (not in SUMO's arrivals) ends the ride sooner, so a
         # rider is looked at every _RIDE_RECHECK_S until then (its docking wait is WAIT_S)
-        cap = self.net.params[leg.mode].speed_mps
-        tr.token += 1
-        first = unlock + leg.distance_m / cap
+        leg = tr.plan[0].leg
+        first = leg.distance_m / self.net.params[leg.mode].speed_mps
         self._later(tr, now + min(first, _RIDE_RECHECK_S))
 
-    def _cross(self, pid: str, edge: str, pos: float) -> None:
-        """A rider at a hub whose next leg starts on the street's other edge crosses to it."""
+    def _cross(self, pid: str, edge: str, pos: float) -> float:
+        """A rider at a hub whose next leg starts on the street's other edge crosses to it;
+        returns the crossing's time (0 if none)."""
         road, index = self.bridge.road(pid), self.net.edge_index
         if road != edge and road in index and self.net.opposite[index[road]] == index[edge]:
             metres = self.bridge.lane_pos(pid) + float(self.net.length_m[index[edge]]) - pos
             self.bridge.append_walk(pid, (road, edge), pos, speed_mps=max(metres, 1.0) / CROSS_S)
+            return CROSS_S
+        return 0.0
 
     def _reroute(self) -> None:
         """Riders under way whose rest of route the new speeds made REROUTE_GAIN_S slower than
@@ -661,6 +707,8 @@ class EhubPlugin(traci.step.StepListener):
         self._release(tr)
         if tr.rental is not None:
             self.rentals.pop(tr.rental.sumo_id, None)
+            if self._inserting.get(tr.rental.exit) == tr.rental.sumo_id:
+                del self._inserting[tr.rental.exit]
             if tr.rental.dock_held:
                 self.state.release_dock(tr.rental.to_hub, tr.rental.mode)
             if status != "completed":

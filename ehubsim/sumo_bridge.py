@@ -133,6 +133,7 @@ class StepEvents:
     arrived_persons: set[str] = field(default_factory=set)
     arrived_vehicles: set[str] = field(default_factory=set)
     teleporting: set[str] = field(default_factory=set)
+    departed: set[str] = field(default_factory=set)
 
 
 class SumoBridge:
@@ -166,7 +167,8 @@ class SumoBridge:
     def events(self) -> StepEvents:
         sim = self.conn.simulation
         return StepEvents(float(sim.getTime()), set(sim.getArrivedPersonIDList()),
-                          set(sim.getArrivedIDList()), set(sim.getStartingTeleportIDList()))
+                          set(sim.getArrivedIDList()), set(sim.getStartingTeleportIDList()),
+                          set(sim.getDepartedIDList()))
 
     def persons(self) -> set[str]:
         return set(self.conn.person.getIDList())

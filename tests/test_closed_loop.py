@@ -13,6 +13,7 @@ import libsumo
 import numpy as np
 import pytest
 import traci
+import traci.constants as tc
 import yaml
 
 from ehubsim.errors import ScenarioError, SimulationError
@@ -693,3 +694,41 @@ def test_a_rider_standing_on_a_junction_gets_off_at_the_edge_it_came_from(tmp_pa
     walk_s = walked["distance_m"] / net.params[Mode.WALK].speed_mps
     assert walked["distance_m"] > 400 and walked["end_s"] - walked["start_s"] > 0.8 * walk_s
     assert "x00" in roads  # walked back from the edge it came from
+
+
+def test_riders_who_unlock_while_a_queue_stands_over_the_hub_board_one_at_a_time(tmp_path):
+    """A car stands over hub A's point for 100 s while three riders unlock there. A rider
+    boards only once SUMO has inserted the bike of the one before it: at most one rider sits on
+    a bike SUMO has not inserted, the others wait at the hub unlocking. On the old code all
+    three boarded and their bikes waited together: at ten times the Dublin demand 19 bikes
+    waited so at db032, behind a bike at the head of its 9 m lane, and SUMO inserted them all
+    in the step it left, on top of each other (18 collisions, every one teleported)."""
+    hub_a = {"id": "A", "edge": "x00", "pos": 60,
+             "modes": {"ebike": {"vehicles": 3, "docks": 3, "soc": 0.9}}}
+    hub_b = {"id": "B", "edge": "x30", "pos": 100, "modes": {"ebike": {"vehicles": 0,
+                                                                       "docks": 3}}}
+    trips = [(f"r{i}", 1 + i, "x00", "x30", 55, 120) for i in range(3)]
+    sc = scenario(tmp_path, hubs=[hub_a, hub_b], trips=trips, profiles=[BIKES_ONLY])
+    departed, aboard_waiting = {}, []
+
+    def block(plugin, conn):
+        plugin.check_invariants()
+        if plugin.now == 1:
+            conn.route.add("blocked", ["x00", "x10"])
+            conn.vehicle.add("blocker", "blocked", depart="now", departPos="62",
+                             departLane="1")
+            conn.vehicle.setStop("blocker", "x00", pos=63.0, laneIndex=1, duration=100)
+        for vid in conn.simulation.getDepartedIDList():
+            departed[vid] = plugin.now
+        on_net = set(conn.vehicle.getIDList())
+        aboard_waiting.append(sum(
+            conn.person.getStage(f"ehub_r{i}").type == tc.STAGE_DRIVING
+            and f"ehub_r{i}_r1" not in on_net
+            for i in range(3) if f"ehub_r{i}" in conn.person.getIDList()))
+
+    summary = run(sc, on_step=block).summary
+    rides = sorted(t for v, t in departed.items() if v.startswith("ehub_"))
+    assert len(rides) == 3 and rides[0] > 100  # all three unlocked while the car stood there
+    assert max(aboard_waiting) == 1 and len(set(rides)) == 3
+    assert summary["completed"] == 3 and summary["dropoffs"] == 3
+    assert summary["teleported"] == 0

@@ -478,15 +478,17 @@ class EhubPlugin(traci.step.StepListener):
         if remaining == 3 and tr.rental.exit not in self._inserting:
             self.bridge.end_stage(self._pid(tr.spec.id))
             self._boarded(tr, now)
-        elif remaining == 2:  # held past its wait's end (WAIT_S): SUMO boarded it itself
-            self._boarded(tr, now)
+        elif remaining == 2:  # held past its wait's end (WAIT_S): SUMO boarded it itself,
+            self._boarded(tr, now, watch=False)  # and may have inserted the vehicle since
         elif remaining is not None and remaining > 2:
             self._later(tr, now + _RECHECK_S)
         else:
             self._finish(tr, "failed", f"left SUMO while {tr.phase.value}", now)
 
-    def _boarded(self, tr: Traveller, now: float) -> None:
-        self._inserting.setdefault(tr.rental.exit, tr.rental.sumo_id)
+    def _boarded(self, tr: Traveller, now: float, *, watch: bool = True) -> None:
+        """The rider is on its vehicle; ``watch``: its exit is busy until SUMO inserts it."""
+        if watch:
+            self._inserting[tr.rental.exit] = tr.rental.sumo_id
         tr.phase = Phase.RIDING
         tr.token += 1
         # the vehicle type's top speed is the mode's planning cap: no ride is faster than this;

@@ -139,6 +139,10 @@ def one(scenario, conn, label: str, no_teleport: bool = False) -> dict:
           f"{s['failed']}, teleported {s['teleported']}; replans {s['replans']}, stock-outs "
           f"{s['stockouts']}, full docks {s['full_dock_events']}; "
           f"{s['walked_after_stockouts']} travellers gave up on vehicles and walked the rest")
+    print(f"[{label}] queues: {s['rerouted_on_the_way']} rides re-routed on the way, "
+          f"{s['rerouted_from_lane_ends']} from lane ends, {s['got_off_in_standing_queues']} "
+          f"riders got off in a queue that stood and walked on, "
+          f"{s['hubs_closed_while_rentals_wait']} hub modes closed while a rental waited")
     combos = ", ".join(f"{c} {v['share']:.1%}" for c, v in s["mode_combinations"].items())
     print(f"[{label}] journeys: {combos}")
     rides, turns = turning_round(scenario, result.records)

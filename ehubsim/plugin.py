@@ -54,7 +54,7 @@ SPEED_LAG_S = 30.0
 #: rentals leave a hub at least this far apart: SUMO inserted two vehicles triggered at one spot
 #: in the same step on top of each other (collision at insertion, the second teleported); and a
 #: rider boards only once SUMO has inserted the rental that left before it from the same edge:
-#: at ten times the Dublin demand 18 riders unlocked at db032 while a queue stood over its point,
+#: at ten times the Dublin demand 19 riders unlocked at db032 while a queue stood over its point,
 #: and SUMO inserted their bikes all in one step when it cleared, on top of each other
 HUB_DEPARTURE_GAP_S = 3.0
 REROUTE_GAIN_S = 60.0  #: a rider under way is re-routed to save at least this ...
@@ -79,10 +79,11 @@ CROSS_S = 1.0
 #: stop line of a right-before-left junction held 200 riders so) takes no new rentals until SUMO
 #: has inserted it; those planned from it replan there, and it goes on taking returns
 EXIT_WAIT_S = 120.0
-#: a bike or scooter whose rider has stood DISMOUNT_S (SUMO's waiting time: not moved since) on
-#: a street with a footway is got off and walked there to the drop-off hub, as riders do in a
-#: queue that does not move: at ten times the Dublin demand, with no signal on the net, queues
-#: round junctions a few metres apart locked for good, rentals most of the vehicles in them
+#: a bike or scooter rider whose vehicle has stood DISMOUNT_S (SUMO's waiting time: it has not
+#: moved since) gets off where it stands, on a street with a footway, and walks it to the
+#: drop-off hub, as riders do in a queue that does not move: at ten times the Dublin demand,
+#: with no signal on the net, queues round junctions a few metres apart locked for good, and
+#: rentals were most of the vehicles in them
 DISMOUNT_S = 120.0
 PUSHED = (Mode.EBIKE, Mode.ESCOOTER)  #: the modes a rider can get off and walk
 

@@ -67,6 +67,14 @@ def checked(plugin, conn):
     plugin.check_invariants()
 
 
+def stop_car(conn, edge: str, pos: float, duration_s: float) -> None:
+    """A car that stands ``duration_s`` on the road lane (1) of a grid edge, front at ``pos``."""
+    conn.route.add("blocked", [edge])
+    conn.vehicle.add("blocker", "blocked", depart="now", departPos=str(pos - 1),
+                     departLane="1")
+    conn.vehicle.setStop("blocker", edge, pos=pos, laneIndex=1, duration=duration_s)
+
+
 def ledger(sc):
     with (sc.output / "trips.csv").open(newline="") as fh:
         return {r["traveller"]: r for r in csv.DictReader(fh)}
@@ -597,10 +605,7 @@ def test_a_hub_whose_rentals_sumo_cannot_let_out_closes_until_it_does(tmp_path):
     def block(plugin, conn):
         plugin.check_invariants()
         if plugin.now == 1:
-            conn.route.add("blocked", ["x00", "x10"])
-            conn.vehicle.add("blocker", "blocked", depart="now", departPos="62",
-                             departLane="1")
-            conn.vehicle.setStop("blocker", "x00", pos=63.0, laneIndex=1, duration=400)
+            stop_car(conn, "x00", 63.0, 400)
         seen.append((plugin.now, plugin.state.closed(0, Mode.EBIKE)))
 
     summary = run(sc, on_step=block).summary
@@ -635,9 +640,7 @@ def test_a_rider_whose_vehicle_stands_in_a_queue_that_does_not_move_gets_off_and
         plugin.check_invariants()
         seen["plugin"] = plugin
         if plugin.now == 1:
-            conn.route.add("blocked", [street])
-            conn.vehicle.add("blocker", "blocked", depart="now", departPos="80", departLane="1")
-            conn.vehicle.setStop("blocker", street, pos=81.0, laneIndex=1, duration=400)
+            stop_car(conn, street, 81.0, 400)
         if "ehub_r1_r1" in conn.vehicle.getIDList():
             stood.append((plugin.now, conn.vehicle.getWaitingTime("ehub_r1_r1")))
 
@@ -714,10 +717,7 @@ def test_riders_who_unlock_while_a_queue_stands_over_the_hub_board_one_at_a_time
     def block(plugin, conn):
         plugin.check_invariants()
         if plugin.now == 1:
-            conn.route.add("blocked", ["x00", "x10"])
-            conn.vehicle.add("blocker", "blocked", depart="now", departPos="62",
-                             departLane="1")
-            conn.vehicle.setStop("blocker", "x00", pos=63.0, laneIndex=1, duration=100)
+            stop_car(conn, "x00", 63.0, 100)
         for vid in conn.simulation.getDepartedIDList():
             departed[vid] = plugin.now
         on_net = set(conn.vehicle.getIDList())

@@ -88,23 +88,77 @@ def pair_gains(start, tstart, mid, tmid, end, tend, cur, tcur, walk, twalk, weig
                     out[a, b] += weight[q] * (g - v0)
 
 
+SLACK = 1e-6  # s: a bound from a journey found is raised by this, far above rounding
+
+
 @njit(cache=True, nogil=True)
-def minplus_vector(x, rows, m, out, arg):  # pragma: no cover - compiled
-    """out[b] = min over a in ``rows`` (ascending) of x[a] + m[a, b], arg[b] the first
-    minimising a (-1 where every sum is inf): numpy's ``(x[rows, None] + m[rows]).min(0)`` and
-    its argmin, without the rows x k temporary."""
+def minplus_rows(x, rows, lo, hi, m, out, arg, cols, n_cols):  # pragma: no cover - compiled
+    """out[b] = min(out[b], x[a] + m[a, b]) for a in rows[lo:hi] (any order) and b in
+    cols[:n_cols] (every b when n_cols is m's width); arg[b] the smallest minimising a, so
+    that the rows may come cheapest first and still give numpy's first argmin."""
+    k = out.shape[0]
+    for i in range(lo, hi):
+        a = rows[i]
+        c = x[a]
+        ma = m[a]
+        if n_cols == k:
+            for b in range(k):
+                v = c + ma[b]
+                if v < out[b] or (v == out[b] and a < arg[b]):
+                    out[b] = v
+                    arg[b] = a
+        else:
+            for j in range(n_cols):
+                b = cols[j]
+                v = c + ma[b]
+                if v < out[b] or (v == out[b] and a < arg[b]):
+                    out[b] = v
+                    arg[b] = a
+
+
+@njit(cache=True, nogil=True)
+def _expand(ready, x, m, bound, lb, out, arg, scale, end, drop, use_end, cols, n_cols
+            ):  # pragma: no cover - compiled
+    """One layer's min-plus product out = x (x) m over the hubs with ready + lb < bound (lb: a
+    lower bound on what follows), cheapest first. With ``use_end``, after 4, 8, 16, ... rows
+    the journeys that end at the arrivals found so far (out * scale + end, where ``drop``)
+    tighten the bound, and the rows left that cannot beat it are skipped. Returns the bound."""
     k = out.shape[0]
     for b in range(k):
         out[b] = INF
         arg[b] = -1
-    for a in rows:
-        c = x[a]
-        ma = m[a]
-        for b in range(k):
-            v = c + ma[b]
-            if v < out[b]:
-                out[b] = v
-                arg[b] = a
+    n = 0
+    for b in range(k):
+        if ready[b] + lb < bound:
+            n += 1
+    if n == 0:
+        return bound
+    rows = np.empty(n, dtype=np.int64)
+    key = np.empty(n)
+    n = 0
+    for b in range(k):
+        if ready[b] + lb < bound:
+            rows[n] = b
+            key[n] = ready[b]
+            n += 1
+    rows = rows[np.argsort(key, kind="mergesort")]
+    lo = 0
+    step = 4
+    while lo < n and ready[rows[lo]] + lb < bound:
+        hi = min(n, lo + step)
+        while hi > lo + 1 and ready[rows[hi - 1]] + lb >= bound:
+            hi -= 1
+        minplus_rows(x, rows, lo, hi, m, out, arg, cols, n_cols)
+        lo = hi
+        step *= 2
+        if use_end:
+            for j in range(n_cols):
+                b = cols[j] if n_cols < k else j
+                if drop[b]:
+                    c = out[b] * scale + end[b]
+                    if c + SLACK < bound:
+                        bound = c + SLACK
+    return bound
 
 
 @njit(cache=True, nogil=True)
@@ -114,8 +168,12 @@ def layered_query(wo_c, wd_c, rides, walk_s, pick, drop, alpha, aw, change, tmax
     it). Mode 0 is walking, 1..S the vehicle modes of ``rides`` (their R tables); ``change``
     (S+1, S+1) the change times. Parents go to ``par_hub``/``par_mode`` (layer, mode, hub).
     Returns (best cost, layer, hub, arrival mode) of the best hub journey, layer -1 if none
-    beats ``best`` (the walk-only bound). Arithmetic and tie-breaking follow the numpy
-    formulation: sums scaled by 1/alpha, firsts win ties, modes visited vehicles first."""
+    beats ``best`` (the walk-only bound). Arithmetic and tie-breaking are those of the plain
+    programme (``tests/test_kernels.py`` holds it in numpy): sums scaled by 1/alpha, firsts win
+    ties, modes visited vehicles first. Only the work differs: a hub enters a product only if
+    it can still beat ``bound``, the best journey known (raised by SLACK) or found while the
+    ride products run; every journey ends with a change to walking and a walk, at least
+    ``lb``; the last ride goes only to hubs from which the walk left can beat the bound."""
     n_modes = len(rides) + 1
     k = wo_c.shape[0]
     arr = np.full((n_modes, k), INF)
@@ -129,10 +187,20 @@ def layered_query(wo_c, wd_c, rides, walk_s, pick, drop, alpha, aw, change, tmax
     x = np.empty(k)
     val = np.empty(k)
     arg = np.empty(k, dtype=np.int64)
+    end = np.empty(k)
+    cols = np.empty(k, dtype=np.int64)
     f_layer, f_hub, f_mode = -1, -1, -1
     order = np.empty(n_modes, dtype=np.int64)
+    lb = INF
+    for m in range(1, n_modes):
+        lb = min(lb, change[m, 0])
+    w_min = INF
+    for b in range(k):
+        w_min = min(w_min, wd_c[b])
+    lb = max(0.0, lb + w_min - SLACK)
+    bound = best
     for t in range(tmax):
-        # the order the numpy version visits arrival modes: layer 0 walking; later, the
+        # the order the plain programme visits arrival modes: layer 0 walking; later, the
         # vehicle modes then walking
         n_order = 0
         for m in range(1, n_modes):
@@ -159,28 +227,34 @@ def layered_query(wo_c, wd_c, rides, walk_s, pick, drop, alpha, aw, change, tmax
                             ready[b] = c
                             ready_from[b] = m
                 a_s = alpha[s - 1]
-                n_rows = 0
+                r_min = INF
                 for b in range(k):
                     if not pick[s - 1, b]:
                         ready[b] = INF
-                    if ready[b] < best:
-                        n_rows += 1
                     x[b] = ready[b] / a_s
-                if n_rows == 0:
-                    continue
-                rows = np.empty(n_rows, dtype=np.int64)
-                n_rows = 0
-                for b in range(k):
-                    if ready[b] < best:
-                        rows[n_rows] = b
-                        n_rows += 1
-                minplus_vector(x, rows, rides[s - 1], val, arg)
+                    end[b] = change[s, 0] + wd_c[b]
+                    r_min = min(r_min, ready[b])
+                n_cols = k
+                lb_s = lb
+                if t + 1 == tmax - 1:  # the last ride: the walk to the destination follows
+                    n_cols = 0
+                    lb_s = INF
+                    for b in range(k):
+                        if drop[s - 1, b] and r_min + end[b] - SLACK < bound:
+                            cols[n_cols] = b
+                            n_cols += 1
+                            lb_s = min(lb_s, end[b])
+                    if n_cols == 0:
+                        continue
+                    lb_s = max(0.0, lb_s - SLACK)
+                bound = _expand(ready, x, rides[s - 1], bound, lb_s, val, arg, a_s, end,
+                                drop[s - 1], True, cols, n_cols)
                 useful = False
                 for b in range(k):
                     val[b] *= a_s
                     if not drop[s - 1, b]:
                         val[b] = INF
-                    if val[b] < best:
+                    if val[b] + lb < bound:
                         useful = True
                 if not useful:
                     continue
@@ -216,31 +290,23 @@ def layered_query(wo_c, wd_c, rides, walk_s, pick, drop, alpha, aw, change, tmax
             if h >= 0 and h_cost < best:
                 best = h_cost
                 f_layer, f_hub, f_mode = t, h, ready_from[h]
+                bound = min(bound, best)
             if t + 1 <= tmax - 2:
-                n_rows = 0
                 for b in range(k):
-                    if ready[b] < best:
-                        n_rows += 1
                     x[b] = ready[b] / aw
-                if n_rows:
-                    rows = np.empty(n_rows, dtype=np.int64)
-                    n_rows = 0
+                bound = _expand(ready, x, walk_s, bound, lb, val, arg, aw, end, drop[0], False,
+                                cols, k)
+                useful = False
+                for b in range(k):
+                    val[b] *= aw
+                    if val[b] + lb < bound:
+                        useful = True
+                if useful:
+                    got[0] = True
                     for b in range(k):
-                        if ready[b] < best:
-                            rows[n_rows] = b
-                            n_rows += 1
-                    minplus_vector(x, rows, walk_s, val, arg)
-                    useful = False
-                    for b in range(k):
-                        val[b] *= aw
-                        if val[b] < best:
-                            useful = True
-                    if useful:
-                        got[0] = True
-                        for b in range(k):
-                            new[0, b] = val[b]
-                            par_hub[t + 1, 0, b] = arg[b]
-                            par_mode[t + 1, 0, b] = ready_from[arg[b]] if arg[b] >= 0 else -1
+                        new[0, b] = val[b]
+                        par_hub[t + 1, 0, b] = arg[b]
+                        par_mode[t + 1, 0, b] = ready_from[arg[b]] if arg[b] >= 0 else -1
         any_new = False
         for m in range(n_modes):
             if got[m]:

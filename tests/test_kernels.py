@@ -9,8 +9,9 @@ import pytest
 import scipy.sparse as sp
 from scipy.sparse.csgraph import dijkstra
 
-from ehubsim._kernels import minplus_vector
+from ehubsim._kernels import layered_query
 from ehubsim.modes import Mode
+from ehubsim.routing.exact import ExactRouter
 from ehubsim.routing.shortest import route_via_exits, shortest_rows
 
 
@@ -53,19 +54,102 @@ def test_compiled_dijkstra_from_two_seeds_equals_scipy_from_a_super_source(dubli
         assert np.allclose(dist[r][pred[r][reached]] + w, dist[r][reached], atol=1e-9)
 
 
-def test_minplus_vector_is_numpys_min_and_first_argmin():
-    rng = np.random.default_rng(2)
-    m = rng.choice([1.0, 2.0, 3.0, np.inf], size=(30, 25))  # many ties, some inf columns
-    m[:, 3] = np.inf
-    x = rng.choice([0.5, 1.0, np.inf], size=30)
-    rows = np.flatnonzero(np.isfinite(x))
-    out, arg = np.empty(25), np.empty(25, dtype=np.int64)
-    minplus_vector(x, rows, m, out, arg)
-    sub = x[rows, None] + m[rows]
-    assert np.array_equal(out, sub.min(axis=0))
-    finite = np.isfinite(out)
-    assert np.array_equal(arg[finite], rows[sub.argmin(axis=0)][finite])
-    assert (arg[~finite] == -1).all()
+def _product(x, m, ready_from, scale, drop):
+    """One layer's min-plus product over every hub, numpy's first argmin."""
+    tot = x[:, None] + m
+    val = tot.min(axis=0)
+    arg = np.where(np.isfinite(val), tot.argmin(axis=0), -1)
+    val = val * scale
+    if drop is not None:
+        val[~drop] = np.inf
+    return val, arg, np.where(arg >= 0, ready_from[arg], -1)
+
+
+def _plain_layered(wo_c, wd_c, rides, walk_s, pick, drop, alpha, aw, change, tmax, best):
+    """The exact router's layered programme with every hub in every product and no bound:
+    (cost, [(hub, arrival mode), ...]) of the first best journey, steps None if none beats
+    ``best``."""
+    k, n_modes = len(wo_c), len(rides) + 1
+    arr, par, final = {0: wo_c}, {}, None
+    for t in range(tmax):
+        order = [m for m in range(1, n_modes) if m in arr] + ([0] if 0 in arr else [])
+
+        def ready_for(s, order=order, arr=arr):
+            r, rf = np.full(k, np.inf), np.full(k, -1)
+            for m in order:
+                if m != s:
+                    c = arr[m] + change[m, s]
+                    better = c < r
+                    r[better], rf[better] = c[better], m
+            return r, rf
+
+        new = {}
+        if t + 1 <= tmax - 1:
+            for s in range(1, n_modes):
+                r, rf = ready_for(s)
+                r[~pick[s - 1]] = np.inf
+                new[s] = _product(r / alpha[s - 1], rides[s - 1], rf, alpha[s - 1], drop[s - 1])
+        r, rf = ready_for(0)
+        if np.isfinite(r).any():
+            c = r + wd_c
+            h = int(np.argmin(c))
+            if c[h] < best:
+                best, final = c[h], (t, h, int(rf[h]))
+            if t + 1 <= tmax - 2:
+                new[0] = _product(r / aw, walk_s, rf, aw, None)
+        new = {m: v for m, v in new.items() if np.isfinite(v[0]).any()}
+        if not new:
+            break
+        arr = {m: v[0] for m, v in new.items()}
+        par.update({(t + 1, m): (v[1], v[2]) for m, v in new.items()})
+    if final is None:
+        return best, None
+    t, h, m = final
+    steps = [(h, m)]
+    for layer in range(t, 0, -1):
+        hubs, modes = par[layer, m]
+        h, m = int(hubs[h]), int(modes[h])
+        steps.append((h, m))
+    return best, steps[::-1]
+
+
+def test_the_bounded_layered_query_is_the_plain_programme_ties_and_all():
+    # the kernel skips hubs that cannot beat the best journey known or found as it goes, and
+    # takes rows cheapest first: it must still return the same cost, and the same journey
+    # among equally cheap ones, as the programme over every hub (small integer costs: ties)
+    rng = np.random.default_rng(13)
+    for _ in range(1500):
+        k = int(rng.choice([1, 2, 5, 12, 40, 90]))
+        n_rides = int(rng.integers(1, 4))
+        scale = float(rng.choice([1.0, 7.5]))
+
+        def costs(shape, p_inf, hi, scale=scale):
+            c = rng.integers(0, hi, shape).astype(float) * scale
+            c[rng.random(shape) < p_inf] = np.inf
+            return c
+
+        rides = tuple(costs((k, k), 0.2, 4) for _ in range(n_rides))
+        walk_s = costs((k, k), 0.1, 6)
+        wo_c, wd_c = costs(k, 0.15, 30), costs(k, 0.15, 30)
+        pick = rng.random((n_rides, k)) < 0.8
+        drop = rng.random((n_rides, k)) < 0.8
+        alpha = rng.choice([0.5, 1.0, 1.5, 2.0], n_rides)
+        aw = float(rng.choice([1.0, 1.2]))
+        change = rng.integers(0, 3, (n_rides + 1, n_rides + 1)).astype(float) * scale
+        tmax = int(rng.integers(0, 7))
+        best = float(np.min(wo_c + wd_c)) if rng.random() < 0.8 else float(
+            rng.integers(0, 12) * scale)
+        args = (wo_c, wd_c, rides, walk_s, pick, drop, alpha, aw, change, tmax, best)
+        par = (np.full((tmax + 1, n_rides + 1, k), -7, dtype=np.int64),
+               np.full((tmax + 1, n_rides + 1, k), -7, dtype=np.int64))
+        cost, layer, hub, mode = layered_query(*args, *par)
+        want_cost, want_steps = _plain_layered(*args)
+        assert cost == want_cost
+        if want_steps is None:
+            assert layer == -1
+            continue
+        steps = ExactRouter._steps(layer, hub, mode, par, range(n_rides + 1))
+        assert steps == want_steps
 
 
 def test_the_compiled_point_to_point_search_finds_scipys_shortest_walk(dublin_net):

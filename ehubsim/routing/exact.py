@@ -7,7 +7,8 @@ of each pickup hub's best vehicle applied).
 
 Query: a layered dynamic programme over the number of mode changes t = 0..T_max. Arrival costs
 at hubs per mode are vectors; a ride is a min-plus product of the vector with T_s, a walk between
-hubs one with W. Rows whose cost already exceeds the best journey found are pruned. Bans, alpha,
+hubs one with W. Rows that cannot beat the best journey known are pruned, and the rides found
+while a product runs tighten that bound (``_kernels.layered_query``). Bans, alpha,
 docks (free-dock mask on arrivals) and stock (mask on pickups) are applied per query. Walk-only is
 always a candidate; its exact distance is computed only when the triangle-inequality lower bound
 max_h |w(o,h) - w(h,d)| does not rule it out.

@@ -145,7 +145,8 @@ class HubTables:
             dist, pred = shortest_rows(graph, hub_nodes)
         else:
             dist, pred = np.zeros((0, J + k)), np.zeros((0, J + k), dtype=np.int32)
-        self._hub_walk = dist[:, :J]  # metres from hub i to junction j
+        # metres from junction j to hub i, junction-major: a place reads two contiguous rows
+        self._walk_at = np.ascontiguousarray(dist[:, :J].T)
         self._hub_walk_pred = pred
         self.W = self.walk_to_places(self.h_edge, self.h_pos).T.copy()  # W[i, j] metres
         np.fill_diagonal(self.W, 0.0)
@@ -154,9 +155,9 @@ class HubTables:
     def walk_to_places(self, edges: np.ndarray, pos: np.ndarray) -> np.ndarray:
         """(n_places, k) walking metres between each place and each hub."""
         net = self.net
-        hw = self._hub_walk
-        a = pos[:, None] + hw[:, net.from_node[edges]].T
-        b = (net.length_m[edges] - pos)[:, None] + hw[:, net.to_node[edges]].T
+        at = self._walk_at
+        a = pos[:, None] + at[net.from_node[edges]]
+        b = (net.length_m[edges] - pos)[:, None] + at[net.to_node[edges]]
         out = np.minimum(a, b)
         same = edges[:, None] == self.h_edge[None, :]
         if same.any():
@@ -204,9 +205,9 @@ class HubTables:
         if edge == self.h_edge[hub] and abs(pos - self.h_pos[hub]) <= self._walk_via_junction(
                 hub, edge, pos) + _EPS:
             return [edge]
-        hw = self._hub_walk[hub]
-        ends = [(pos + hw[net.from_node[edge]], int(net.from_node[edge])),
-                (net.length_m[edge] - pos + hw[net.to_node[edge]], int(net.to_node[edge]))]
+        at = self._walk_at
+        ends = [(pos + at[net.from_node[edge], hub], int(net.from_node[edge])),
+                (net.length_m[edge] - pos + at[net.to_node[edge], hub], int(net.to_node[edge]))]
         _, junction = min(ends)
         pred = self._hub_walk_pred[hub]
         nodes = [junction]
@@ -221,9 +222,9 @@ class HubTables:
 
     def _walk_via_junction(self, hub: int, edge: int, pos: float) -> float:
         net = self.net
-        hw = self._hub_walk[hub]
-        return float(min(pos + hw[net.from_node[edge]],
-                         net.length_m[edge] - pos + hw[net.to_node[edge]]))
+        at = self._walk_at
+        return float(min(pos + at[net.from_node[edge], hub],
+                         net.length_m[edge] - pos + at[net.to_node[edge], hub]))
 
     def direct_walk(self, o: tuple[int, float], d: tuple[int, float], limit_m: float):
         """(metres, edge path) of the shortest walk from o to d where it is at most ``limit_m``

@@ -407,9 +407,7 @@ class EhubPlugin(traci.step.StepListener):
         tr.current = RealisedLeg(Mode.WALK, now, from_hub=leg.from_hub, to_hub=leg.to_hub)
         tr.token += 1  # earlier looks are void; a final walk ends in SUMO's arrivals
         if tr.phase is Phase.TO_PICKUP:  # look when the walk can first have ended
-            speed = self.net.params[Mode.WALK].speed_mps * tr.spec.walk_speed_factor
-            self._later(tr, now + wait_s + leg.distance_m / speed
-                        + self._edge_step_s * (len(leg.edges) - 1))
+            self._later(tr, self._walk_end(tr, leg, now + wait_s))
         if not initial:
             self.bridge.end_stage(pid)
 
@@ -584,19 +582,30 @@ class EhubPlugin(traci.step.StepListener):
         (leg,) = walk.legs
         pid = self._pid(tr.spec.id)
         self.bridge.dismount(pid, sid, leg.edges, leg.to_pos_m, f"docking at hub {hub.id}")
-        del self.rentals[sid]
-        params = self.net.params[rental.mode]
-        driven_m, _ = self.bridge.last_stage(pid)
-        energy = params.energy_wh(driven_m)
-        rental.soc = max(rental.soc - energy / params.battery_wh, 0.0)
+        self._end_ride(tr, now)
         rental.walked_m = leg.distance_m
-        self._close_leg(tr, now, driven_m, energy)
         tr.current = RealisedLeg(Mode.WALK, now, to_hub=hub.id, vehicle=rental.vehicle)
         tr.phase = Phase.PUSHING
         tr.token += 1
         self.dismounted += 1
+        self._later(tr, self._walk_end(tr, leg, now))
+
+    def _walk_end(self, tr: Traveller, leg: Leg, start: float) -> float:
+        """The soonest a walk over ``leg`` begun at ``start`` can end in SUMO, at the
+        traveller's speed."""
         speed = self.net.params[Mode.WALK].speed_mps * tr.spec.walk_speed_factor
-        self._later(tr, now + leg.distance_m / speed + self._edge_step_s * (len(leg.edges) - 1))
+        return start + leg.distance_m / speed + self._edge_step_s * (len(leg.edges) - 1)
+
+    def _end_ride(self, tr: Traveller, now: float) -> None:
+        """The ride is over where SUMO left the rider: its leg closes with the metres SUMO
+        drove, and the rental's charge drops by their energy."""
+        rental = tr.rental
+        del self.rentals[rental.sumo_id]
+        params = self.net.params[rental.mode]
+        driven_m, _ = self.bridge.last_stage(self._pid(tr.spec.id))
+        energy = params.energy_wh(driven_m)
+        rental.soc = max(rental.soc - energy / params.battery_wh, 0.0)
+        self._close_leg(tr, now, driven_m, energy)
 
     def _watch_exits(self, on_net: set[str]) -> None:
         """Close the hub modes whose rentals SUMO has not inserted (not in ``on_net``)
@@ -636,7 +645,6 @@ class EhubPlugin(traci.step.StepListener):
         params = self.net.params[mode]
         pid = self._pid(tr.spec.id)
         if tr.phase is Phase.PUSHING:  # walked here: the ride's leg and charge are closed
-            soc = rental.soc
             self._close_leg(tr, now, rental.walked_m)
         else:
             docked_on = self.net.edge_ids[rental.route[-1]]  # the hub's own edge or its other
@@ -645,11 +653,8 @@ class EhubPlugin(traci.step.StepListener):
                 self.bridge.remove_person(pid)
                 self._finish(tr, "failed", "removed by SUMO mid-ride", now)
                 return
-            del self.rentals[rental.sumo_id]
-            driven_m, _ = self.bridge.last_stage(pid)  # as SUMO drove it
-            energy = params.energy_wh(driven_m)
-            soc = max(rental.soc - energy / params.battery_wh, 0.0)
-            self._close_leg(tr, now, driven_m, energy)
+            self._end_ride(tr, now)
+        soc = rental.soc
         if rental.dock_held or self.state.can_dock(b, mode):
             self.state.dock(b, mode, rental.vehicle, soc, held=rental.dock_held)
             self.counts.add(b, mode, "dropoffs")

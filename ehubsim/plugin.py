@@ -551,8 +551,7 @@ class EhubPlugin(traci.step.StepListener):
             return
         waits = self.bridge.standing(riding, LANE_END_WAIT_S)
         index = self.net.edge_index
-        for sid, (rest, exits) in self.bridge.at_lane_ends(waits, LANE_END_WAIT_S,
-                                                            LANE_HELD_S).items():
+        for sid, (rest, exits) in self.bridge.at_lane_ends(waits, LANE_HELD_S).items():
             rental = self.rentals[sid].rental
             path = route_via_exits(self.net, rental.mode, [index[e] for e in rest],
                                    [index[e] for e in exits if e in index])

@@ -268,12 +268,12 @@ class SumoBridge:
         wait = self.conn.vehicle.getWaitingTime
         return {vid: w for vid in vids if (w := wait(vid)) >= min_wait_s}
 
-    def at_lane_ends(self, waits: dict[str, float], min_wait_s: float, held_s: float
+    def at_lane_ends(self, waits: dict[str, float], held_s: float
                      ) -> dict[str, tuple[list[str], list[str]]]:
-        """Vehicles of ``waits`` (vid -> seconds stood, :meth:`standing`) standing at the head
-        of their lane that cannot go on along their route: vid -> (rest of route from the
+        """Vehicles of ``waits`` (vid -> seconds stood, from :meth:`standing`) standing at the
+        head of their lane that cannot go on along their route: vid -> (rest of route from the
         current edge, the other edges the lane leads to). Either none of the lane's links leads
-        to the next edge and the vehicle has stood ``min_wait_s`` (SUMO holds it until a gap
+        to the next edge, whatever it stood (SUMO holds it until a gap
         opens on a lane that does: "wrong lane" teleport at --time-to-teleport; on a very short
         edge under a stream none may open), or it has stood ``held_s`` before a link that stays
         closed (a minor link starved by its foes, a queue spilling back). Vehicles on a junction
@@ -281,8 +281,6 @@ class SumoBridge:
         the head goes first."""
         v, lane_api, out = self.conn.vehicle, self.conn.lane, {}
         for vid, wait in waits.items():
-            if wait < min_wait_s:
-                continue
             lane = v.getLaneID(vid)
             if not lane or lane.startswith(":"):
                 continue

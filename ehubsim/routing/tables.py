@@ -23,6 +23,7 @@ import mmap
 import multiprocessing
 import os
 import signal
+import sys
 import tempfile
 from dataclasses import dataclass, field
 from multiprocessing import reduction
@@ -677,7 +678,8 @@ class _Prefetcher:
         ctx = multiprocessing.get_context("fork")
         self.timeout_s = timeout_s
         self.conn, child = ctx.Pipe()
-        self.proc = ctx.Process(target=_serve, args=(child, tables), daemon=True)
+        self.proc = ctx.Process(target=_serve, args=(child, self.conn, tables, os.getpid()),
+                                daemon=True)
         self.proc.start()
         child.close()
 
@@ -713,8 +715,11 @@ class _Prefetcher:
         self.proc.join(5)
 
 
-def _serve(conn, tables: HubTables) -> None:
-    _as_worker()
+def _serve(conn, parent_end, tables: HubTables, parent_pid: int) -> None:
+    # the fork copied this process's end of the pipe too: closed here, so that the parent's
+    # death (however it dies) is an end of file for recv() below
+    parent_end.close()
+    _as_worker(parent_pid)
     while True:
         try:
             jobs = conn.recv()
@@ -731,8 +736,16 @@ def _serve(conn, tables: HubTables) -> None:
             reduction.send_handle(conn, f.fileno(), os.getppid())
 
 
-def _as_worker() -> None:
+def _as_worker(parent_pid: int) -> None:
     """The forked worker dies on SIGTERM (the run's handler would only set a flag) and leaves
-    Ctrl-C to the run, which stops it."""
+    Ctrl-C to the run, which stops it; on Linux the kernel kills it when its parent dies
+    (PR_SET_PDEATHSIG), so not even a SIGKILLed parent leaves it behind mid-job."""
     signal.signal(signal.SIGTERM, signal.SIG_DFL)
     signal.signal(signal.SIGINT, signal.SIG_IGN)
+    if sys.platform.startswith("linux"):
+        import ctypes
+
+        with contextlib.suppress(OSError, AttributeError):
+            ctypes.CDLL(None, use_errno=True).prctl(1, signal.SIGKILL, 0, 0, 0)  # PDEATHSIG
+    if os.getppid() != parent_pid:  # the parent died before the line above
+        os._exit(0)

@@ -112,19 +112,28 @@ def test_a_killed_study_resumes_without_running_a_cell_twice(tmp_path, monkeypat
         (fresh.output / "results.csv").read_text()
 
 
-def test_a_failing_cell_is_recorded_and_the_others_go_on(tmp_path, capsys):
+def test_a_failing_cell_is_recorded_and_the_others_go_on(tmp_path, capsys, monkeypatch):
+    from ehubsim.errors import SolverError
+
     doc = static_doc(tmp_path)
     path = write_study(tmp_path, doc)
-    (tmp_path / "broken.yaml").write_text(yaml.safe_dump({"hubs": [
-        {"id": "b", "edge": "no-such-edge", "modes": {"ebike": {"vehicles": 1, "docks": 1}}}]}))
+    (tmp_path / "broken.yaml").write_text("# broken\n" + (tmp_path / "small.yaml").read_text())
     doc["factors"]["layout"].append("broken.yaml")
     path.write_text(yaml.safe_dump(doc))
+    real = execute.evaluate_static
+
+    def failing(base, levels, seed):  # a failure no check before the run can see
+        if Path(levels["layout"]).stem == "broken":
+            raise SolverError("HiGHS: solver crashed on broken.yaml")
+        return real(base, levels, seed)
+
+    monkeypatch.setattr(execute, "evaluate_static", failing)
     assert main(["study", str(path), "--serial", "--no-progress"]) == 1
     out = capsys.readouterr().out
-    assert "failed 4" in out and "no-such-edge" in out
+    assert "failed 4" in out and "solver crashed" in out
     done = run_study(load_study(path), serial=True)
     assert done.ran == 0 and len(done.failed) == 4 and len(done.records) == 12
-    assert all("unknown edge" in r["error"] and "broken.yaml" in r["error"]
+    assert all("solver crashed" in r["error"] and "broken.yaml" in r["error"]
                for r in done.failed)
     report = (tmp_path / "out" / "report.md").read_text()
     assert "Failed:" in report and "broken" in report

@@ -7,7 +7,6 @@ from __future__ import annotations
 import copy
 import csv
 import dataclasses
-import itertools
 import math
 import time
 from collections import Counter
@@ -28,12 +27,11 @@ from ..network import Network
 from ..preferences import Preferences, load_profile
 from ..routing import make_router
 from ..scenario import Profile, Rate, load_scenario
+from .spec import COMBOS
 
 _NETS: dict[str, Network] = {}
 _ODS: dict[tuple[str, str], list] = {}
 _SPEEDS: dict[tuple[str, float], dict[str, float]] = {}
-COMBOS = ["walk only", *(" + ".join(["walk", *c]) for n in range(1, 4)
-                         for c in itertools.combinations([m.value for m in VEHICLE_MODES], n))]
 
 
 def network(path: Path) -> Network:

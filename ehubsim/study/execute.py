@@ -6,6 +6,7 @@ nothing finished; a cell that fails is recorded with its error and the others go
 
 from __future__ import annotations
 
+import contextlib
 import json
 import logging
 import os
@@ -14,9 +15,14 @@ import traceback
 from dataclasses import dataclass
 from pathlib import Path
 
-from ..errors import EhubsimError
+from ..errors import EhubsimError, StudyError
 from .evaluate import evaluate_closed, evaluate_static
-from .spec import Study, cell_key
+from .spec import Study, cell_key, check_scheduler
+
+MARKER = "study.json"  #: in a study's output folder: which study it belongs to
+#: what a study writes in its output folder (besides its plots, *.png)
+TABLES = ("results.csv", "results.parquet", "timings.csv", "hubs.csv", "summary.csv",
+          "report.md")
 
 log = logging.getLogger(__name__)
 
@@ -62,15 +68,148 @@ def _tasks(study: Study):
             yield ci, cell, seed, cell_key(study, cell, seed)
 
 
+def validate(study: Study) -> None:
+    """Every input's contents, checked before any worker starts (each error names its file,
+    field and value): the base (net, O-D, profile; or the scenario with all it names), every
+    layout against the net, every profile, every speed snapshot's SUMO configuration."""
+    from ..hubs import load_layout
+    from ..preferences import load_profile
+    from ..scenario import load_scenario
+    from .evaluate import network
+
+    scenario = None
+    if study.kind == "static":
+        from ..demand import read_od
+
+        net = network(study.base["net"])
+        read_od(study.base["od"], net)
+        if study.base.get("profile"):
+            load_profile(study.base["profile"])
+    else:
+        from ..runner import prepare
+
+        scenario = load_scenario(study.base["scenario"])
+        net = prepare(scenario).network
+    layouts = sorted({str(c.levels["layout"]) for c in study.cells if "layout" in c.levels})
+    for layout in layouts:
+        load_layout(layout, net)
+    for n, cell in enumerate(study.cells):
+        if cell.levels.get("profile"):
+            load_profile(cell.levels["profile"])
+        speeds = cell.levels.get("speeds")
+        if isinstance(speeds, dict):
+            from ..scenario import _read_sumocfg
+
+            _read_sumocfg(Path(speeds["sumocfg"]), study.path)
+        if "demand_scale" in cell.levels and scenario.trips is not None:
+            raise StudyError("demand_scale needs a scenario with rates, not a trips file",
+                             file=study.path, field=f"cells[{n}].demand_scale"
+                             if cell.label else "factors.demand_scale",
+                             value=str(scenario.trips))
+
+
+def _claim(study: Study, fresh: bool) -> None:
+    """Make the output folder this study's: refuse one that holds another study's results
+    (unless ``fresh``: then the other study's cells, runs and tables are removed, nothing
+    else), or an input of this study among the files it writes."""
+    import shutil
+
+    from ..outputs import Outputs, write_text
+
+    out = study.output
+    marker = out / MARKER
+    mine = {"study": str(study.path), "name": study.name, "kind": study.kind}
+    owner = None
+    if marker.is_file():
+        try:
+            owner = json.loads(marker.read_text())
+        except (OSError, ValueError):
+            owner = {"study": "(unreadable study.json)"}
+    elif (out / "cells").is_dir():
+        owner = {"study": "(a study of an earlier ehubsim, without study.json)"}
+    if owner is not None and owner.get("study") != mine["study"]:
+        if not fresh:
+            raise StudyError(f"the output folder holds the results of another study, "
+                             f"{owner.get('study')}; give another output, or --fresh to "
+                             "start afresh", file=study.path, field="output", value=str(out))
+        for name in ("cells", "runs"):
+            if (out / name).is_dir():
+                shutil.rmtree(out / name)
+        for name in (*TABLES, MARKER):
+            (out / name).unlink(missing_ok=True)
+        for png in out.glob("*.png"):
+            png.unlink()
+    plan = Outputs()
+    plan.input(study.path, "study file")
+    plan.inputs_from((v for v in study.base.values() if isinstance(v, Path)), "study input")
+    for cell in study.cells:
+        for k in ("layout", "profile"):
+            if cell.levels.get(k):
+                plan.input(cell.levels[k], "study input")
+        if isinstance(cell.levels.get("speeds"), dict):
+            plan.input(cell.levels["speeds"]["sumocfg"], "study input")
+    if study.kind == "closed-loop":
+        from ..scenario import load_scenario
+
+        plan.inputs_from(load_scenario(study.base["scenario"]).inputs(), "scenario's input")
+    for name in (*TABLES, MARKER):
+        plan.file(out / name, "output")
+    for name in ("cells", "runs"):
+        plan.tree(out / name, "output")
+    for inp, _ in plan.inputs:
+        if inp.parent == out and inp.suffix == ".png":
+            plan.file(inp, "output (a plot)")
+    try:
+        plan.check()
+    except StudyError:
+        raise
+    except EhubsimError as exc:
+        raise StudyError(str(exc).split(" (field")[0], file=study.path, field="output",
+                         value=str(out)) from None
+    if owner is None or fresh or not marker.is_file():
+        write_text(marker, json.dumps(mine, indent=1) + "\n")
+
+
+def _done(cells_dir: Path, key: str) -> dict | None:
+    """The cell result saved under ``key``, or None if missing or damaged."""
+    f = cells_dir / f"{key}.json"
+    if not f.is_file():
+        return None
+    try:
+        record = json.loads(f.read_text())
+    except (OSError, ValueError):
+        return None
+    return record if isinstance(record, dict) and record.get("key") == key else None
+
+
 def run_study(study: Study, *, scheduler: str | None = None, workers: int | None = None,
-              serial: bool = False, progress: bool = False) -> StudyRun:
-    """Run what is not done yet, then write the report (see :mod:`.report`)."""
+              serial: bool = False, progress: bool = False, fresh: bool = False) -> StudyRun:
+    """Check every input, then run what is not done yet (under an exclusive lock on the
+    output folder), then write the report (see :mod:`.report`)."""
+    from ..outputs import FolderLock
+
+    scheduler = check_scheduler(scheduler)
+    validate(study)
+    with FolderLock(study.output, "ehubsim study", field="output", file=study.path,
+                    error=StudyError):
+        _claim(study, fresh)
+        return _run_study(study, scheduler, workers, serial, progress)
+
+
+def _run_study(study, scheduler, workers, serial, progress) -> StudyRun:
     from .report import write_report
 
     cells_dir = study.output / "cells"
     cells_dir.mkdir(parents=True, exist_ok=True)
     tasks = list(_tasks(study))
-    todo = [t for t in tasks if not (cells_dir / f"{t[3]}.json").is_file()]
+    done = {t[3]: _done(cells_dir, t[3]) for t in tasks}
+    damaged = [key for key, r in done.items() if r is None and (cells_dir / f"{key}.json")
+               .exists()]
+    if damaged:
+        log.warning("%d damaged cell results are computed again (%s)", len(damaged),
+                    ", ".join(f"cells/{k}.json" for k in damaged[:3])
+                    + (" ..." if len(damaged) > 3 else ""))
+    todo = [t for t in tasks if done[t[3]] is None]
     bar = None
     if progress:
         from tqdm import tqdm
@@ -79,12 +218,13 @@ def run_study(study: Study, *, scheduler: str | None = None, workers: int | None
                    desc=study.name, leave=False)
 
     def save(task, result):
+        from ..outputs import write_text
+
         ci, cell, seed, key = task
         record = {"key": key, "cell": cell.label, "cell_index": ci, "seed": seed,
                   "levels": {f: cell.level_text(f) for f in study.factors}, **result}
-        tmp = cells_dir / f".{key}.json.tmp"
-        tmp.write_text(json.dumps(record, indent=1, default=str))
-        tmp.replace(cells_dir / f"{key}.json")  # whole or not at all
+        write_text(cells_dir / f"{key}.json", json.dumps(record, indent=1, default=str))
+        done[key] = record
         if bar is not None:
             bar.update(1)
 
@@ -102,18 +242,14 @@ def run_study(study: Study, *, scheduler: str | None = None, workers: int | None
     finally:
         if bar is not None:
             bar.close()
-    records = []
-    for _, _, _, key in tasks:
-        f = cells_dir / f"{key}.json"
-        if f.is_file():
-            records.append(json.loads(f.read_text()))
+    records = [done[key] for _, _, _, key in tasks if done[key] is not None]
     files = write_report(study, records)
     return StudyRun(study, records, len(todo), len(tasks) - len(todo), files)
 
 
 def _run_dask(study, base, todo, save, scheduler, workers) -> None:
     if not logging.getLogger("ehubsim").isEnabledFor(logging.INFO):  # quiet unless -v
-        os.environ.setdefault("DASK_LOGGING__DISTRIBUTED", "warning")
+        os.environ.setdefault("DASK_LOGGING__DISTRIBUTED", "error")
     import dask
     from dask.distributed import Client, LocalCluster, as_completed
 
@@ -125,9 +261,14 @@ def _run_dask(study, base, todo, save, scheduler, workers) -> None:
         client = Client(scheduler)
     else:
         n = workers or os.cpu_count() or 1
-        cluster = LocalCluster(n_workers=n, threads_per_worker=1, processes=True,
-                               dashboard_address=None)
+        # no dashboard; the scheduler's own HTTP routes (health, metrics) on a free port,
+        # not 8787, so that a second study does not warn that the port is taken
+        with _workers_ignore_sigint():
+            cluster = LocalCluster(n_workers=n, threads_per_worker=1, processes=True,
+                                   dashboard_address=None,
+                                   scheduler_kwargs={"dashboard_address": "127.0.0.1:0"})
         client = Client(cluster)
+    interrupted = False
     try:
         futures = {}
         for task in todo:
@@ -144,7 +285,30 @@ def _run_dask(study, base, todo, save, scheduler, workers) -> None:
                 result = {"status": "failed", "error": f"worker failed: {exc}",
                           "metrics": {}, "timings": {}, "hubs": []}
             save(task, result)
+    except KeyboardInterrupt:
+        interrupted = True
+        raise
     finally:
+        if interrupted:  # Ctrl-C: the command says so in one line; the shutdown says nothing
+            logging.getLogger("distributed").setLevel(logging.CRITICAL)
         client.close()
         if cluster is not None:
             cluster.close()
+
+
+@contextlib.contextmanager
+def _workers_ignore_sigint():
+    """Worker processes started in this block inherit SIGINT ignored (Python keeps a
+    disposition it inherits as ignored), so a Ctrl-C reaches only this process, which stops
+    the cluster: no worker dies mid-cell printing its traceback."""
+    import signal
+    import threading
+
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    old = signal.signal(signal.SIGINT, signal.SIG_IGN)
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGINT, old)

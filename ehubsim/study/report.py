@@ -94,34 +94,47 @@ def _f(x):
 
 
 def write_report(study: Study, records: list[dict]) -> list[Path]:
+    from ..outputs import write_together
+
     out = study.output
     out.mkdir(parents=True, exist_ok=True)
-    files = []
     cols, rows = _rows(study, records, "metrics")
-    files.append(write_csv(out / "results.csv", rows, cols))
-    try:
-        import pandas as pd
-
-        frame = pd.read_csv(out / "results.csv", dtype={f: str for f in study.factors})
-        frame.to_parquet(out / "results.parquet", index=False)
-        files.append(out / "results.parquet")
-    except ImportError:  # pragma: no cover - pandas and pyarrow are dependencies
-        pass
     tcols, trows = _rows(study, records, "timings")
-    files.append(write_csv(out / "timings.csv", trows, tcols))
     hub_rows = [{"cell": r["cell"], "seed": r["seed"], **h}
                 for r in sorted(records, key=lambda r: (r["cell_index"], r["seed"]))
                 for h in r.get("hubs", [])]
-    if hub_rows:
-        hcols = list(dict.fromkeys(k for h in hub_rows for k in h))
-        files.append(write_csv(out / "hubs.csv", hub_rows, hcols))
     summ = summary_rows(study, records)
     scols = list(dict.fromkeys(k for r in summ for k in r)) or ["cell", "metric"]
-    files.append(write_csv(out / "summary.csv", summ, scols))
+
+    def parquet(tmp: Path) -> None:
+        import pandas as pd
+
+        write_csv(tmp.with_suffix(".csv"), rows, cols)
+        try:
+            frame = pd.read_csv(tmp.with_suffix(".csv"), dtype={f: str for f in study.factors})
+        finally:
+            tmp.with_suffix(".csv").unlink()
+        frame.to_parquet(tmp, index=False)
+
+    tables = {out / "results.csv": lambda tmp: write_csv(tmp, rows, cols),
+              out / "results.parquet": parquet,
+              out / "timings.csv": lambda tmp: write_csv(tmp, trows, tcols),
+              out / "summary.csv": lambda tmp: write_csv(tmp, summ, scols)}
+    if hub_rows:
+        hcols = list(dict.fromkeys(k for h in hub_rows for k in h))
+        tables[out / "hubs.csv"] = lambda tmp: write_csv(tmp, hub_rows, hcols)
+    files = write_together(tables)  # the tables of one state of the study, or the old ones
     plots = _plots(study, summ, records)
     files += plots
     files.append(_markdown(study, records, summ, plots))
     return files
+
+
+def _save(fig, path: Path) -> None:
+    from ..outputs import atomic
+
+    with atomic(path, "wb") as fh:
+        fig.savefig(fh, format="png")
 
 
 def _numeric(study: Study, factor: str) -> list[float] | None:
@@ -182,7 +195,7 @@ def _plots(study: Study, summ: list[dict], records: list[dict]) -> list[Path]:
         ax.set_title(f"{study.name}: {y} against {x}", fontsize=9)
         fig.tight_layout()
         path = out / f"{y}_vs_{x}.png"
-        fig.savefig(path)
+        _save(fig, path)
         plt.close(fig)
         files.append(path)
     shares = [m for m in dict.fromkeys(r["metric"] for r in summ) if m.startswith("share_")]
@@ -209,7 +222,7 @@ def _plots(study: Study, summ: list[dict], records: list[dict]) -> list[Path]:
         ax.set_title(f"{study.name}: journeys by mode combination", fontsize=9)
         fig.tight_layout()
         path = out / "mode_combinations.png"
-        fig.savefig(path)
+        _save(fig, path)
         plt.close(fig)
         files.append(path)
     return files
@@ -255,7 +268,9 @@ def _markdown(study: Study, records, summ, plots) -> Path:
     for p in plots:
         lines += ["", f"![{p.stem}]({p.name})"]
     path = study.output / "report.md"
-    path.write_text("\n".join(lines) + "\n")
+    from ..outputs import write_text
+
+    write_text(path, "\n".join(lines) + "\n")
     return path
 
 

@@ -50,6 +50,24 @@ CLOSED_FACTORS = (*STATIC_FACTORS[:-1], "reservation", "demand_scale")
 _TOP = {"kind", "base", "factors", "cells", "seeds", "baseline", "metrics", "plots", "output",
         "name"}
 MAX_CELLS = 100_000
+#: the journeys' mode combinations that get a share_ metric
+COMBOS = ["walk only", *(" + ".join(["walk", *c]) for n in range(1, 4)
+                         for c in itertools.combinations([m.value for m in VEHICLE_MODES], n))]
+_SHARES = [f"share_{c.replace(' + ', '_').replace(' ', '_')}" for c in COMBOS]
+_USES = [f"use_{m.value}" for m in VEHICLE_MODES]
+#: every metric a cell's result has, by kind
+METRICS = {
+    "static": ("pairs", "journeys", "no_journey_share", "cost_mean", "cost_median",
+               "travel_time_mean_s", "travel_time_median_s", "transitions_mean", *_SHARES,
+               *_USES, "miss_rate", "mean_gap", "exact_cost_mean", "hubs"),
+    "closed-loop": ("travellers", "completed", "completion_rate", "failed", "teleported",
+                    "planned_time_median_s", "realised_time_median_s", "planned_time_mean_s",
+                    "realised_time_mean_s", "replans", "stockouts", "full_docks", "pickups",
+                    "realised_over_planned", *_USES,
+                    *(f"energy_{m.value}_wh" for m in VEHICLE_MODES), *_SHARES,
+                    "stockout_minutes"),
+}
+_NAME_OK = set("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-. +=,")
 
 
 @dataclass(frozen=True)
@@ -158,6 +176,8 @@ def load_study(path: str | Path) -> Study:
     if metrics is not None and (not isinstance(metrics, list) or not metrics
                                 or not all(isinstance(m, str) for m in metrics)):
         raise _err("must be a non-empty list of metric names", path, "metrics", metrics)
+    for n, m in enumerate(metrics or []):
+        _metric(m, kind, path, f"metrics[{n}]")
     plots = doc.get("plots")
     if plots is not None:
         if not isinstance(plots, list) or not all(isinstance(p, Mapping) and set(p) <= {"x", "y"}
@@ -167,9 +187,12 @@ def load_study(path: str | Path) -> Study:
             if p.get("x") is not None and p["x"] not in order:
                 raise _err("x must be one of the study's factors", path, f"plots[{n}].x",
                            p["x"])
+            _metric(p["y"], kind, path, f"plots[{n}].y")
     name = doc.get("name", path.stem)
-    if not isinstance(name, str) or not name:
-        raise _err("must be a name", path, "name", name)
+    if not isinstance(name, str) or not name or name in (".", "..") \
+            or not set(name) <= _NAME_OK or name.startswith("."):
+        raise _err("must be a name: letters, digits and _-.+=, (no path: the study's "
+                   "results go to out/<name>)", path, "name", name)
     out = doc.get("output")
     if out is not None and (not isinstance(out, str) or not out):
         raise _err("must be a folder path", path, "output", out)
@@ -180,6 +203,40 @@ def load_study(path: str | Path) -> Study:
     return Study(path, name, kind, base, tuple(order), tuple(cells), seeds, baseline,
                  tuple(metrics) if metrics else None, tuple(plots) if plots else None,
                  output, digest)
+
+
+def _metric(name, kind, path, where) -> str:
+    import difflib
+
+    if not isinstance(name, str) or name not in METRICS[kind]:
+        near = difflib.get_close_matches(str(name), METRICS[kind], n=1)
+        raise _err(f"unknown metric of a {kind} study" + (f"; did you mean {near[0]!r}?"
+                                                           if near else ""), path, where, name)
+    return name
+
+
+def check_scheduler(address: str | None, field: str = "--scheduler") -> str | None:
+    """A Dask scheduler address (``tcp://host:port``, ``tls://``, ``ws(s)://``, ``inproc://``
+    or ``host:port``), else an :class:`InputError`."""
+    if address is None:
+        return None
+    from urllib.parse import urlsplit
+
+    text = address.strip()
+    scheme, sep, rest = text.partition("://")
+    if not sep:
+        scheme, rest = "tcp", text
+    ok = scheme in ("tcp", "tls", "ws", "wss", "inproc", "ucx")
+    if ok and scheme != "inproc":
+        try:
+            parts = urlsplit(f"{scheme}://{rest}")
+            ok = bool(parts.hostname) and parts.port is not None and not parts.path.strip("/")
+        except ValueError:
+            ok = False
+    if not ok:
+        raise InputError("must be a Dask scheduler address such as tcp://HOST:PORT (schemes "
+                         "tcp, tls, ws, wss, inproc, ucx)", field=field, value=address)
+    return text
 
 
 def _base(doc, kind, here, path) -> dict:

@@ -26,18 +26,26 @@ class ODPair:
     origin: Place | None
     destination: Place | None
     reason: str = ""
+    #: metres from each given lon/lat to the point it snapped to (rows by coordinates)
+    snap_m: tuple[float, float] | None = None
 
     @property
     def valid(self) -> bool:
         return not self.reason
 
 
-def read_od(path: str | Path, network: Network) -> list[ODPair]:
+SNAP_LIMIT_M = 50.0  #: an O-D point given by lon/lat may lie this far from a walkable edge
+
+
+def read_od(path: str | Path, network: Network, *,
+            snap_limit_m: float = SNAP_LIMIT_M) -> list[ODPair]:
     """Read an O-D CSV: ``id,from_edge,to_edge[,from_pos,to_pos]`` or
     ``id,from_lon,from_lat,to_lon,to_lat``.
 
     A bad file (missing, no usable header, lon/lat on a net without projection) raises
-    :class:`ODError`; a bad row becomes an invalid :class:`ODPair` with its reason.
+    :class:`ODError`; a bad row becomes an invalid :class:`ODPair` with its reason, a point
+    given by lon/lat farther than ``snap_limit_m`` from a walkable edge among them (as hubs
+    are held to their snap limit).
     """
     path = Path(path)
     cols, rows = read_csv(path, ODError, "O-D")
@@ -60,25 +68,27 @@ def read_od(path: str | Path, network: Network) -> list[ODPair]:
         if rid in seen:
             raise ODError("duplicate O-D id", file=path, field=f"line {n}: id", value=rid)
         seen.add(rid)
+        snap = None
         try:
             if geo:
-                o = _geo_place(network, row, "from")
-                d = _geo_place(network, row, "to")
+                (o, so), (d, sd) = (_geo_place(network, row, s, snap_limit_m)
+                                    for s in ("from", "to"))
+                snap = (so, sd)
             else:
                 o = _edge_place(network, row, "from")
                 d = _edge_place(network, row, "to")
         except _BadRow as bad:
-            pairs.append(ODPair(rid, None, None, str(bad)))
+            pairs.append(ODPair(rid, None, None, str(bad), bad.snap_m))
             continue
         if o.edge == d.edge and abs(o.pos_m - d.pos_m) < 1e-6:
-            pairs.append(ODPair(rid, o, d, "origin equals destination"))
+            pairs.append(ODPair(rid, o, d, "origin equals destination", snap))
             continue
-        pairs.append(ODPair(rid, o, d))
+        pairs.append(ODPair(rid, o, d, snap_m=snap))
     return pairs
 
 
 class _BadRow(Exception):
-    pass
+    snap_m = None
 
 
 def check_place(network: Network, edge: str, pos: float | None, what: str) -> Place:
@@ -113,7 +123,7 @@ def _edge_place(network: Network, row, side: str) -> Place:
         raise _BadRow(str(exc)) from None
 
 
-def _geo_place(network: Network, row, side: str) -> Place:
+def _geo_place(network: Network, row, side: str, limit_m: float) -> tuple[Place, float]:
     try:
         lon = float(row[f"{side}_lon"])
         lat = float(row[f"{side}_lat"])
@@ -123,7 +133,13 @@ def _geo_place(network: Network, row, side: str) -> Place:
         raise _BadRow(f"{side} lon/lat out of range: {lon}, {lat}")
     x, y = network.lonlat_to_xy(lon, lat)
     snap = network.snap(x, y, (Mode.WALK,))
-    return Place(snap.edge, snap.pos_m)
+    if not snap.offset_m <= limit_m:
+        bad = _BadRow(f"{side} point lies {snap.offset_m:,.0f} m from the nearest walkable "
+                      f"edge (limit {limit_m:g} m): is it on this net?")
+        bad.snap_m = (snap.offset_m, math.nan) if side == "from" else (math.nan,
+                                                                        snap.offset_m)
+        raise bad
+    return Place(snap.edge, snap.pos_m), snap.offset_m
 
 
 @dataclass(frozen=True)

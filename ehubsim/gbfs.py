@@ -46,18 +46,80 @@ class Imported:
     skipped_types: list[tuple[str, str]] = field(default_factory=list)
     version: str = ""
     ranges: dict = field(default_factory=dict)  #: mode -> the feed's max_range_meters
+    far_m: list[float] = field(default_factory=list)  #: stations beyond the snap limit: how far
 
     def layout(self) -> dict:
         return {"hubs": self.hubs}
+
+    def diagnosis(self) -> str:
+        """One line on why no station was placed."""
+        n = len(self.skipped_stations)
+        if not n:
+            return "the feed lists no station"
+        if len(self.far_m) == n:
+            near = min(self.far_m)
+            return (f"none of the feed's {n} stations lies near the net (the nearest is "
+                    f"{near / 1000:,.1f} km from a usable edge): is it the right net?"
+                    if near >= 1000 else f"none of the feed's {n} stations lies within the "
+                    f"snap limit of a usable edge (the nearest is {near:,.0f} m away; "
+                    "--snap-limit M)")
+        reasons = Counter(why if "m away" not in why else "beyond the snap limit"
+                          for _, why in self.skipped_stations)
+        top = ", ".join(f"{k}: {v}" for k, v in reasons.most_common(3))
+        return f"none of the feed's {n} stations could be placed ({top})"
+
+
+MAX_DEPTH = 64  #: a GBFS document nests 5 deep; a deeper one is no feed
 
 
 def _json(path: Path):
     text = read_text(path, GBFSError, "GBFS")
     try:
-        return json.loads(text)
+        doc = json.loads(text)
     except json.JSONDecodeError as exc:
         raise GBFSError("not JSON", file=path, field=f"(line {exc.lineno})",
                         value=exc.msg) from None
+    except RecursionError:
+        raise GBFSError(f"JSON nested deeper than {MAX_DEPTH} levels", file=path,
+                        field="(contents)", value="depth") from None
+    if _depth(doc) > MAX_DEPTH:
+        raise GBFSError(f"JSON nested deeper than {MAX_DEPTH} levels", file=path,
+                        field="(contents)", value="depth")
+    return doc
+
+
+def _depth(doc) -> int:
+    """How deep a parsed JSON document nests (iteratively: any depth is measured)."""
+    deepest, stack = 0, [(doc, 1)]
+    while stack:
+        node, d = stack.pop()
+        deepest = max(deepest, d)
+        if deepest > MAX_DEPTH:
+            return deepest
+        if isinstance(node, dict):
+            stack.extend((v, d + 1) for v in node.values())
+        elif isinstance(node, list):
+            stack.extend((v, d + 1) for v in node)
+    return deepest
+
+
+def _count(value, path, where, *, default: int = 0) -> int:
+    """A GBFS count (vehicles, docks, capacity): a whole number >= 0, else ``GBFSError``."""
+    if value is None:
+        return default
+    if isinstance(value, bool) or not isinstance(value, (int, float)) \
+            or not math.isfinite(value) or value < 0 or value != int(value) or value > 10**6:
+        raise GBFSError("a count must be a whole number >= 0", file=path, field=where,
+                        value=value)
+    return int(value)
+
+
+def _objects(items: list, path: Path, where: str) -> list[dict]:
+    for n, item in enumerate(items):
+        if not isinstance(item, dict):
+            raise GBFSError("must be an object", file=path, field=f"{where}[{n}]",
+                            value=type(item).__name__)
+    return items
 
 
 def _data(doc, path: Path, key: str) -> list:
@@ -114,12 +176,14 @@ def import_feed(feed: str | Path, network: Network, *,
     out = Imported([], version=version)
     types: dict[str, tuple[Mode, float | None]] = {}
     if "vehicle_types" in files:
-        for t in _data(_json(files["vehicle_types"]), files["vehicle_types"], "vehicle_types"):
+        vt = files["vehicle_types"]
+        for t in _objects(_data(_json(vt), vt, "vehicle_types"), vt, "data.vehicle_types"):
             tid = str(t.get("vehicle_type_id", ""))
             key = (t.get("form_factor"), t.get("propulsion_type"))
             if key in MODES:
                 rng = t.get("max_range_meters")
                 types[tid] = (MODES[key], float(rng) if isinstance(rng, (int, float))
+                              and not isinstance(rng, bool) and math.isfinite(rng)
                               and rng > 0 else None)
                 if types[tid][1]:
                     out.ranges[MODES[key].value] = types[tid][1]
@@ -128,14 +192,15 @@ def import_feed(feed: str | Path, network: Network, *,
                                                "e-scooter or e-car"))
     status = {}
     if "station_status" in files:
-        for s in _data(_json(files["station_status"]), files["station_status"], "stations"):
-            status[str(s.get("station_id"))] = s
+        sf = files["station_status"]
+        for s in _objects(_data(_json(sf), sf, "stations"), sf, "data.stations"):
+            status[str(s.get("station_id"))] = (s, sf)
     socs: dict[tuple[str, Mode], list[float]] = defaultdict(list)
     vfile = files.get("vehicle_status") or files.get("free_bike_status")
     if vfile is not None:
         doc = _json(vfile)
         vehicles = _data(doc, vfile, "vehicles") or _data(doc, vfile, "bikes")
-        for v in vehicles:
+        for v in _objects(vehicles, vfile, "data.vehicles"):
             sid, tid = v.get("station_id"), str(v.get("vehicle_type_id", ""))
             if sid is None or tid not in types or v.get("is_disabled"):
                 continue
@@ -144,16 +209,26 @@ def import_feed(feed: str | Path, network: Network, *,
             if soc is None and max_range and isinstance(v.get("current_range_meters"),
                                                        (int, float)):
                 soc = v["current_range_meters"] / max_range
-            if isinstance(soc, (int, float)) and math.isfinite(soc):
+            if isinstance(soc, (int, float)) and not isinstance(soc, bool) \
+                    and math.isfinite(soc):
                 socs[(str(sid), mode)].append(round(min(max(float(soc), 0.0), 1.0), 4))
     info = files["station_information"]
-    for n, st in enumerate(_data(_json(info), info, "stations")):
+    seen: dict[str, int] = {}
+    for n, st in enumerate(_objects(_data(_json(info), info, "stations"), info,
+                                    "data.stations")):
         sid = str(st.get("station_id", f"#{n}"))
+        if sid in seen:
+            out.skipped_stations.append((sid, f"station id repeated (first at data.stations"
+                                              f"[{seen[sid]}])"))
+            continue
+        seen[sid] = n
         lat, lon = st.get("lat"), st.get("lon")
-        if not all(isinstance(x, (int, float)) for x in (lat, lon)):
+        if not all(_coordinate(x) for x in (lat, lon)):
             out.skipped_stations.append((sid, "no lat/lon"))
             continue
-        modes = _station_modes(st, status.get(sid, {}), types, socs, sid)
+        st_status, sfile = status.get(sid, ({}, None))
+        modes = _station_modes(st, st_status, types, socs, sid, (info, f"data.stations[{n}]"),
+                               sfile)
         if not modes:
             out.skipped_stations.append((sid, "offers no e-bike, e-scooter or e-car"))
             continue
@@ -165,38 +240,55 @@ def import_feed(feed: str | Path, network: Network, *,
     return out
 
 
-def _station_modes(st, status, types, socs, sid) -> dict:
+def _coordinate(x) -> bool:
+    return isinstance(x, (int, float)) and not isinstance(x, bool) and math.isfinite(x)
+
+
+def _ids(value) -> list:
+    return value if isinstance(value, list) else []
+
+
+def _station_modes(st, status, types, socs, sid, where, sfile) -> dict:
     """{mode: {vehicles, docks, soc}} of one station from its capacities and status."""
+    info, at = where
     available: Counter = Counter()
-    for v in status.get("vehicle_types_available") or []:
+    for k, v in enumerate(status.get("vehicle_types_available") or []):
         if isinstance(v, dict) and str(v.get("vehicle_type_id")) in types:
-            available[types[str(v["vehicle_type_id"])][0]] += int(v.get("count") or 0)
+            available[types[str(v["vehicle_type_id"])][0]] += _count(
+                v.get("count"), sfile, f"station {sid}: vehicle_types_available[{k}].count")
     docks: Counter = Counter()
     per_type = st.get("vehicle_docks_capacity") or []
-    for d in per_type if isinstance(per_type, list) else []:
-        for tid in d.get("vehicle_type_ids", []):
+    for k, d in enumerate(per_type if isinstance(per_type, list) else []):
+        if not isinstance(d, dict):
+            continue
+        for tid in _ids(d.get("vehicle_type_ids")):
             if str(tid) in types:
-                docks[types[str(tid)][0]] += int(d.get("count") or 0)
+                docks[types[str(tid)][0]] += _count(
+                    d.get("count"), info, f"{at}.vehicle_docks_capacity[{k}].count")
                 break
     caps = st.get("vehicle_types_capacity") or st.get("vehicle_type_capacity") or {}
     if isinstance(caps, list):  # 3.0: [{vehicle_type_ids, count}]
-        caps = {str(t): c.get("count", 0) for c in caps for t in c.get("vehicle_type_ids", [])}
+        caps = {str(t): c.get("count", 0) for c in caps if isinstance(c, dict)
+                for t in _ids(c.get("vehicle_type_ids"))}
+    if not isinstance(caps, dict):
+        caps = {}
     offered = set(available) | set(docks) | {types[str(t)][0] for t in caps
                                               if str(t) in types}
     if not offered and types and not status:  # no status: every known mode at the station
         offered = {m for m, _ in types.values()}
     free: Counter = Counter()  # docks available per mode: with the stock, a capacity
-    for d in status.get("vehicle_docks_available") or []:
-        for tid in d.get("vehicle_type_ids", []) if isinstance(d, dict) else []:
+    for k, d in enumerate(status.get("vehicle_docks_available") or []):
+        for tid in _ids(d.get("vehicle_type_ids")) if isinstance(d, dict) else []:
             if str(tid) in types:
-                free[types[str(tid)][0]] += int(d.get("count") or 0)
+                free[types[str(tid)][0]] += _count(
+                    d.get("count"), sfile, f"station {sid}: vehicle_docks_available[{k}].count")
                 break
-    capacity = st.get("capacity")
+    capacity = _count(st.get("capacity"), info, f"{at}.capacity", default=-1)
     out = {}
     for mode in sorted(offered, key=lambda m: m.value):
         n = available.get(mode, 0)
         d = docks.get(mode) or (n + free[mode] if mode in free else
-                                int(capacity) if isinstance(capacity, (int, float)) else n)
+                                capacity if capacity >= 0 else n)
         d = max(d, n)
         soc = socs.get((sid, mode), [])
         out[mode.value] = {"vehicles": n, "docks": d,
@@ -209,6 +301,9 @@ def _place(entry: dict, network: Network, limit: float, file, out: Imported) -> 
         hub = parse_hubs([entry], network, file=file, snap_limit_m=limit)[0]
     except LayoutError as exc:
         out.skipped_stations.append((entry["id"], str(exc).split(" (file")[0]))
+        if "m away" in str(exc):
+            x, y = network.lonlat_to_xy(entry["lon"], entry["lat"])
+            out.far_m.append(network.snap(x, y).offset_m)
         return
     placed = {k: v for k, v in entry.items() if k not in ("lon", "lat")}
     out.hubs.append({"id": placed["id"], "edge": hub.edge, "pos": round(hub.pos_m, 2),
@@ -220,13 +315,18 @@ def _import_list(doc: list, path: Path, network: Network, limit: float, *,
                  modes=(("ebike", 10, 20),)) -> Imported:
     """A plain station list (Dublin Bikes' JSON): every station an e-bike hub."""
     out = Imported([], version="station list")
+    seen: dict[str, int] = {}
     for n, st in enumerate(doc):
         if not isinstance(st, dict):
             raise GBFSError("a station list holds objects", file=path, field=f"[{n}]",
                             value=type(st).__name__)
         sid = str(st.get("number", st.get("station_id", n)))
+        if sid in seen:
+            out.skipped_stations.append((sid, f"station id repeated (first at [{seen[sid]}])"))
+            continue
+        seen[sid] = n
         lat, lon = st.get("latitude", st.get("lat")), st.get("longitude", st.get("lon"))
-        if not all(isinstance(x, (int, float)) for x in (lat, lon)):
+        if not all(_coordinate(x) for x in (lat, lon)):
             out.skipped_stations.append((sid, "no latitude/longitude"))
             continue
         entry = {"id": sid, "lon": float(lon), "lat": float(lat),
@@ -244,8 +344,8 @@ def write_layout(imported: Imported, out: Path, source: str, params=None) -> Pat
     from .modes import mode_params
 
     params = params or mode_params()
-    out = Path(out)
-    out.parent.mkdir(parents=True, exist_ok=True)
+    from .outputs import write_text
+
     header = (f"# Imported from {source} (GBFS {imported.version}) by ehubsim gbfs-import;\n"
               f"# {len(imported.skipped_stations)} stations skipped.\n")
     for mode, rng in sorted(imported.ranges.items()):
@@ -253,9 +353,8 @@ def write_layout(imported: Imported, out: Path, source: str, params=None) -> Pat
         wh = rng / 1000 * p.energy_wh_per_km / (1 - p.reserve_soc)
         header += (f"# {mode}: the feed's max range {rng:,.0f} m; for it in a scenario, "
                    f"modes: {{{mode}: {{battery_wh: {wh:.0f}}}}}\n")
-    out.write_text(header + yaml.safe_dump(imported.layout(), sort_keys=False,
-                                           default_flow_style=None, width=100))
-    return out
+    return write_text(out, header + yaml.safe_dump(imported.layout(), sort_keys=False,
+                                                   default_flow_style=None, width=100))
 
 
 # ----------------------------------------------------------------------------- out
@@ -276,12 +375,11 @@ class FeedWriter:
     def __init__(self, folder: Path, state, network: Network, *, start, ttl_s: float,
                  system_id: str = "ehubsim"):
         import datetime as dt
-        import shutil
 
         self.folder = Path(folder)
-        if self.folder.exists():
-            shutil.rmtree(self.folder)  # the previous run's feed
-        (self.folder / "history").mkdir(parents=True)
+        (self.folder / "history").mkdir(parents=True, exist_ok=True)
+        for f in self.files(self.folder)[-2:]:  # the previous run's history (no other file)
+            f.write_text("")
         self.state, self.net = state, network
         self.start = start if isinstance(start, dt.datetime) else dt.datetime.fromisoformat(
             str(start).replace("Z", "+00:00"))
@@ -314,6 +412,17 @@ class FeedWriter:
                                            for m, spec in h.modes.items()]})
         self._write("station_information", stamp, {"stations": stations})
 
+    FEEDS = ("gbfs", "system_information", "vehicle_types", "station_information",
+             "station_status", "vehicle_status")
+
+    @classmethod
+    def files(cls, folder: Path) -> list[Path]:
+        """Every file the feed writes under ``folder`` (it replaces these and no other)."""
+        folder = Path(folder)
+        return [*(folder / f"{name}.json" for name in cls.FEEDS),
+                folder / "history" / "station_status.jsonl",
+                folder / "history" / "vehicle_status.jsonl"]
+
     def _stamp(self, now_s: float) -> str:
         import datetime as dt
 
@@ -325,10 +434,10 @@ class FeedWriter:
 
     def _write(self, name: str, stamp: str, data: dict) -> str:
         """Write one feed file whole (a reader never sees half of it); returns its JSON."""
+        from .outputs import write_text
+
         text = json.dumps(self._doc(stamp, data), separators=(",", ":"))
-        tmp = self.folder / f".{name}.json.tmp"
-        tmp.write_text(text)
-        tmp.replace(self.folder / f"{name}.json")
+        write_text(self.folder / f"{name}.json", text)
         return text
 
     def snapshot(self, now_s: float) -> None:

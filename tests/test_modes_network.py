@@ -79,10 +79,14 @@ def test_live_speeds_by_mapping_and_array(grid_net):
 def test_od_lonlat_rows_snap_and_bad_files_fail(tmp_path, grid_net, range_net):
     geo = tmp_path / "geo.csv"
     geo.write_text("id,from_lon,from_lat,to_lon,to_lat\n"
-                   "a,-6.2695,53.3405,-6.2620,53.3460\nb,-6.27,999,-6.26,53.34\n")
+                   "a,-6.2695,53.3405,-6.2620,53.34563\nb,-6.27,999,-6.26,53.34\n"
+                   "c,-6.2695,53.3405,-6.2620,53.3460\n")
     pairs = read_od(geo, grid_net)
     assert pairs[0].valid and grid_net.allows[Mode.WALK][grid_net.edge_index[pairs[0].origin.edge]]
     assert not pairs[1].valid and "out of range" in pairs[1].reason
+    # c's destination lies 61 m from the grid: beyond the 50 m snap limit, as for hubs
+    assert not pairs[2].valid and "61 m from the nearest walkable edge" in pairs[2].reason
+    assert read_od(geo, grid_net, snap_limit_m=70)[2].valid
     with pytest.raises(ODError, match="projection"):
         read_od(geo, range_net)
     bad = tmp_path / "bad.csv"

@@ -99,11 +99,12 @@ def input_file(value, base: Path, error: type[InputError], file, field) -> Path:
 
 def write_csv(path: str | Path, rows, cols=None) -> Path:
     """Rows (dicts) as a CSV with a header (``cols``, default the first row's keys); None is
-    written empty; the folder is made."""
+    written empty; the folder is made; the file is replaced whole or not at all."""
+    from .outputs import atomic
+
     path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
     cols = list(cols if cols is not None else (rows[0] if rows else []))
-    with path.open("w", newline="") as fh:
+    with atomic(path, newline="") as fh:
         w = csv.DictWriter(fh, cols)
         w.writeheader()
         for row in rows:

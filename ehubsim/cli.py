@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import contextlib
 import json
 import logging
 import statistics
@@ -20,6 +21,7 @@ from .errors import (
 from .hubs import HubState, load_layout
 from .journey import Journey, Status
 from .network import Network
+from .outputs import atomic
 from .preferences import MAX_TRANSITIONS, Preferences, load_profile
 from .routing import Algorithm, make_router
 
@@ -72,18 +74,23 @@ def _parser() -> argparse.ArgumentParser:
                     help="LocalCluster worker processes (default: one per core)")
     st.add_argument("--serial", action="store_true", help="run in this process, no Dask")
     st.add_argument("--no-progress", action="store_true", help="no progress bar")
+    st.add_argument("--fresh", action="store_true", help="start afresh in an output folder "
+                    "that holds another study's results (they are removed)")
     od = sub.add_parser("od", help="draw O-D pairs on a net, or check an O-D file against it")
     odsub = od.add_subparsers(dest="od_command", required=True)
     sample = odsub.add_parser("sample", help="walkable O-D pairs, as many per distance band")
     sample.add_argument("net")
     sample.add_argument("-n", type=int, default=500, help="pairs (default 500)")
-    sample.add_argument("--seed", type=int, default=0)
+    sample.add_argument("--seed", type=_natural, default=0)
     sample.add_argument("--bands", help="straight-line bands in metres, e.g. 0-500,500-1500,"
                         "1500- (default: the Dublin scenario's 300-1000,...,3500-)")
     sample.add_argument("-o", "--out", required=True, help="O-D CSV to write")
     check = odsub.add_parser("check", help="list the rows of an O-D file that cannot be walked")
     check.add_argument("net")
     check.add_argument("od")
+    check.add_argument("--snap-limit", type=_finite_positive, default=50.0, metavar="M",
+                       help="farthest an O-D point given by lon/lat may lie from a walkable "
+                       "edge (default 50 m)")
     si = sub.add_parser("sites", help="the edges where a hub with these modes may stand")
     si.add_argument("net")
     si.add_argument("--modes", default="", help="vehicle modes, comma-separated (ebike,ecar)")
@@ -96,7 +103,7 @@ def _parser() -> argparse.ArgumentParser:
                     "JSON station list")
     gi.add_argument("--net", required=True, help="SUMO network the stations snap onto")
     gi.add_argument("-o", "--out", required=True, help="layout YAML to write")
-    gi.add_argument("--snap-limit", type=float, default=50.0, metavar="M",
+    gi.add_argument("--snap-limit", type=_finite_positive, default=50.0, metavar="M",
                     help="farthest a station may lie from a usable edge (default 50 m)")
     pl = sub.add_parser("place", help="choose k hub sites for an O-D set (--candidates), or "
                         "value each hub of a layout (--value)")
@@ -157,37 +164,58 @@ def _preferences(args) -> Preferences:
     return Preferences.build(alpha=alpha, ban=sorted(ban), max_transitions=tmax)
 
 
-def _output_file(path: str, inputs, field: str = "--out"):
-    """An output file opened for writing: not a folder, not one of the inputs; its folder is
-    made if missing."""
-    out = Path(path)
-    if out.is_dir():
-        raise InputError("is a folder; give a file name", field=field, value=path)
-    if any(i and Path(i).resolve() == out.resolve() for i in inputs):
-        raise InputError("would overwrite an input file", field=field, value=path)
+def _outputs(inputs, files=(), trees=()):
+    """The command's output plan, checked: ``files`` and ``trees`` are (path, option) pairs;
+    an output that is one of the ``inputs`` (or would replace files in a folder holding one)
+    is refused before any work starts."""
+    from .outputs import Outputs
+
+    plan = Outputs().inputs_from(p for p in inputs if p)
+    for path, field in files:
+        if path:
+            plan.file(path, field)
+    for path, field in trees:
+        if path:
+            plan.tree(path, field)
+    plan.check()
+    return plan
+
+
+def _finite_positive(text: str) -> float:
     try:
-        out.parent.mkdir(parents=True, exist_ok=True)
-        return out.open("w")
-    except OSError as exc:
-        raise InputError(f"cannot write: {exc.strerror or exc}", field=field,
-                         value=path) from None
+        value = float(text)
+    except ValueError:
+        value = float("nan")
+    if not (value > 0 and value < float("inf")):
+        raise argparse.ArgumentTypeError(f"must be a finite number of metres > 0, got {text!r}")
+    return value
+
+
+def _natural(text: str) -> int:
+    try:
+        value = int(text)
+    except ValueError:
+        value = -1
+    if value < 0:
+        raise argparse.ArgumentTypeError(f"must be a whole number >= 0, got {text!r}")
+    return value
 
 
 def cmd_route(args) -> int:
     from .demand import read_od
 
     prefs = _preferences(args)
+    _outputs([args.net, args.hubs, args.od, args.profile], [(args.out, "--out")])
     net = Network(args.net)
     hubs = load_layout(args.hubs, net)
     pairs = read_od(args.od, net)
     state = HubState(hubs, net.params)
     router = make_router(net, state, algorithm=args.algorithm)
-    out = _output_file(args.out, [args.net, args.hubs, args.od, args.profile]) if args.out \
-        else sys.stdout
     counts = {s: 0 for s in Status}
     sequences: dict[str, int] = {}
     solve_ms, travel_s = [], []
-    try:
+    with contextlib.ExitStack() as stack:  # the file replaces the old one once all is routed
+        out = stack.enter_context(atomic(args.out)) if args.out else sys.stdout
         for pair in pairs:
             if not pair.valid:
                 journey = Journey(Status.INVALID, algorithm=router.name, exact=router.exact,
@@ -201,9 +229,6 @@ def cmd_route(args) -> int:
                 solve_ms.append(journey.solve_ms)
                 travel_s.append(journey.travel_time_s)
             out.write(json.dumps(journey.as_dict(pair.id)) + "\n")
-    finally:
-        if args.out:
-            out.close()
     if args.out:
         summary = ", ".join(f"{n} {s}" for s, n in counts.items() if n)
         print(f"routed {len(pairs)} O-D pairs over {len(hubs)} hubs with {router.name}: "
@@ -239,8 +264,10 @@ def cmd_run(args) -> int:
 
 
 def cmd_report(folder) -> int:
-    from .report import write_report
+    from .report import INPUTS, write_report
 
+    folder = Path(folder)
+    _outputs([folder / name for name in INPUTS], trees=[(folder / "report", "folder")])
     files, note = write_report(folder)
     print(f"report: {len(files)} files in {Path(folder) / 'report'}"
           + (f" ({note})" if note else ""))
@@ -252,20 +279,27 @@ def cmd_od(args) -> int:
 
     from . import tools
 
-    net = Network(args.net)
     if args.od_command == "sample":
+        _outputs([args.net], [(args.out, "--out")])
         bands = tools.parse_bands(args.bands) if args.bands else tools.DEFAULT_BANDS
+        if not 0 < args.n <= tools.MAX_OD_PAIRS:
+            raise InputError(f"must be a whole number in [1, {tools.MAX_OD_PAIRS:,}]",
+                             field="-n", value=args.n)
+        net = Network(args.net)
         rows = tools.sample_od(net, args.n, np.random.default_rng(args.seed), bands)
-        out = _output_file(args.out, [args.net])
-        out.close()
         tools.write_od(Path(args.out), rows)
         print(f"wrote {len(rows)} O-D pairs ({len(bands)} bands, seed {args.seed}) to "
               f"{args.out}")
         return 0
-    bad = tools.check_od(net, args.od)
-    for rid, reason in bad:
-        print(f"{rid}: {reason}")
-    print(f"{args.od}: {len(bad)} rows cannot be walked" if bad else
+    net = Network(args.net)
+    pairs = tools.check_od(net, args.od, snap_limit_m=args.snap_limit)
+    bad = [p for p in pairs if not p.valid]
+    for p in pairs:
+        snap = "" if p.snap_m is None else " (snapped " + ", ".join(
+            "-" if d != d else f"{d:.1f} m" for d in p.snap_m) + ")"
+        if not p.valid or snap:
+            print(f"{p.id}: {p.reason or 'ok'}{snap}")
+    print(f"{args.od}: {len(bad)} of {len(pairs)} rows cannot be walked" if bad else
           f"{args.od}: every row can be walked")
     return 1 if bad else 0
 
@@ -274,44 +308,55 @@ def cmd_sites(args) -> int:
     from . import tools
     from .modes import Mode
 
-    net = Network(args.net)
+    _outputs([args.net], [(args.out, "--out"), (args.geojson, "--geojson")])
     modes = [Mode.parse(m.strip(), field="--modes") for m in args.modes.split(",")
              if m.strip()]
+    net = Network(args.net)
     edges = tools.sites(net, modes)
     tools.write_sites(net, edges, args.out, args.geojson)
     what = ", ".join(str(m) for m in modes) or "walking"
+    to_stdout = not args.out and not args.geojson
     print(f"{len(edges)} of {net.n_edges} edges may hold a hub with {what}"
           + (f" -> {args.out}" if args.out else "")
-          + (f", {args.geojson}" if args.geojson else ""))
+          + (f", {args.geojson}" if args.geojson else ""),
+          file=sys.stderr if to_stdout else sys.stdout)
     return 0
 
 
 def cmd_gbfs_import(args) -> int:
     from .gbfs import import_feed, write_layout
 
+    feed = Path(args.feed)
+    # a feed's files lie beside its gbfs.json: all of them are inputs
+    _outputs([args.net, feed, feed.parent if feed.is_file() else None], [(args.out, "--out")])
     net = Network(args.net)
-    out = _output_file(args.out, [args.net, args.feed])
-    out.close()
     imported = import_feed(args.feed, net, snap_limit_m=args.snap_limit)
+    if not imported.hubs:
+        print(f"ehubsim: error: {imported.diagnosis()}", file=sys.stderr)
+        return 1
     write_layout(imported, Path(args.out), Path(args.feed).name)
-    for sid, why in imported.skipped_stations:
+    for sid, why in imported.skipped_stations[:20]:
         print(f"  skipped station {sid}: {why}")
+    if len(imported.skipped_stations) > 20:
+        print(f"  ... and {len(imported.skipped_stations) - 20} more stations skipped")
     for tid, why in imported.skipped_types:
         print(f"  skipped vehicle type {tid}: {why}")
     print(f"imported {len(imported.hubs)} hubs ({len(imported.skipped_stations)} stations "
           f"skipped) -> {args.out}")
-    return 0 if imported.hubs else 1
+    return 0
 
 
 def cmd_place(args) -> int:
     from .placement import PlacementError
-    from .placement.api import candidates_of, choose, problem_for, value_layout
+    from .placement.api import candidates_of, choose, chosen_csv, problem_for, value_layout
 
     prefs = _preferences(args)
-    inputs = [args.net, args.od, args.candidates, args.value, args.fixed, args.profile]
-    _output_file(args.out, inputs).close()
-    if args.map:
-        _output_file(args.map, inputs, "--map").close()
+    cand_file = args.candidates if args.candidates and not args.candidates.startswith(
+        "sites:") else None
+    outs = [(args.out, "--out"), (args.map, "--map")]
+    if not args.value:
+        outs.append((chosen_csv(Path(args.out)), "--out (its .csv beside it)"))
+    _outputs([args.net, args.od, cand_file, args.value, args.fixed, args.profile], outs)
     net = Network(args.net)
     if args.value:
         layout = load_layout(args.value, net)
@@ -341,7 +386,9 @@ def cmd_place(args) -> int:
           f"{s['vehicle_share']:.1%}; mean generalised cost {s['mean_cost_s'] / 60:.1f} min")
     if chosen.bound is not None:
         print(f"  one rental: {chosen.one_rental:.4g}, MILP bound {chosen.bound.bound:.4g} "
-              f"({'optimal' if chosen.bound.optimal else 'time limit'}), gap {chosen.gap:.2%}")
+              f"({'optimal' if chosen.bound.optimal else 'time limit'}), gap "
+              + (f"{chosen.gap:.2%}" if chosen.gap is not None else "none (no ride beats "
+                 "walking)"))
     if p.note:
         print(f"  {p.note}")
     return 0
@@ -350,7 +397,9 @@ def cmd_place(args) -> int:
 def cmd_fleet(args) -> int:
     from .placement.fleet import parse_budget, size_fleet
     from .scenario import load_scenario
+    from .study.spec import check_scheduler
 
+    check_scheduler(args.scheduler)
     scenario = load_scenario(args.scenario)
     budget = parse_budget(args.budget) if args.budget else None
     rows = size_fleet(scenario, args.out, budget=budget, rounds=args.rounds,
@@ -371,7 +420,7 @@ def cmd_study(args) -> int:
         raise InputError("must be in [1, 256] worker processes", field="--workers",
                          value=args.workers)
     done = run_study(study, scheduler=args.scheduler, workers=args.workers,
-                     serial=args.serial, progress=not args.no_progress)
+                     serial=args.serial, progress=not args.no_progress, fresh=args.fresh)
     print(f"{study.name}: {len(study.cells)} cells x {len(study.seeds)} seeds; ran "
           f"{done.ran}, already done {done.skipped}, failed {len(done.failed)}")
     for r in done.failed[:5]:
@@ -434,6 +483,7 @@ def main(argv: list[str] | None = None) -> int:
         if args.command == "build-net":
             from .osm_edges import build_net
 
+            _outputs([args.csv], [(args.out, "out")])
             print(f"wrote {build_net(args.csv, args.out)}")
             return 0
     except InputError as exc:

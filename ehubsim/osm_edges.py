@@ -129,13 +129,14 @@ def build_net(csv_path: str | Path, out: str | Path) -> Path:
                         "-o", str(plain_out),
                         *NETCONVERT_OPTIONS], check=True, capture_output=True, text=True)
         text = strip_header(plain_out.read_text())
-    out.parent.mkdir(parents=True, exist_ok=True)
-    if out.suffix == ".gz":
-        with out.open("wb") as raw, gzip.GzipFile(fileobj=raw, mode="wb", mtime=0,
-                                                  filename="") as gz:
-            gz.write(text.encode())
-    else:
-        out.write_text(text)
+    from .outputs import atomic
+
+    with atomic(out, "wb") as raw:
+        if out.suffix == ".gz":
+            with gzip.GzipFile(fileobj=raw, mode="wb", mtime=0, filename="") as gz:
+                gz.write(text.encode())
+        else:
+            raw.write(text.encode())
     return out
 
 

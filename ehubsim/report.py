@@ -26,10 +26,64 @@ from .errors import InputError
 from .ledger import hub_stockouts, mode_combination
 
 LEAFLET = Path(__file__).parent / "data" / "leaflet"
+INPUTS = ("trips.csv", "hub_series.csv", "hubs.csv")
+_NUM, _OPT, _INT, _LEGS = "number", "number or empty", "whole number", "JSON list of legs"
+#: the columns the report reads, and what each must hold
+SCHEMA = {
+    "trips.csv": {"status": str, "realised_modes": str, "planned_travel_time_s": _OPT,
+                  "realised_travel_time_s": _OPT, "replans": _INT, "planned_legs": _LEGS,
+                  "realised_legs": _LEGS},
+    "hub_series.csv": {"time_s": _NUM, "hub": str, "mode": str, "stock": _INT, "held": _INT,
+                       "docks": _INT, "pickups": _INT, "stockouts": _INT, "full_docks": _INT},
+    "hubs.csv": {"hub": str, "name": str, "lon": _OPT, "lat": _OPT},
+}
 
 
 def _rows(path: Path) -> list[dict]:
-    return read_csv(path, InputError, "run output (trips, hub series, hubs)")[1]
+    """The rows of one of the run's tables, every column the report reads checked (an
+    :class:`InputError` naming the file, line, column and value)."""
+    cols, rows = read_csv(path, InputError, "run output (trips, hub series, hubs)")
+    schema = SCHEMA[path.name]
+    missing = [c for c in schema if c not in cols]
+    if missing:
+        raise InputError(f"is not a run's {path.name}: no column {missing[0]!r}", file=path,
+                         field="header", value=cols)
+    if not rows and path.name != "trips.csv":
+        raise InputError("has a header and no rows (did the run stop before its first "
+                         "reading?)", file=path, field="rows", value=0)
+    for n, row in enumerate(rows, start=2):
+        for col, kind in schema.items():
+            _check_value(row.get(col), kind, path, f"line {n}: {col}")
+    return rows
+
+
+def _check_value(text, kind, path, where) -> None:
+    text = "" if text is None else text
+    ok = True
+    if kind in (_NUM, _OPT):
+        if text == "" and kind == _OPT:
+            return
+        try:
+            ok = np.isfinite(float(text))
+        except ValueError:
+            ok = False
+    elif kind == _INT:
+        ok = text.strip().lstrip("-").isdigit()
+    elif kind == _LEGS:
+        try:
+            legs = json.loads(text)
+        except ValueError:
+            legs = None
+        ok = isinstance(legs, list) and all(
+            isinstance(g, dict) and isinstance(g.get("mode"), str) for g in legs)
+        if ok and "planned" in where:
+            ok = all(isinstance(g.get("time_s"), (int, float)) for g in legs)
+        if ok and "realised" in where:
+            ok = all(isinstance(g.get("start_s"), (int, float)) and
+                     isinstance(g.get("end_s"), (int, float)) for g in legs)
+    if not ok:
+        raise InputError(f"must be a {kind}", file=path, field=where,
+                         value=text if len(text) <= 80 else text[:77] + "...")
 
 
 def write_report(folder: str | Path) -> tuple[list[Path], str]:
@@ -38,6 +92,8 @@ def write_report(folder: str | Path) -> tuple[list[Path], str]:
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
+
+    from .outputs import atomic
 
     folder = Path(folder)
     trips = _rows(folder / "trips.csv")
@@ -50,7 +106,8 @@ def write_report(folder: str | Path) -> tuple[list[Path], str]:
     def save(fig, name):
         fig.tight_layout()
         path = out / name
-        fig.savefig(path)
+        with atomic(path, "wb") as fh:
+            fig.savefig(fh, format="png")
         plt.close(fig)
         files.append(path)
 
@@ -178,8 +235,8 @@ def write_map(path: Path, hubs, series, pickups, stockout_min, flows) -> Path:
     top = max(pickups.values(), default=0) or 1
     points = []
     for h in hubs:
-        stock = [f"{m}: {r['stock']}/{r['docks']}" for (hid, m), r in sorted(last.items())
-                 if hid == h["hub"]]
+        stock = [html.escape(f"{m}: {r['stock']}/{r['docks']}")
+                 for (hid, m), r in sorted(last.items()) if hid == h["hub"]]
         out_min = round(stockout_min.get(h["hub"], 0.0), 1)
         points.append({"id": h["hub"], "lat": float(h["lat"]), "lon": float(h["lon"]),
                        "r": 4 + 14 * (pickups.get(h["hub"], 0) / top) ** 0.5,
@@ -207,7 +264,7 @@ def leaflet_page(path: Path, title: str, points, lines, legend: str) -> Path:
     """A self-contained Leaflet page (the library inlined, works offline but for the tiles):
     circle markers ``points`` (lat, lon, r, color, popup HTML), polylines ``lines`` (a, b, n,
     w); the page sets its title to the number of markers drawn."""
-    data = json.dumps({"hubs": points, "flows": lines})
+    data = script_json({"hubs": points, "flows": lines})
     css = (LEAFLET / "leaflet.css").read_text()
     js = (LEAFLET / "leaflet.js").read_text()
     page = f"""<!DOCTYPE html>
@@ -238,12 +295,21 @@ map.fitBounds(L.featureGroup(markers).getBounds().pad(0.05));
 const legend = L.control({{position: "bottomright"}});
 legend.onAdd = () => {{
   const d = L.DomUtil.create("div", "legend");
-  d.innerHTML = {json.dumps(legend)};
+  d.innerHTML = {script_json(legend)};
   return d;
 }};
 legend.addTo(map);
 document.title = "ehubsim: " + markers.length + " hubs";
 </script></body></html>
 """
-    path.write_text(page)
-    return path
+    from .outputs import write_text
+
+    return write_text(path, page)
+
+
+def script_json(value) -> str:
+    """JSON that is safe inside an HTML ``<script>`` block: ``<``, ``>`` and ``&`` escaped
+    (no ``</script>`` or ``<!--`` can end or change the block), and U+2028 / U+2029 too."""
+    return (json.dumps(value).replace("<", "\\u003c").replace(">", "\\u003e")
+            .replace("&", "\\u0026").replace("\u2028", "\\u2028")
+            .replace("\u2029", "\\u2029"))

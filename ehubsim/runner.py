@@ -118,17 +118,37 @@ def _option_warnings(options: dict[str, str]) -> list[str]:
     return out
 
 
-def _open_ledger(scenario: Scenario) -> Ledger:
+def _output_plan(scenario: Scenario):
+    """The run's outputs, checked apart from every input: the ledger's files and, with a GBFS
+    feed, the feed's files (a run replaces these and nothing else in its folder)."""
+    from .gbfs import FeedWriter
+    from .outputs import OutputConflict, Outputs
+
     out = scenario.output
-    inputs = {p.resolve() for p in (scenario.path, scenario.sumo_config, scenario.net_file,
-                                    scenario.hubs, scenario.od, scenario.trips) if p}
-    for name in Ledger.FILES:
-        if (out / name).resolve() in inputs:
-            raise ScenarioError("the output would overwrite an input", file=scenario.path,
-                                field="output", value=str(out / name))
     if out.exists() and not out.is_dir():
         raise ScenarioError("the output folder is a file", file=scenario.path, field="output",
                             value=str(out))
+    plan = Outputs().inputs_from(scenario.inputs())
+    files = [out / name for name in Ledger.FILES]
+    if scenario.gbfs_interval_s:
+        gbfs = out / "gbfs"
+        if gbfs.exists() and not gbfs.is_dir():
+            raise ScenarioError("the GBFS feed's folder is a file (or a broken link)",
+                                file=scenario.path, field="policies.gbfs_interval_s",
+                                value=str(gbfs))
+        files += FeedWriter.files(gbfs)
+    try:
+        for f in files:
+            plan.file(f, "output")
+        plan.check()
+    except OutputConflict as exc:
+        raise ScenarioError(str(exc).split(" (field")[0], file=scenario.path, field="output",
+                            value=exc.value) from None
+    return plan
+
+
+def _open_ledger(scenario: Scenario) -> Ledger:
+    out = scenario.output
     try:
         return Ledger(out)
     except OSError as exc:
@@ -176,8 +196,19 @@ def run(scenario: Scenario, *, gui: bool | None = None, progress: bool = False,
     :class:`RunInterrupted` (a signal), :class:`SimulationError` (SUMO failed),
     :class:`OutputError` (a write failed) or the error that stopped it, each after the ledger
     was closed and with the result as its ``result``."""
+    from .outputs import FolderLock
+
     gui = scenario.gui if gui is None else gui
+    _output_plan(scenario)
     prepared = prepare(scenario, gui=gui)
+    # one run per folder: held until the ledger is closed, dropped by the kernel if we die
+    with FolderLock(scenario.output, "ehubsim run", field="output", file=scenario.path,
+                    error=ScenarioError):
+        return _run_locked(scenario, prepared, gui, progress, conn, on_step)
+
+
+def _run_locked(scenario: Scenario, prepared: Prepared, gui: bool, progress: bool, conn,
+                on_step) -> RunResult:
     ledger = _open_ledger(scenario)
     conn = conn or bridge.connection(gui)
     cmd = bridge.sumo_command(scenario.sumo_config, end_s=scenario.end_s, seed=scenario.seed,

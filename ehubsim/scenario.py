@@ -109,6 +109,29 @@ class Scenario:
     gbfs_start: str = "2026-01-01T00:00:00Z"  #: the feed's clock at simulated time 0
 
 
+    def inputs(self) -> list[Path]:
+        """Every file the run reads: the scenario, SUMO's configuration and the files it names
+        (net, routes, additionals), the layout, the O-D or trips file."""
+        return [p for p in (self.path, self.sumo_config, self.net_file, self.hubs, self.od,
+                            self.trips) if p] + sumocfg_inputs(self.sumo_config)
+
+
+def sumocfg_inputs(cfg: Path) -> list[Path]:
+    """The input files a SUMO configuration names (``net-file``, ``route-files``,
+    ``additional-files``, ...), resolved against its folder."""
+    try:
+        root = ET.parse(cfg).getroot()
+    except (ET.ParseError, OSError):
+        return []
+    out = []
+    for el in root.iter():
+        if el.tag.endswith(("-file", "-files")) and el.get("value") and \
+                not el.tag.endswith("output-file"):
+            out += [(Path(cfg).parent / v.strip()).resolve() for v in el.get("value").split(",")
+                    if v.strip()]
+    return out
+
+
 def _err(msg, path, fld, value=None):
     return ScenarioError(msg, file=path, field=fld, value=value)
 
@@ -259,6 +282,11 @@ def load_scenario(path: str | Path) -> Scenario:
             raise ValueError
     except ValueError:
         raise _err("must be an ISO 8601 date and time with a zone, e.g. 2026-01-01T08:00:00Z",
+                   path, "policies.gbfs_start", gbfs_start) from None
+    try:  # every stamp of the run must be a date: 9999-12-31T23:59Z plus an hour is none
+        (when + dt.timedelta(seconds=end_s)).astimezone(dt.timezone.utc)
+    except (OverflowError, ValueError):
+        raise _err(f"the feed's clock would pass the year 9999 within the run's {end_s:g} s",
                    path, "policies.gbfs_start", gbfs_start) from None
 
     try:

@@ -5,8 +5,10 @@ sites``)."""
 from __future__ import annotations
 
 import csv
+import io
 import json
 import math
+import sys
 from collections.abc import Sequence
 from pathlib import Path
 
@@ -16,6 +18,9 @@ from .demand import read_od
 from .errors import InputError
 from .modes import Mode
 from .network import Network
+from .outputs import atomic, write_text
+
+MAX_OD_PAIRS = 1_000_000  #: ``od sample -n``: more is a typo (the study drew 500)
 
 #: the Dublin scenario's straight-line bands (m): trip lengths vary as in the study
 DEFAULT_BANDS = ((300.0, 1000.0), (1000.0, 1500.0), (1500.0, 2500.0), (2500.0, 3500.0),
@@ -44,8 +49,9 @@ def sample_od(net: Network, n: int, rng, bands: Sequence[tuple[float, float]] = 
     straight-line band (between the edges' midpoints) as the others, each at the middle of
     its edge: rows (id, from_edge, to_edge, from_pos, to_pos). Raises :class:`InputError` for
     a band the net cannot fill."""
-    if n <= 0:
-        raise InputError("must be > 0", field="-n", value=n)
+    if isinstance(n, bool) or not isinstance(n, int) or not 0 < n <= MAX_OD_PAIRS:
+        raise InputError(f"must be a whole number in [1, {MAX_OD_PAIRS:,}]", field="-n",
+                         value=n)
     idx = np.flatnonzero(net.main_component[Mode.WALK])
     if idx.size < 2:
         raise InputError("the net has fewer than two walkable edges", file=net.path,
@@ -75,17 +81,20 @@ def sample_od(net: Network, n: int, rng, bands: Sequence[tuple[float, float]] = 
 
 def write_od(path: Path, rows) -> Path:
     path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    with path.open("w", newline="") as fh:
+    with atomic(path, newline="") as fh:
         w = csv.writer(fh)
         w.writerow(["id", "from_edge", "to_edge", "from_pos", "to_pos"])
         w.writerows(rows)
     return path
 
 
-def check_od(net: Network, path) -> list[tuple[str, str]]:
-    """The (id, reason) of every row of an O-D file that cannot be walked."""
-    return [(p.id, p.reason) for p in read_od(path, net) if not p.valid]
+def check_od(net: Network, path, *, snap_limit_m: float | None = None) -> list:
+    """Every row of an O-D file as :class:`~ehubsim.demand.ODPair`: its reason where it
+    cannot be walked, and for rows given by lon/lat how far each point snapped."""
+    from .demand import SNAP_LIMIT_M
+
+    return read_od(path, net, snap_limit_m=SNAP_LIMIT_M if snap_limit_m is None
+                   else snap_limit_m)
 
 
 def sites(net: Network, modes: Sequence[Mode] = ()) -> list[int]:
@@ -104,16 +113,20 @@ def write_sites(net: Network, edges: list[int], csv_path=None, geojson=None) -> 
         raise InputError("GeoJSON is in lon/lat, and the network has no geo projection",
                          file=net.path, field="--geojson", value=str(geojson))
     a, b = net.edge_endpoints_xy()
+    buf = io.StringIO(newline="")
+    w = csv.writer(buf)
+    w.writerow(["edge", "length_m", "x", "y", "lon", "lat"])
+    for e in edges:
+        x, y = (a[e] + b[e]) / 2
+        lon, lat = net.xy_to_lonlat(x, y) if net.has_geo else ("", "")
+        w.writerow([net.edge_ids[e], round(float(net.length_m[e]), 2), round(x, 2),
+                    round(y, 2), lon if lon == "" else round(lon, 7),
+                    lat if lat == "" else round(lat, 7)])
     if csv_path is not None:
-        with Path(csv_path).open("w", newline="") as fh:
-            w = csv.writer(fh)
-            w.writerow(["edge", "length_m", "x", "y", "lon", "lat"])
-            for e in edges:
-                x, y = (a[e] + b[e]) / 2
-                lon, lat = net.xy_to_lonlat(x, y) if net.has_geo else ("", "")
-                w.writerow([net.edge_ids[e], round(float(net.length_m[e]), 2), round(x, 2),
-                            round(y, 2), lon if lon == "" else round(lon, 7),
-                            lat if lat == "" else round(lat, 7)])
+        with atomic(csv_path, newline="") as fh:
+            fh.write(buf.getvalue())
+    elif geojson is None:
+        sys.stdout.write(buf.getvalue())
     if geojson is not None:
         features = [{"type": "Feature",
                      "properties": {"edge": net.edge_ids[e],
@@ -121,5 +134,5 @@ def write_sites(net: Network, edges: list[int], csv_path=None, geojson=None) -> 
                      "geometry": {"type": "LineString", "coordinates": [
                          [round(c, 7) for c in net.xy_to_lonlat(x, y)]
                          for x, y in net.edge_shape(e)]}} for e in edges]
-        Path(geojson).write_text(json.dumps({"type": "FeatureCollection",
-                                             "features": features}) + "\n")
+        write_text(geojson, json.dumps({"type": "FeatureCollection",
+                                        "features": features}) + "\n")

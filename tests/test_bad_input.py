@@ -245,7 +245,7 @@ def test_a_binary_net_is_a_network_error(tmp_path):
 
 @pytest.mark.parametrize(("args", "why"), [
     (["--out", "{tmp}"], "is a folder"),
-    (["--out", "{od}"], "would overwrite an input"),
+    (["--out", "{od}"], "would write over the input"),
 ])
 def test_route_out_must_be_a_new_file(tmp_path, capsys, args, why):
     od = shutil.copy(DATA / "grid_od.csv", tmp_path / "od.csv")

@@ -295,7 +295,7 @@ def test_bad_placement_input_is_a_typed_error(grid_net, tmp_path, capsys):
                "--weights", "trips", "-o", str(tmp_path / "o.yaml")], capsys)
     assert "neg.csv" in err and "line 2: trips" in err and "-1" in err
     err = bad([*base[:-1], str(cands), "--candidates", str(cands), "--k", "2"], capsys)
-    assert "would overwrite an input" in err
+    assert "would write over the input" in err
     with pytest.raises(PlacementError, match="k must be"):
         greedy(PlacementProblem(grid_net, hubs, pairs, PREFS[0]), 1.5)
 

@@ -42,7 +42,7 @@ def test_sampled_pairs_can_be_walked_fill_their_bands_and_follow_the_seed(tmp_pa
 def test_od_check_lists_the_rows_that_cannot_be_walked(capsys):
     assert main(["od", "check", str(NET), str(ROOT / "tests" / "data" / "grid_od.csv")]) == 1
     out = capsys.readouterr().out
-    assert "bad: unknown from edge 'nope'" in out and "1 rows cannot be walked" in out
+    assert "bad: unknown from edge 'nope'" in out and "1 of 3 rows cannot be walked" in out
 
 
 def test_a_band_the_net_cannot_fill_is_a_typed_error(grid_net):

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import html
 import logging
 from dataclasses import dataclass
 from pathlib import Path
@@ -102,7 +103,7 @@ def choose(problem: PlacementProblem, k: int, out: str | Path, *, method: str = 
     hubs = [problem.hubs[i] for i in np.flatnonzero(problem.fixed)] + \
         [problem.hubs[i] for i in placement.chosen]
     out = Path(out)
-    csv_path = out.with_suffix(".csv") if out.suffix else out.parent / (out.name + ".csv")
+    csv_path = chosen_csv(out)
     result = Chosen(placement, used, bound, one_rental_score(one, open_, options), out,
                     csv_path)
     summary = problem.summary(problem.labels(open_))
@@ -116,9 +117,18 @@ def choose(problem: PlacementProblem, k: int, out: str | Path, *, method: str = 
         header.append(f"one-rental objective {result.one_rental:.6g}, MILP bound "
                       f"{bound.bound:.6g} ({'optimal' if bound.optimal else 'time limit'}), "
                       f"gap {result.gap or 0.0:.2%}")
-    write_layout(out, hubs, problem.net, "\n".join(header))
-    write_csv(csv_path, [vars(s) for s in placement.steps])
+    from ..outputs import write_together
+
+    write_together({  # the layout and its steps: replaced together, or neither
+        out: lambda tmp: write_layout(tmp, hubs, problem.net, "\n".join(header)),
+        csv_path: lambda tmp: write_csv(tmp, [vars(s) for s in placement.steps])})
     return result
+
+
+def chosen_csv(out: Path) -> Path:
+    """The steps' CSV that ``choose`` writes beside the layout ``out``."""
+    out = Path(out)
+    return out.with_suffix(".csv") if out.suffix else out.parent / (out.name + ".csv")
 
 
 def value_layout(problem: PlacementProblem, out: str | Path, map_path: str | Path | None = None
@@ -141,7 +151,8 @@ def value_layout(problem: PlacementProblem, out: str | Path, map_path: str | Pat
             share = max(r["value"], 0.0) / top
             points.append({"id": hub.id, "lat": lat, "lon": lon, "r": 4 + 12 * share ** 0.5,
                            "color": _ramp(1.0 - share),
-                           "popup": f"<b>{hub.name or hub.id}</b> ({hub.id})<br>value: "
+                           "popup": f"<b>{html.escape(hub.name or hub.id)}</b> "
+                                    f"({html.escape(hub.id)})<br>value: "
                                     f"{r['value']:.4g} ({problem.objective})"})
         leaflet_page(Path(map_path), "hub values", points, [],
                      f"leave-one-out value ({problem.objective}):<br>large blue: most "

@@ -99,10 +99,9 @@ def hub_entry(hub: Hub, net: Network) -> dict:
 
 
 def write_layout(path: str | Path, hubs: Sequence[Hub], net: Network, header: str) -> Path:
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
+    from ..outputs import write_text
+
     comment = "".join(f"# {line}\n" for line in header.splitlines())
-    path.write_text(comment + yaml.safe_dump({"hubs": [hub_entry(h, net) for h in hubs]},
-                                             sort_keys=False, default_flow_style=None,
-                                             width=100))
-    return path
+    return write_text(path, comment + yaml.safe_dump({"hubs": [hub_entry(h, net) for h in hubs]},
+                                                     sort_keys=False, default_flow_style=None,
+                                                     width=100))

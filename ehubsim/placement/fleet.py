@@ -25,6 +25,7 @@ from ..errors import InputError, OutputError
 from ..hubs import Hub, HubMode, load_layout
 from ..modes import VEHICLE_MODES, Mode
 from ..network import Network
+from ..outputs import write_text, write_together
 from ..scenario import Scenario
 from .files import write_layout
 from .problem import PlacementError
@@ -116,10 +117,6 @@ def size_fleet(scenario: Scenario, out: str | Path, *, budget: Mapping[Mode, int
     ``fleet.csv`` (one row per round and mode) and ``sized.yaml`` under ``out``. One seed is the
     scenario's own and runs in this process; more run on a Dask LocalCluster (or
     ``scheduler``)."""
-    import yaml
-
-    from ..study import load_study, run_study
-
     if isinstance(rounds, bool) or not isinstance(rounds, int) or not 1 <= rounds <= 100:
         raise PlacementError("must be a whole number in [1, 100]", field="--rounds",
                              value=rounds)
@@ -128,9 +125,25 @@ def size_fleet(scenario: Scenario, out: str | Path, *, budget: Mapping[Mode, int
                              value=seeds)
     if not 0 < move_share <= 1:
         raise PlacementError("must be in (0, 1]", field="--move-share", value=move_share)
+    from ..outputs import FolderLock, Outputs
+
     out = Path(out)
     if out.exists() and not out.is_dir():
         raise InputError("is a file; give a folder", field="--out", value=str(out))
+    plan = Outputs().inputs_from(scenario.inputs(), "scenario's input")
+    plan.tree(out, "--out")
+    plan.check()
+    with FolderLock(out, "ehubsim fleet", field="--out"):
+        return _size_fleet(scenario, out, budget, rounds, move_share, seeds, scheduler,
+                           workers, progress)
+
+
+def _size_fleet(scenario, out, budget, rounds, move_share, seeds, scheduler, workers,
+                progress) -> list[dict]:
+    import yaml
+
+    from ..study import load_study, run_study
+
     net = Network(scenario.net_file)
     hubs = load_layout(scenario.hubs, net)
     if budget:
@@ -142,7 +155,7 @@ def size_fleet(scenario: Scenario, out: str | Path, *, budget: Mapping[Mode, int
         layout = write_layout(folder / "layout.yaml", hubs, net,
                               f"ehubsim fleet: round {n} of {scenario.path.name}")
         spec = folder / "study.yaml"
-        spec.write_text(yaml.safe_dump({
+        write_text(spec, yaml.safe_dump({
             "name": f"fleet round {n}", "kind": "closed-loop", "base": str(scenario.path),
             "factors": {"layout": [str(layout.resolve())]}, "seeds": seed_list,
             "output": str((folder / "study").resolve())}))
@@ -183,8 +196,8 @@ def size_fleet(scenario: Scenario, out: str | Path, *, budget: Mapping[Mode, int
                      f"(mean of {len(done.records)} runs); {moved} vehicles moved")
         if moved == 0:
             break
-    write_csv(out / "fleet.csv", rows)
-    write_layout(out / "sized.yaml", best[2], net,
-                 f"ehubsim fleet: round {best[1]} of {scenario.path.name}, the fewest stock-outs "
-                 f"({best[0][0]:g}, {best[0][1]:.1f} minutes)")
+    header = (f"ehubsim fleet: round {best[1]} of {scenario.path.name}, the fewest stock-outs "
+              f"({best[0][0]:g}, {best[0][1]:.1f} minutes)")
+    write_together({out / "fleet.csv": lambda tmp: write_csv(tmp, rows),
+                    out / "sized.yaml": lambda tmp: write_layout(tmp, best[2], net, header)})
     return rows

@@ -330,12 +330,16 @@ def test_place_value_map_escapes_hub_names_and_ids(tmp_path):
 
 
 # --------------------------------------------------------------------- no orphan process
-def _children(pid: int) -> list[int]:
+def _forks(pid: int) -> list[int]:
+    """The children of ``pid`` that are forks of it (same command line: the table worker),
+    not the programs it runs (sumo)."""
     import psutil
 
     try:
-        return [c.pid for c in psutil.Process(pid).children(recursive=True)]
-    except psutil.NoSuchProcess:
+        parent = psutil.Process(pid)
+        return [c.pid for c in parent.children(recursive=True)
+                if c.cmdline() == parent.cmdline()]
+    except psutil.Error:
         return []
 
 
@@ -358,7 +362,7 @@ def test_a_killed_run_leaves_no_table_worker(tmp_path):
                             stderr=subprocess.DEVNULL, start_new_session=True)
     kids: list[int] = []
     for _ in range(600):
-        kids = _children(proc.pid)
+        kids = _forks(proc.pid)
         if kids:
             break
         time.sleep(0.05)

@@ -40,7 +40,7 @@ class OutputBusy(InputError):
 
 
 def _resolve(path) -> Path:
-    return Path(os.path.abspath(os.path.expanduser(str(path)))).resolve()
+    return Path(os.path.abspath(str(path))).resolve()
 
 
 class Outputs:

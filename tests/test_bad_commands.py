@@ -310,3 +310,39 @@ def test_a_damaged_cell_result_is_computed_again_with_one_warning(tmp_path, capl
     warned = [r for r in caplog.records if "damaged" in r.getMessage()]
     assert len(warned) == 1
     assert [r["metrics"] for r in again.records] == [r["metrics"] for r in first.records]
+
+
+def test_ctrl_c_in_a_study_on_dask_prints_one_line_and_the_rerun_resumes(tmp_path):
+    """SIGINT to the whole process group, as a terminal sends it: the workers ignore it, the
+    command stops the cluster and says so in one line; no dashboard port is taken."""
+    import os
+    import signal
+    import subprocess
+    import sys
+    import time
+
+    from .test_study import closed_doc, write_study
+
+    doc = closed_doc()
+    doc["seeds"] = list(range(24))
+    path = write_study(tmp_path, doc)
+    proc = subprocess.Popen([sys.executable, "-m", "ehubsim.cli", "study", str(path),
+                             "--workers", "2", "--no-progress"], stdout=subprocess.PIPE,
+                            stderr=subprocess.PIPE, text=True, start_new_session=True)
+    cells = tmp_path / "out" / "cells"
+    for _ in range(1200):  # until the first results are in
+        if cells.is_dir() and len(list(cells.glob("*.json"))) >= 2:
+            break
+        time.sleep(0.05)
+    os.killpg(proc.pid, signal.SIGINT)
+    _, err = proc.communicate(timeout=120)
+    assert proc.returncode == 130
+    assert err.strip().splitlines() == ["ehubsim: interrupted"], err[-2000:]
+    kept = len(list(cells.glob("*.json")))
+    assert 2 <= kept < 48
+    again = subprocess.run([sys.executable, "-m", "ehubsim.cli", "study", str(path),
+                            "--workers", "2", "--no-progress"], capture_output=True,
+                           text=True, check=False, timeout=600)
+    assert again.returncode == 0, again.stderr[-2000:]
+    assert f"already done {kept}" in again.stdout
+    assert "8787" not in again.stderr

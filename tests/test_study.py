@@ -246,3 +246,13 @@ def test_a_study_sent_to_an_existing_scheduler_gives_the_same_results(tmp_path):
                      "--no-progress"]) == 0
     assert (serial.output / "results.csv").read_text() == \
         (remote.output / "results.csv").read_text()
+
+
+def test_cell_keys_follow_the_code_not_the_version_string(tmp_path, monkeypatch):
+    from ehubsim.study import spec
+
+    study = load_study(write_study(tmp_path, static_doc(tmp_path)))
+    key = spec.cell_key(study, study.cells[0], 0)
+    assert spec.code_digest() == spec.code_digest.__wrapped__()  # over every source file
+    monkeypatch.setattr(spec, "code_digest", lambda: "0" * 64)  # a router changed
+    assert spec.cell_key(study, study.cells[0], 0) != key

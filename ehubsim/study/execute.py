@@ -127,18 +127,6 @@ def _claim(study: Study, fresh: bool) -> None:
             owner = {"study": "(unreadable study.json)"}
     elif (out / "cells").is_dir():
         owner = {"study": "(a study of an earlier ehubsim, without study.json)"}
-    if owner is not None and owner.get("study") != mine["study"]:
-        if not fresh:
-            raise StudyError(f"the output folder holds the results of another study, "
-                             f"{owner.get('study')}; give another output, or --fresh to "
-                             "start afresh", file=study.path, field="output", value=str(out))
-        for name in ("cells", "runs"):
-            if (out / name).is_dir():
-                shutil.rmtree(out / name)
-        for name in (*TABLES, MARKER):
-            (out / name).unlink(missing_ok=True)
-        for png in out.glob("*.png"):
-            png.unlink()
     plan = Outputs()
     plan.input(study.path, "study file")
     plan.inputs_from((v for v in study.base.values() if isinstance(v, Path)), "study input")
@@ -166,6 +154,18 @@ def _claim(study: Study, fresh: bool) -> None:
     except EhubsimError as exc:
         raise StudyError(str(exc).split(" (field")[0], file=study.path, field="output",
                          value=str(out)) from None
+    if owner is not None and owner.get("study") != mine["study"]:
+        if not fresh:
+            raise StudyError(f"the output folder holds the results of another study, "
+                             f"{owner.get('study')}; give another output, or --fresh to "
+                             "start afresh", file=study.path, field="output", value=str(out))
+        for name in ("cells", "runs"):
+            if (out / name).is_dir():
+                shutil.rmtree(out / name)
+        for name in (*TABLES, MARKER):
+            (out / name).unlink(missing_ok=True)
+        for png in [*out.glob("*_vs_*.png"), out / "mode_combinations.png"]:
+            png.unlink(missing_ok=True)  # the plots a study writes, no other picture
     if owner is None or fresh or not marker.is_file():
         write_text(marker, json.dumps(mine, indent=1) + "\n")
 

@@ -29,6 +29,7 @@ of that configuration's background traffic), and for closed-loop studies ``reser
 
 from __future__ import annotations
 
+import functools
 import glob
 import hashlib
 import itertools
@@ -423,11 +424,21 @@ def _baseline(raw, cells: list[Cell], path) -> Cell | None:
     return match[0]
 
 
+@functools.lru_cache(maxsize=1)
+def code_digest() -> str:
+    """A hash of the package's own sources: results computed by other code are not reused,
+    whatever its version string says."""
+    root = Path(__file__).resolve().parent.parent
+    h = hashlib.sha256()
+    for f in sorted(root.rglob("*.py")):
+        h.update(str(f.relative_to(root)).encode() + b"\0" + f.read_bytes() + b"\0")
+    return h.hexdigest()
+
+
 def cell_key(study: Study, cell: Cell, seed: int) -> str:
     """The identity of one result: the base's and the layout's contents, the levels, the
-    seed and the project version, hashed. A re-run skips what it finds under this key."""
-    from .. import __version__
-
+    seed and the code that computes it (:func:`code_digest`), hashed. A re-run skips what it
+    finds under this key."""
     levels = {}
     for k, v in sorted(cell.levels.items()):
         if k in ("layout", "profile"):
@@ -437,5 +448,5 @@ def cell_key(study: Study, cell: Cell, seed: int) -> str:
         else:
             levels[k] = v
     blob = json.dumps({"kind": study.kind, "base": study.digest, "levels": levels,
-                       "seed": seed, "version": __version__}, sort_keys=True, default=str)
+                       "seed": seed, "code": code_digest()}, sort_keys=True, default=str)
     return hashlib.sha256(blob.encode()).hexdigest()[:20]

@@ -131,7 +131,10 @@ def size_fleet(scenario: Scenario, out: str | Path, *, budget: Mapping[Mode, int
     if out.exists() and not out.is_dir():
         raise InputError("is a file; give a folder", field="--out", value=str(out))
     plan = Outputs().inputs_from(scenario.inputs(), "scenario's input")
-    plan.tree(out, "--out")
+    for name in ("fleet.csv", "sized.yaml"):
+        plan.file(out / name, "--out")
+    for n in range(rounds):  # each round's layout, study file and study folder
+        plan.tree(out / f"round_{n}", "--out")
     plan.check()
     with FolderLock(out, "ehubsim fleet", field="--out"):
         return _size_fleet(scenario, out, budget, rounds, move_share, seeds, scheduler,

@@ -10,6 +10,12 @@ Layout format::
           ebike:    {vehicles: 8, docks: 15, soc: 0.9}
           escooter: {vehicles: 5, docks: 10, soc: [0.9, 0.5, 0.2, 1.0, 0.7]}
           ecar:     {vehicles: 2, docks: 3, soc: 0.8, charge_power_w: 11000}
+        shared_docks: {modes: [ebike, escooter], docks: 16}   # optional, or a list of them
+
+``shared_docks`` are docks that several of the hub's modes share (one row of docks that takes
+e-bikes and e-scooters alike), besides each mode's own ``docks`` (which may then be 0). A
+vehicle docks in a dock of its own mode while one is free, else in a free shared one; a
+drop-off needs either. A mode is in at most one group.
 
 A hub given by coordinates snaps to the nearest edge that allows every mode the hub offers
 (and walking) and lies in each mode's largest strongly connected component. ``soc`` is one value
@@ -31,7 +37,7 @@ from .errors import LayoutError
 from .modes import VEHICLE_MODES, Mode, ModeParams
 from .network import Network
 
-_HUB_KEYS = {"id", "edge", "pos", "lon", "lat", "x", "y", "modes", "name"}
+_HUB_KEYS = {"id", "edge", "pos", "lon", "lat", "x", "y", "modes", "name", "shared_docks"}
 _MODE_KEYS = {"vehicles", "docks", "soc", "charge_power_w"}
 MAX_DOCKS = 10_000  #: per hub and mode; the largest real stations have a few hundred
 SNAP_LIMIT_M = 50.0  #: default: a hub given by coordinates may lie this far from its edge
@@ -51,6 +57,14 @@ class HubMode:
 
 
 @dataclass(frozen=True)
+class SharedDocks:
+    """Docks that several modes of one hub share."""
+
+    modes: tuple[Mode, ...]
+    docks: int
+
+
+@dataclass(frozen=True)
 class Hub:
     """A hub: a point of the network and the vehicle modes it offers."""
 
@@ -59,9 +73,47 @@ class Hub:
     pos_m: float
     modes: Mapping[Mode, HubMode]
     name: str = ""
+    shared: tuple[SharedDocks, ...] = ()  #: docks several of its modes share
 
     def offers(self, mode: Mode) -> bool:
         return mode is Mode.WALK or mode in self.modes
+
+    def shared_of(self, mode: Mode) -> SharedDocks | None:
+        """The shared docks ``mode`` may use, if any."""
+        return next((g for g in self.shared if mode in g.modes), None)
+
+    def capacity(self, mode: Mode) -> int:
+        """The docks ``mode`` may use: its own and the shared ones."""
+        g = self.shared_of(mode)
+        return self.modes[mode].docks + (g.docks if g else 0)
+
+    def fair_capacity(self, mode: Mode) -> int:
+        """The mode's own docks and its even part of the shared ones (the first modes of the
+        group take the remainder): filling every mode to this never overfills a group."""
+        g = self.shared_of(mode)
+        if g is None:
+            return self.modes[mode].docks
+        return self.modes[mode].docks + split_shared(g.docks, len(g.modes))[g.modes.index(mode)]
+
+    def room(self, mode: Mode) -> int:
+        """How many more ``mode`` vehicles the layout's hub can take (own and shared docks)."""
+        spec = self.modes[mode]
+        own = max(0, spec.docks - spec.vehicles)
+        g = self.shared_of(mode)
+        if g is None:
+            return spec.docks - spec.vehicles
+        over = sum(max(0, self.modes[m].vehicles - self.modes[m].docks) for m in g.modes)
+        return own + g.docks - over
+
+    @property
+    def total_docks(self) -> int:
+        """Every dock of the hub, each counted once."""
+        return sum(spec.docks for spec in self.modes.values()) + sum(g.docks for g in self.shared)
+
+
+def split_shared(docks: int, n: int) -> list[int]:
+    """``docks`` split as evenly as whole docks go among ``n`` modes."""
+    return [docks // n + (i < docks % n) for i in range(n)]
 
 
 def _number(value, *, file, field, integer=False):
@@ -143,9 +195,62 @@ def parse_hubs(entries: Sequence[Mapping], network: Network, *, file=None,
                                   file=file, field=f"{where}.modes", value=name)
             modes[mode] = _parse_mode(spec, network.params[mode], file=file,
                                       where=f"{where}.modes.{mode}")
+        shared = _parse_shared(entry.get("shared_docks"), modes, file=file,
+                               where=f"{where}.shared_docks")
+        for mode, spec in modes.items():
+            group = next((g for g in shared if mode in g.modes), None)
+            if spec.vehicles > spec.docks + (group.docks if group else 0):
+                raise LayoutError(f"more vehicles than docks ({spec.docks}"
+                                  + (f" + {group.docks} shared" if group else "") + ")",
+                                  file=file, field=f"{where}.modes.{mode}.vehicles",
+                                  value=spec.vehicles)
+        listed = isinstance(entry.get("shared_docks"), list)
+        for n, g in enumerate(shared):
+            over = sum(max(0, modes[m].vehicles - modes[m].docks) for m in g.modes)
+            if over > g.docks:
+                raise LayoutError(f"the vehicles beyond their modes' own docks ({over}) do not "
+                                  f"fit the shared docks", file=file,
+                                  field=f"{where}.shared_docks{f'[{n}]' if listed else ''}"
+                                  ".docks", value=g.docks)
         edge, pos = _place(entry, list(modes), network, file=file, where=where, limit=limit)
-        hubs.append(Hub(hid, edge, pos, modes, str(entry.get("name", ""))))
+        hubs.append(Hub(hid, edge, pos, modes, str(entry.get("name", "")), shared))
     return hubs
+
+
+def _parse_shared(doc, modes: Mapping[Mode, HubMode], *, file, where
+                  ) -> tuple[SharedDocks, ...]:
+    """A hub's ``shared_docks``: one ``{modes, docks}`` or a list of them, each naming two or
+    more of the hub's modes, no mode in two groups."""
+    if doc is None:
+        return ()
+    items = doc if isinstance(doc, list) else [doc]
+    out, taken = [], set()
+    for n, item in enumerate(items):
+        at = f"{where}[{n}]" if isinstance(doc, list) else where
+        if not isinstance(item, Mapping) or set(item) != {"modes", "docks"}:
+            raise LayoutError("must be {modes: [MODE, MODE, ...], docks: N} (or a list of them)",
+                              file=file, field=at, value=item)
+        names = item["modes"]
+        if not isinstance(names, list) or len(names) < 2:
+            raise LayoutError("must list two or more of the hub's modes", file=file,
+                              field=f"{at}.modes", value=names)
+        group = []
+        for name in names:
+            mode = Mode.parse(str(name), file=file, field=f"{at}.modes", error=LayoutError)
+            if mode not in modes:
+                raise LayoutError("not one of the hub's modes", file=file, field=f"{at}.modes",
+                                  value=name)
+            if mode in taken or mode in group:
+                raise LayoutError("a mode shares docks in one group only", file=file,
+                                  field=f"{at}.modes", value=name)
+            group.append(mode)
+        taken.update(group)
+        docks = _number(item["docks"], file=file, field=f"{at}.docks", integer=True)
+        if not 0 <= docks <= MAX_DOCKS:
+            raise LayoutError(f"must be in [0, {MAX_DOCKS}]", file=file, field=f"{at}.docks",
+                              value=docks)
+        out.append(SharedDocks(tuple(sorted(group, key=lambda m: m.value)), docks))
+    return tuple(out)
 
 
 def _parse_mode(spec, params: ModeParams, *, file, where) -> HubMode:
@@ -165,9 +270,6 @@ def _parse_mode(spec, params: ModeParams, *, file, where) -> HubMode:
         if not 0 <= value <= MAX_DOCKS:
             raise LayoutError(f"must be in [0, {MAX_DOCKS}]", file=file, field=f"{where}.{key}",
                               value=value)
-    if vehicles > docks:
-        raise LayoutError(f"more vehicles than docks ({docks})", file=file,
-                          field=f"{where}.vehicles", value=vehicles)
     soc_doc = spec.get("soc", 1.0)
     if isinstance(soc_doc, list):
         if len(soc_doc) != vehicles:
@@ -283,7 +385,12 @@ class HubState:
         self.version = {m: np.zeros(k, dtype=np.int64) for m in VEHICLE_MODES}
         self.changes = dict.fromkeys(VEHICLE_MODES, 0)  # per mode: the sum of its versions
         self._closed: set[tuple[int, Mode]] = set()  # hub modes taking no new rentals
+        #: (hub, mode) -> (shared docks, the modes sharing them) where the mode shares docks
+        self._shared: dict[tuple[int, Mode], tuple[int, tuple[Mode, ...]]] = {}
         for i, hub in enumerate(self.hubs):
+            for g in hub.shared:
+                for mode in g.modes:
+                    self._shared[(i, mode)] = (g.docks, g.modes)
             for mode, spec in hub.modes.items():
                 slot = _Slot(spec.docks, spec.charge_power_w)
                 for n, soc in enumerate(spec.soc):
@@ -292,6 +399,7 @@ class HubState:
                     self.mode_of[vid] = mode
                     slot.docked.append(vid)
                 self._slots[(i, mode)] = slot
+            for mode in hub.modes:
                 self._refresh(i, mode)
 
     # read -------------------------------------------------------------------
@@ -325,8 +433,38 @@ class HubState:
         self._refresh(hub, mode)
 
     def docks(self, hub: int, mode: Mode) -> int:
+        """The mode's own docks (without the shared ones; see :meth:`capacity`)."""
         slot = self._slots.get((hub, mode))
         return slot.docks if slot else 0
+
+    def shared_docks(self, hub: int, mode: Mode) -> int:
+        """The docks ``mode`` shares with other modes of the hub (0 if none)."""
+        return self._shared.get((hub, mode), (0, ()))[0]
+
+    def capacity(self, hub: int, mode: Mode) -> int:
+        """The docks ``mode`` may use: its own and the shared ones."""
+        return self.docks(hub, mode) + self.shared_docks(hub, mode)
+
+    def free(self, hub: int, mode: Mode) -> int:
+        """Docks a returning ``mode`` vehicle may take now: a free own dock, or a free shared
+        one (vehicles fill their own mode's docks first; docks held count as taken)."""
+        slot = self._slots.get((hub, mode))
+        if slot is None:
+            return 0
+        own = slot.docks - len(slot.docked) - slot.dock_holds
+        shared = self._shared.get((hub, mode))
+        if shared is None:
+            return own
+        return max(own, 0) + self.shared_free(hub, mode)
+
+    def shared_free(self, hub: int, mode: Mode) -> int:
+        """The free shared docks of ``mode``'s group (0 if it shares none)."""
+        docks, modes = self._shared.get((hub, mode), (0, ()))
+        used = 0
+        for m in modes:
+            s = self._slots[(hub, m)]
+            used += max(0, len(s.docked) + s.dock_holds - s.docks)
+        return docks - used
 
     def dock_holds(self, hub: int, mode: Mode) -> int:
         slot = self._slots.get((hub, mode))
@@ -367,7 +505,13 @@ class HubState:
         slot = self._slots[(hub, mode)]
         best = None if (hub, mode) in self._closed else self._best(slot)
         self.best_soc[mode][hub] = self.soc[best] if best else -1.0
-        self.free_docks[mode][hub] = slot.docks - len(slot.docked) - slot.dock_holds
+        self._bump(hub, mode)
+        for other in self._shared.get((hub, mode), (0, ()))[1]:
+            if other is not mode:  # their free docks changed too
+                self._bump(hub, other)
+
+    def _bump(self, hub: int, mode: Mode) -> None:
+        self.free_docks[mode][hub] = self.free(hub, mode)
         self.version[mode][hub] += 1
         self.changes[mode] += 1
 
@@ -387,7 +531,7 @@ class HubState:
 
     def hold_dock(self, hub: int, mode: Mode) -> bool:
         slot = self._slot(hub, mode)
-        if slot.docks - len(slot.docked) - slot.dock_holds <= 0:
+        if self.free(hub, mode) <= 0:
             return False
         slot.dock_holds += 1
         self._refresh(hub, mode)
@@ -418,7 +562,7 @@ class HubState:
         slot = self._slots.get((hub, mode))
         if slot is None:
             return False
-        return held or slot.docks - len(slot.docked) - slot.dock_holds > 0
+        return held or self.free(hub, mode) > 0
 
     def dock(self, hub: int, mode: Mode, vehicle: str, soc: float, *, held: bool = False) -> None:
         """Return a vehicle with charge ``soc``; ``held`` uses a dock held for this rider."""
@@ -427,7 +571,7 @@ class HubState:
             if slot.dock_holds <= 0:
                 raise RuntimeError(f"no dock held at {self.hubs[hub].id} {mode}")
             slot.dock_holds -= 1
-        elif slot.docks - len(slot.docked) - slot.dock_holds <= 0:
+        elif self.free(hub, mode) <= 0:
             raise RuntimeError(f"no free dock at {self.hubs[hub].id} {mode}")
         self.soc[vehicle] = min(max(float(soc), 0.0), 1.0)
         slot.docked.append(vehicle)

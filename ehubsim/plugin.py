@@ -736,14 +736,15 @@ class EhubPlugin(traci.step.StepListener):
             soc = self.state.mean_soc(hub, mode)
             rows.append([now, h.id, mode.value, self.state.stock(hub, mode),
                          self.state.held(hub, mode), self.state.dock_holds(hub, mode),
-                         self.state.docks(hub, mode), "" if math.isnan(soc) else round(soc, 4),
+                         self.state.capacity(hub, mode),
+                         "" if math.isnan(soc) else round(soc, 4),
                          c.get(hub, mode, "pickups"), c.get(hub, mode, "dropoffs"),
                          c.get(hub, mode, "stockouts"), c.get(hub, mode, "full_docks")])
         self.ledger.hub_rows(rows)
         if not label:
             return
         for i, h in enumerate(self.state.hubs):
-            text = " ".join(f"{m.value[1:4]}:{self.state.stock(i, m)}/{self.state.docks(i, m)}"
+            text = " ".join(f"{m.value[1:4]}:{self.state.stock(i, m)}/{self.state.capacity(i, m)}"
                             for m in VEHICLE_MODES if self.state.offers(i, m))
             self.bridge.label_hub(h.id, f"{h.id} {text}")
 
@@ -828,10 +829,11 @@ class EhubPlugin(traci.step.StepListener):
             if self.initial_stock[slot] - c.get(*slot, "pickups") + c.get(*slot, "dropoffs") \
                     != stock:
                 raise AssertionError(f"stock ledger broken at {slot}")
-            if not 0 <= stock <= self.state.docks(*slot):
+            if not 0 <= stock <= self.state.capacity(*slot):
                 raise AssertionError(f"stock outside [0, docks] at {slot}")
             if self.state.held(*slot) > stock or \
-                    stock + self.state.dock_holds(*slot) > self.state.docks(*slot):
+                    stock + self.state.dock_holds(*slot) > self.state.capacity(*slot) or \
+                    self.state.shared_free(*slot) < 0:
                 raise AssertionError(f"holds exceed stock or docks at {slot}")
         for vid, soc in self.state.soc.items():
             if not 0.0 <= soc <= 1.0:

@@ -95,6 +95,9 @@ def hub_entry(hub: Hub, net: Network) -> dict:
         if spec.charge_power_w != net.params[mode].charge_power_w:
             m["charge_power_w"] = spec.charge_power_w
         entry["modes"][mode.value] = m
+    if hub.shared:
+        groups = [{"modes": [m.value for m in g.modes], "docks": g.docks} for g in hub.shared]
+        entry["shared_docks"] = groups[0] if len(groups) == 1 else groups
     return entry
 
 

@@ -51,23 +51,29 @@ def parse_budget(text: str) -> dict[Mode, int]:
 
 def spread(hubs: list[Hub], budget: Mapping[Mode, int]) -> list[Hub]:
     """Each mode's budget over the hubs offering it, in proportion to docks (largest
-    remainders), fully charged; modes not in the budget keep their fleet."""
+    remainders; a mode's docks are its own and its even part of shared ones), fully charged;
+    modes not in the budget keep their fleet."""
     out = list(hubs)
     for mode, n in budget.items():
         idx = [i for i, h in enumerate(hubs) if mode in h.modes]
-        docks = sum(hubs[i].modes[mode].docks for i in idx)
+        docks = sum(hubs[i].fair_capacity(mode) for i in idx)
         if n > docks:
             raise PlacementError(f"more {mode}s than the layout's {docks} docks",
                                  field="--budget", value=f"{mode}={n}")
         if not idx:
             raise PlacementError(f"no hub of the layout offers {mode}", field="--budget",
                                  value=f"{mode}={n}")
-        share = [n * hubs[i].modes[mode].docks / docks for i in idx]
+        share = [n * hubs[i].fair_capacity(mode) / docks for i in idx]
         got = [math.floor(s) for s in share]
         for j in sorted(range(len(idx)), key=lambda j: (got[j] - share[j], j))[:n - sum(got)]:
             got[j] += 1
         for i, v in zip(idx, got, strict=True):
             out[i] = _with_fleet(out[i], mode, [1.0] * v)
+    for h in out:
+        for mode in h.modes:
+            if h.room(mode) < 0:  # modes kept beyond their part of shared docks
+                raise PlacementError(f"hub {h.id}: its shared docks cannot hold the fleet",
+                                     field="--budget", value=mode.value)
     return out
 
 
@@ -93,7 +99,7 @@ def rebalance(hubs: list[Hub], stockouts: Mapping[tuple[str, str], tuple[int, fl
         got = dict.fromkeys(need, 0)
         for _ in range(limit):
             receivers = [hid for hid in need if need[hid][0] > 0 and
-                         hubs[index[hid]].modes[mode].vehicles < hubs[index[hid]].modes[mode].docks]
+                         hubs[index[hid]].room(mode) > 0]
             donors = [hid for hid in left if left[hid] > 0 and need[hid][0] == 0]
             if not receivers or not donors:
                 break

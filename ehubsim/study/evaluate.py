@@ -66,14 +66,15 @@ def layout_doc(path: Path, levels: Mapping, net: Network) -> dict:
                     new[m] = {"vehicles": template["vehicles"], "docks": template["docks"],
                               "soc": soc if not isinstance(soc, list) else max(soc, default=1)}
             if new:
-                kept.append({**entry, "modes": new})
+                kept.append(_keep_shared({**entry, "modes": new}))
         doc["hubs"] = entries = kept
     scale = levels.get("fleet_scale")
     soc = levels.get("soc")
     for entry in entries:
+        caps = _fair_caps(entry)
         for m, spec in entry["modes"].items():
             if scale is not None:
-                n = min(int(spec["docks"]), round(spec["vehicles"] * scale))
+                n = min(caps.get(str(m), int(spec["docks"])), round(spec["vehicles"] * scale))
                 given = spec.get("soc", 1.0)
                 if isinstance(given, list):
                     given = [given[i % len(given)] for i in range(n)] if given else 1.0
@@ -83,6 +84,42 @@ def layout_doc(path: Path, levels: Mapping, net: Network) -> dict:
                 if value is not None:
                     spec["soc"] = float(value)
     return doc
+
+
+def _keep_shared(entry: dict) -> dict:
+    """Shared docks of the modes a cell keeps; a group left with one mode gives it its docks."""
+    groups = entry.get("shared_docks")
+    if not groups:
+        return entry
+    out = []
+    for g in groups if isinstance(groups, list) else [groups]:
+        names = [m for m in g["modes"] if m in entry["modes"]]
+        if len(names) >= 2:
+            out.append({"modes": names, "docks": g["docks"]})
+        elif names:
+            spec = entry["modes"][names[0]] = dict(entry["modes"][names[0]])
+            spec["docks"] = int(spec["docks"]) + int(g["docks"])
+    entry = {k: v for k, v in entry.items() if k != "shared_docks"}
+    return {**entry, "shared_docks": out} if out else entry
+
+
+def _fair_caps(entry) -> dict[str, int]:
+    """Per mode of a layout entry: its own docks and its even part of the shared ones, the most
+    a scaled fleet may put there (so that a group's shared docks are never overfilled)."""
+    from ..hubs import split_shared
+
+    caps = {str(m): int(spec.get("docks", 0)) for m, spec in (entry.get("modes") or {}).items()
+            if isinstance(spec, Mapping)}
+    groups = entry.get("shared_docks") or []
+    for g in groups if isinstance(groups, list) else [groups]:
+        if not isinstance(g, Mapping):
+            continue
+        names = sorted(str(m) for m in g.get("modes") or [])
+        for name, extra in zip(names, split_shared(int(g.get("docks", 0)), len(names) or 1),
+                               strict=False):
+            if name in caps:
+                caps[name] += extra
+    return caps
 
 
 def _edge_allows(net: Network, entry, mode: Mode) -> bool:

@@ -227,12 +227,14 @@ def import_feed(feed: str | Path, network: Network, *,
             out.skipped_stations.append((sid, "no lat/lon"))
             continue
         st_status, sfile = status.get(sid, ({}, None))
-        modes = _station_modes(st, st_status, types, socs, sid, (info, f"data.stations[{n}]"),
-                               sfile)
+        modes, shared = _station_modes(st, st_status, types, socs, sid,
+                                       (info, f"data.stations[{n}]"), sfile)
         if not modes:
             out.skipped_stations.append((sid, "offers no e-bike, e-scooter or e-car"))
             continue
         entry = {"id": sid, "lon": float(lon), "lat": float(lat), "modes": modes}
+        if shared:
+            entry["shared_docks"] = shared[0] if len(shared) == 1 else shared
         name = _text(st.get("name"))
         if name:
             entry["name"] = name
@@ -248,52 +250,132 @@ def _ids(value) -> list:
     return value if isinstance(value, list) else []
 
 
-def _station_modes(st, status, types, socs, sid, where, sfile) -> dict:
-    """{mode: {vehicles, docks, soc}} of one station from its capacities and status."""
+def _type_sets(value, types, path, where) -> list[tuple[frozenset, int]]:
+    """(modes, count) of a GBFS per-type list ``[{vehicle_type_ids, count}]`` (3.0) or object
+    ``{vehicle_type_id: count}`` (2.3), for the types that map to a mode."""
+    out = []
+    if isinstance(value, dict):
+        value = [{"vehicle_type_ids": [t], "count": c} for t, c in value.items()]
+    for k, d in enumerate(value if isinstance(value, list) else []):
+        if not isinstance(d, dict):
+            continue
+        modes = frozenset(types[str(t)][0] for t in _ids(d.get("vehicle_type_ids"))
+                          if str(t) in types)
+        count = _count(d.get("count"), path, f"{where}[{k}].count")
+        if modes:
+            out.append((modes, count))
+    return out
+
+
+def _station_modes(st, status, types, socs, sid, where, sfile) -> tuple[dict, list]:
+    """({mode: {vehicles, docks, soc}}, shared docks) of one station; see :func:`station_docks`."""
     info, at = where
     available: Counter = Counter()
     for k, v in enumerate(status.get("vehicle_types_available") or []):
         if isinstance(v, dict) and str(v.get("vehicle_type_id")) in types:
             available[types[str(v["vehicle_type_id"])][0]] += _count(
                 v.get("count"), sfile, f"station {sid}: vehicle_types_available[{k}].count")
-    docks: Counter = Counter()
-    per_type = st.get("vehicle_docks_capacity") or []
-    for k, d in enumerate(per_type if isinstance(per_type, list) else []):
-        if not isinstance(d, dict):
-            continue
-        for tid in _ids(d.get("vehicle_type_ids")):
-            if str(tid) in types:
-                docks[types[str(tid)][0]] += _count(
-                    d.get("count"), info, f"{at}.vehicle_docks_capacity[{k}].count")
-                break
-    caps = st.get("vehicle_types_capacity") or st.get("vehicle_type_capacity") or {}
-    if isinstance(caps, list):  # 3.0: [{vehicle_type_ids, count}]
-        caps = {str(t): c.get("count", 0) for c in caps if isinstance(c, dict)
-                for t in _ids(c.get("vehicle_type_ids"))}
-    if not isinstance(caps, dict):
-        caps = {}
-    offered = set(available) | set(docks) | {types[str(t)][0] for t in caps
-                                              if str(t) in types}
+    # the docks per type set, from the first field the station gives (see station_docks)
+    sets: list = []
+    for key in ("vehicle_docks_capacity", "vehicle_type_capacity", "vehicle_types_capacity",
+                "vehicle_capacity"):
+        sets = _type_sets(st.get(key), types, info, f"{at}.{key}")
+        if sets:
+            break
+    free_sets = _type_sets(status.get("vehicle_docks_available"), types, sfile,
+                           f"station {sid}: vehicle_docks_available")
+    offered = set(available) | {m for ms, _ in sets for m in ms} | \
+        {m for ms, _ in free_sets for m in ms}
     if not offered and types and not status:  # no status: every known mode at the station
         offered = {m for m, _ in types.values()}
-    free: Counter = Counter()  # docks available per mode: with the stock, a capacity
-    for k, d in enumerate(status.get("vehicle_docks_available") or []):
-        for tid in _ids(d.get("vehicle_type_ids")) if isinstance(d, dict) else []:
-            if str(tid) in types:
-                free[types[str(tid)][0]] += _count(
-                    d.get("count"), sfile, f"station {sid}: vehicle_docks_available[{k}].count")
-                break
+    if not sets and free_sets:  # the docks free now and the vehicles there
+        sets = [(ms, c + (sum(available[m] for m in ms) if len(ms) == 1 else 0))
+                for ms, c in free_sets]
     capacity = _count(st.get("capacity"), info, f"{at}.capacity", default=-1)
+    free_now = _count(status.get("num_docks_available"), sfile,
+                      f"station {sid}: num_docks_available", default=-1)
+    total = capacity if capacity >= 0 else \
+        free_now + sum(available.values()) if free_now >= 0 else None
+    own, shared = station_docks(sorted(offered, key=lambda m: m.value), sets, total, available)
     out = {}
     for mode in sorted(offered, key=lambda m: m.value):
         n = available.get(mode, 0)
-        d = docks.get(mode) or (n + free[mode] if mode in free else
-                                capacity if capacity >= 0 else n)
-        d = max(d, n)
         soc = socs.get((sid, mode), [])
-        out[mode.value] = {"vehicles": n, "docks": d,
+        out[mode.value] = {"vehicles": n, "docks": own[mode],
                            "soc": soc[:n] + [1.0] * (n - len(soc[:n])) if n else 1.0}
-    return out
+    groups = [{"modes": sorted(m.value for m in ms), "docks": d} for ms, d in shared]
+    return out, groups
+
+
+def station_docks(offered: list[Mode], sets: list[tuple[frozenset, int]], total: int | None,
+                  vehicles) -> tuple[dict, list]:
+    """A station's own docks per mode and its shared docks ([(modes, docks)]).
+
+    Which field wins: ``vehicle_docks_capacity`` (3.0: docks per set of types; a set of two or
+    more modes is a shared row), else ``vehicle_type_capacity`` (2.3: docks per type), else
+    ``vehicle_types_capacity`` (3.0) or ``vehicle_capacity`` (2.3: parking per type), else the
+    docks free now per type (``vehicle_docks_available``) with the vehicles there. ``total``
+    is the most docks the station has: its ``capacity``, else the docks free now
+    (``num_docks_available``) with its vehicles. Per-type counts that add up to more
+    than that share docks: a shared row of S = ceil(excess / (n - 1)) docks and each mode's
+    own docks its count less S, so that no mode may use more than its count and the station
+    holds no more than ``total``; a per-set field that gives more docks than ``total`` loses
+    free docks, the largest pool first. With no per-type field, ``total`` is one mode's docks, or a
+    row shared by all the station's modes. With nothing at all, the docks are the vehicles.
+    Never fewer docks than the vehicles there (a feed may be inconsistent)."""
+    own = dict.fromkeys(offered, 0)
+    shared: list[list] = []
+    for ms, count in sets:
+        ms = frozenset(m for m in ms if m in own)
+        if len(ms) == 1:
+            own[next(iter(ms))] += count
+        elif ms:
+            hit = [g for g in shared if g[0] & ms]
+            for g in hit:  # overlapping sets are one row
+                shared.remove(g)
+                ms, count = ms | g[0], count + g[1]
+            shared.append([ms, count])
+    if not sets and total is not None:
+        if len(offered) == 1:
+            own[offered[0]] = total
+        elif offered:
+            shared.append([frozenset(offered), total])
+    elif not sets:
+        own = {m: vehicles.get(m, 0) for m in offered}
+    if total is not None and sum(own.values()) + sum(d for _, d in shared) > total:
+        excess = sum(own.values()) + sum(d for _, d in shared) - total
+        singles = [m for m in offered if own[m] > 0 and not any(m in g[0] for g in shared)]
+        if not shared and len(singles) >= 2:  # per-type counts that overlap: a shared row
+            row = -(-excess // (len(singles) - 1))
+            for m in singles:
+                own[m] = max(0, own[m] - row)
+            shared.append([frozenset(singles), max(0, min(row, total - sum(own.values())))])
+        else:  # more docks than the station has: the free ones go, largest first
+            pools = [("own", m) for m in offered] + [("shared", i) for i in range(len(shared))]
+            while excess > 0:
+                def spare(p):
+                    if p[0] == "own":
+                        return own[p[1]] - vehicles.get(p[1], 0)
+                    return shared[p[1]][1] - sum(max(0, vehicles.get(m, 0) - own[m])
+                                                 for m in shared[p[1]][0])
+                best = max(pools, key=spare)
+                cut = min(excess, spare(best))
+                if cut <= 0:
+                    break
+                if best[0] == "own":
+                    own[best[1]] -= cut
+                else:
+                    shared[best[1]][1] -= cut
+                excess -= cut
+    for m in offered:  # the vehicles there always fit
+        g = next((g for g in shared if m in g[0]), None)
+        room = own[m] + (g[1] if g else 0)
+        if vehicles.get(m, 0) > room:
+            own[m] += vehicles[m] - room
+    for g in shared:
+        over = sum(max(0, vehicles.get(m, 0) - own[m]) for m in g[0])
+        g[1] = max(g[1], over)
+    return own, [(frozenset(ms), d) for ms, d in shared if d > 0]
 
 
 def _place(entry: dict, network: Network, limit: float, file, out: Imported) -> None:
@@ -308,7 +390,9 @@ def _place(entry: dict, network: Network, limit: float, file, out: Imported) -> 
     placed = {k: v for k, v in entry.items() if k not in ("lon", "lat")}
     out.hubs.append({"id": placed["id"], "edge": hub.edge, "pos": round(hub.pos_m, 2),
                      **({"name": placed["name"]} if "name" in placed else {}),
-                     "modes": placed["modes"]})
+                     "modes": placed["modes"],
+                     **({"shared_docks": placed["shared_docks"]} if "shared_docks" in placed
+                        else {})})
 
 
 def _import_list(doc: list, path: Path, network: Network, limit: float, *,
@@ -407,9 +491,11 @@ class FeedWriter:
             stations.append({
                 "station_id": h.id, "name": [{"text": h.name or h.id, "language": "en"}],
                 "lat": round(lat, 7), "lon": round(lon, 7),
-                "capacity": sum(spec.docks for spec in h.modes.values()),
+                "capacity": h.total_docks,
                 "vehicle_docks_capacity": [{"vehicle_type_ids": [m.value], "count": spec.docks}
-                                           for m, spec in h.modes.items()]})
+                                           for m, spec in h.modes.items()]
+                + [{"vehicle_type_ids": [m.value for m in g.modes], "count": g.docks}
+                   for g in h.shared]})
         self._write("station_information", stamp, {"stations": stations})
 
     FEEDS = ("gbfs", "system_information", "vehicle_types", "station_information",
@@ -446,14 +532,17 @@ class FeedWriter:
         stations, vehicles = [], []
         for i, h in enumerate(st.hubs):
             avail = [(m, st.available(i, m)) for m in h.modes]
-            free = [(m, st.docks(i, m) - st.stock(i, m) - st.dock_holds(i, m)) for m in h.modes]
+            free = [([m.value], st.docks(i, m) - st.stock(i, m) - st.dock_holds(i, m))
+                    for m in h.modes]  # each mode's own docks, then each shared row
+            free += [([m.value for m in g.modes], st.shared_free(i, g.modes[0]))
+                     for g in h.shared]
             stations.append({
                 "station_id": h.id, "num_vehicles_available": sum(n for _, n in avail),
                 "vehicle_types_available": [{"vehicle_type_id": m.value, "count": n}
                                             for m, n in avail],
                 "num_docks_available": sum(max(n, 0) for _, n in free),
-                "vehicle_docks_available": [{"vehicle_type_ids": [m.value], "count": max(n, 0)}
-                                            for m, n in free],
+                "vehicle_docks_available": [{"vehicle_type_ids": ids, "count": max(n, 0)}
+                                            for ids, n in free],
                 "is_installed": True, "is_returning": True,
                 "is_renting": not all(st.closed(i, m) for m in h.modes),
                 "last_reported": stamp})

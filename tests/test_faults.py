@@ -43,7 +43,7 @@ def closed_ledger(sc, outcome):
     assert summary["outcome"] == outcome
     assert len(rows) == len({r["traveller"] for r in rows}) == summary["travellers"]
     assert summary["travellers"] == summary["spawned"] > 0
-    assert not multiprocessing.active_children()  # the forked table worker is gone
+    assert not multiprocessing.active_children()  # the run started no process
     return summary, rows
 
 
@@ -212,27 +212,26 @@ def test_a_decision_point_the_plugin_misses_ends_in_one_failed_record(tmp_path, 
     assert summary["pickups"] == 0 and summary["outcome"] == "completed"
 
 
-def test_a_table_worker_killed_mid_run_changes_nothing_in_the_ledger(tmp_path):
-    """The worker only grows tables ahead: killed, the tables grow here (a new worker is
-    forked at the next reading), the same ones, so the ledger is the same byte for byte."""
+def test_a_table_prefetch_that_fails_changes_nothing_in_the_ledger(tmp_path, monkeypatch):
+    """The prefetch thread only grows tables ahead: when a job fails, the tables grow in the
+    loop, the same ones, so the ledger is the same byte for byte."""
+    from ehubsim.routing import tables
+
     router = {"algorithm": "exact", "speed_interval_s": 20}
     calm = busy(tmp_path / "calm", router=router)
     run(calm)
-    killed, workers = [], set()
+    jobs, real = [], tables._Prefetcher._grow
 
-    def kill(plugin, conn):
-        pool = plugin.router._pool
-        if pool is not None:
-            workers.add(pool.proc.pid)
-        if plugin.now in (200, 610) and pool is not None:
-            os.kill(pool.proc.pid, signal.SIGKILL)
-            pool.proc.join(5)
-            killed.append(plugin.now)
+    def failing(self, job):
+        jobs.append(len(jobs))
+        if len(jobs) in (3, 9):
+            raise MemoryError("the prefetch ran out of memory")
+        return real(self, job)
 
-    sc = busy(tmp_path / "killed", router=router)
-    summary = run(sc, on_step=kill).summary
-    assert killed == [200, 610] and summary["outcome"] == "completed"
-    assert len(workers) == 3  # each kill was noticed and a new worker forked
+    monkeypatch.setattr(tables._Prefetcher, "_grow", failing)
+    sc = busy(tmp_path / "failed", router=router)
+    summary = run(sc).summary
+    assert len(jobs) > 9 and summary["outcome"] == "completed"
     for name in ("trips.csv", "hub_series.csv"):
         assert (sc.output / name).read_bytes() == (calm.output / name).read_bytes(), name
     assert not multiprocessing.active_children()

@@ -355,42 +355,24 @@ def _gone(pids, seconds=5.0) -> bool:
     return False
 
 
-def test_a_killed_run_leaves_no_table_worker(tmp_path):
+def test_a_run_forks_nothing_and_a_killed_run_leaves_no_process(tmp_path):
+    """The tables grow ahead in a thread: a run has no child process of its own to leave
+    behind, however it dies (a forked worker used to stay, blocked reading its pipe)."""
+    import psutil
+
     sc = grid_scenario(tmp_path, router={"speed_interval_s": 30})
     proc = subprocess.Popen([sys.executable, "-m", "ehubsim.cli", "run", str(sc),
                              "--no-progress"], stdout=subprocess.DEVNULL,
                             stderr=subprocess.DEVNULL, start_new_session=True)
-    kids: list[int] = []
-    for _ in range(600):
-        kids = _forks(proc.pid)
-        if kids:
+    seen: set[int] = set()
+    for _ in range(150):  # three seconds of the run: its speed readings grow tables ahead
+        if proc.poll() is not None:
             break
-        time.sleep(0.05)
-    assert kids, "the run started no table worker"
+        seen.update(_forks(proc.pid))
+        time.sleep(0.02)
+    assert not seen, f"the run forked {seen}"
+    kids = [c.pid for c in psutil.Process(proc.pid).children(recursive=True)] \
+        if proc.poll() is None else []
     proc.kill()
     proc.wait()
     assert _gone(kids), f"left behind: {kids}"
-
-
-def test_a_killed_parent_of_a_table_worker_leaves_no_process(tmp_path):
-    """As a Dask worker that dies mid-cell: its forked table worker goes with it."""
-    code = f"""
-import time
-from ehubsim.hubs import HubState, load_layout
-from ehubsim.network import Network
-from ehubsim.routing.tables import HubTables, _Prefetcher
-net = Network({str(NET)!r})
-tables = HubTables(net, HubState(load_layout({str(DATA / 'grid_hubs.yaml')!r}, net), net.params))
-p = _Prefetcher(tables)
-print(p.proc.pid, flush=True)
-time.sleep(60)
-"""
-    proc = subprocess.Popen([sys.executable, "-c", code], stdout=subprocess.PIPE, text=True,
-                            start_new_session=True)
-    child = int(proc.stdout.readline())
-    import psutil
-
-    assert psutil.pid_exists(child)
-    proc.kill()
-    proc.wait()
-    assert _gone([child]), "the table worker outlived its parent"

@@ -232,16 +232,14 @@ def test_a_speed_snapshot_from_sumo_feeds_the_static_routing(tmp_path):
 def test_a_study_sent_to_an_existing_scheduler_gives_the_same_results(tmp_path):
     """--scheduler ADDRESS: the study goes to a scheduler it did not start (here one of this
     process's own, with two worker processes)."""
-    import dask
     from dask.distributed import LocalCluster
 
     doc = static_doc(tmp_path)
     serial = load_study(write_study(tmp_path, {**doc, "output": "serial"}))
     remote = load_study(write_study(tmp_path, {**doc, "output": "remote"}, "remote.yaml"))
     run_study(serial, serial=True)
-    with dask.config.set({"distributed.worker.daemon": False}), \
-            LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
-                         dashboard_address=None) as cluster:
+    with LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
+                      dashboard_address=None) as cluster:  # daemonic workers, as by default
         assert main(["study", str(remote.path), "--scheduler", cluster.scheduler_address,
                      "--no-progress"]) == 0
     assert (serial.output / "results.csv").read_text() == \

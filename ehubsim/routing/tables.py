@@ -15,18 +15,11 @@ charge changes; a mode's whole table when live speeds change (grown ahead in a s
 
 from __future__ import annotations
 
-import contextlib
 import heapq
 import itertools
+import logging
 import math
-import mmap
-import multiprocessing
-import os
-import signal
-import sys
-import tempfile
 from dataclasses import dataclass, field
-from multiprocessing import reduction
 
 import numpy as np
 import scipy.sparse as sp
@@ -39,6 +32,8 @@ from ..modes import VEHICLE_MODES, Mode
 from ..network import Network
 from ._legs import hub_sides, side_pos
 from .shortest import shortest_rows
+
+log = logging.getLogger(__name__)
 
 INF = math.inf
 _EPS = 1e-9
@@ -533,12 +528,11 @@ class HubTables:
 
     def prefetch_speeds(self, measured: np.ndarray) -> None:
         """Start growing every mode's tables for measured speeds the network will be given
-        later (:meth:`Network.measured_speeds`), in a second process, so that the rebuild
+        later (:meth:`Network.measured_speeds`), in a second thread, so that the rebuild
         after the speed update costs nothing here. A mode's are used only if its arc times are
         exactly the applied ones."""
-        if not self.ride or "fork" not in multiprocessing.get_all_start_methods() \
-                or multiprocessing.current_process().daemon:
-            return  # without fork (Windows), or in a daemonic process, they grow here
+        if not self.ride:
+            return
         if self._pool is None:
             self._pool = _Prefetcher(self)
         if self._awaiting:  # an answer nobody took: drain it, keep in step
@@ -547,7 +541,7 @@ class HubTables:
         jobs = [(mode, table.rows, net.arc_times(mode, measured), net.edge_time_s(mode, measured))
                 for mode, table in self.ride.items()]
         if not self._pool.submit(jobs):
-            self.close()  # the worker is gone: these grow here, the next reading forks anew
+            self.close()  # no worker: these grow here, the next reading starts one anew
             return
         self._asked = {mode: (rows, arc_w) for mode, rows, arc_w, _ in jobs}
         self._awaiting = True
@@ -665,87 +659,39 @@ class TablesOnDemand:
 
 
 class _Prefetcher:
-    """One forked process that grows ride tables (:meth:`HubTables._grow`) on its own copy of
-    the tables it was forked with, for the arc and edge times it is sent, answering in order
-    over a pipe (no Pool: its handler threads can deadlock a terminate when the worker has
-    died). The trees (~12 MB a reading on Dublin; pickled through the pipe they cost this
-    process ~30 ms) come in a nameless file whose descriptor the pipe carries; they are mapped
-    here, not copied, and a path's reconstruction touches only its own pages. The worker never
-    touches SUMO. A worker that died or does not answer within ``timeout_s`` is reported as
-    None, and the tables grow in this process."""
+    """One thread that grows ride tables (:meth:`HubTables._grow`, which reads only what never
+    changes) for the arc and edge times it is given, one job at a time. Its work is the
+    compiled Dijkstra, which releases the GIL, so it runs on the other core while SUMO steps;
+    being a thread, it forks nothing (it is safe in any process, a daemonic Dask worker's
+    included) and ends with its process, however that dies. A job that fails or takes more
+    than ``timeout_s`` is reported as None, and the tables grow in the caller."""
 
     def __init__(self, tables: HubTables, timeout_s: float = 120.0):
-        ctx = multiprocessing.get_context("fork")
+        from concurrent.futures import ThreadPoolExecutor
+
+        self.tables = tables
         self.timeout_s = timeout_s
-        self.conn, child = ctx.Pipe()
-        self.proc = ctx.Process(target=_serve, args=(child, self.conn, tables, os.getpid()),
-                                daemon=True)
-        self.proc.start()
-        child.close()
+        self._pool = ThreadPoolExecutor(1, thread_name_prefix="ehubsim-tables")
+        self._job = None
 
     def submit(self, jobs) -> bool:
-        try:
-            self.conn.send(jobs)
-            return True
-        except (OSError, EOFError):
-            return False
+        self._job = self._pool.submit(self._grow, jobs)
+        return True
+
+    def _grow(self, jobs) -> dict:
+        return {mode: self.tables._grow(mode, rows, arc_w, cost_e)
+                for mode, rows, arc_w, cost_e in jobs}
 
     def result(self):
+        job, self._job = self._job, None
         try:
-            if not self.conn.poll(self.timeout_s):
-                return None
-            got = self.conn.recv()
-            fd = reduction.recv_handle(self.conn)
-        except (OSError, EOFError):
+            return job.result(self.timeout_s) if job is not None else None
+        except Exception:  # a timeout, or the job failed: the caller grows them itself
+            log.warning("the table prefetch failed; the tables grow in the loop",
+                        exc_info=True)
             return None
-        try:
-            size = os.fstat(fd).st_size
-            trees = mmap.mmap(fd, size, prot=mmap.PROT_READ) if size else b""
-        finally:
-            os.close(fd)  # the mapping keeps the memory; it goes with the last table using it
-        return {mode: (T, side, loops, np.frombuffer(trees, np.int32, math.prod(shape), at)
-                       .reshape(shape))
-                for mode, (T, side, loops, shape, at) in got.items()}
 
     def close(self) -> None:
-        with contextlib.suppress(OSError):
-            self.conn.close()
-        if self.proc.is_alive():
-            self.proc.kill()
-        self.proc.join(5)
-
-
-def _serve(conn, parent_end, tables: HubTables, parent_pid: int) -> None:
-    # the fork copied this process's end of the pipe too: closed here, so that the parent's
-    # death (however it dies) is an end of file for recv() below
-    parent_end.close()
-    _as_worker(parent_pid)
-    while True:
-        try:
-            jobs = conn.recv()
-        except (EOFError, OSError):
-            return
-        out = {}
-        with tempfile.TemporaryFile(dir="/dev/shm" if os.path.isdir("/dev/shm") else None) as f:
-            for mode, rows, arc_w, cost_e in jobs:
-                T, side, loops, trees = tables._grow(mode, rows, arc_w, cost_e)
-                out[mode] = (T, side, loops, trees.shape, f.tell())
-                f.write(trees.tobytes())
-            f.flush()
-            conn.send(out)
-            reduction.send_handle(conn, f.fileno(), os.getppid())
-
-
-def _as_worker(parent_pid: int) -> None:
-    """The forked worker dies on SIGTERM (the run's handler would only set a flag) and leaves
-    Ctrl-C to the run, which stops it; on Linux the kernel kills it when its parent dies
-    (PR_SET_PDEATHSIG), so not even a SIGKILLed parent leaves it behind mid-job."""
-    signal.signal(signal.SIGTERM, signal.SIG_DFL)
-    signal.signal(signal.SIGINT, signal.SIG_IGN)
-    if sys.platform.startswith("linux"):
-        import ctypes
-
-        with contextlib.suppress(OSError, AttributeError):
-            ctypes.CDLL(None, use_errno=True).prctl(1, signal.SIGKILL, 0, 0, 0)  # PDEATHSIG
-    if os.getppid() != parent_pid:  # the parent died before the line above
-        os._exit(0)
+        if self._job is not None:
+            self._job.cancel()
+        self._pool.shutdown(wait=False, cancel_futures=True)

@@ -250,12 +250,8 @@ def _run_study(study, scheduler, workers, serial, progress) -> StudyRun:
 def _run_dask(study, base, todo, save, scheduler, workers) -> None:
     if not logging.getLogger("ehubsim").isEnabledFor(logging.INFO):  # quiet unless -v
         os.environ.setdefault("DASK_LOGGING__DISTRIBUTED", "error")
-    import dask
     from dask.distributed import Client, LocalCluster, as_completed
 
-    # the closed loop forks its table worker; Dask's worker processes are daemonic by
-    # default, and a daemonic process may not have children
-    dask.config.set({"distributed.worker.daemon": False})
     cluster = None
     if scheduler:
         client = Client(scheduler)

@@ -4,6 +4,9 @@
     from ehubsim import load_scenario, run          # the closed loop; run() -> RunResult
 """
 
+import importlib
+from typing import TYPE_CHECKING
+
 from .errors import (
     EhubsimError,
     InputError,
@@ -17,15 +20,42 @@ from .errors import (
     SimulationError,
     SolverError,
 )
-from .hubs import Hub, HubCounters, HubState, load_layout, parse_hubs
-from .journey import Journey, Leg, Place, Status
-from .modes import Mode, mode_params
-from .network import Network
-from .plugin import EhubPlugin
-from .preferences import Preferences
-from .routing import Algorithm, Router, make_router
-from .runner import RunResult, run
-from .scenario import Scenario, load_scenario
+
+if TYPE_CHECKING:
+    from .hubs import Hub, HubCounters, HubState, load_layout, parse_hubs
+    from .journey import Journey, Leg, Place, Status
+    from .modes import Mode, mode_params
+    from .network import Network
+    from .plugin import EhubPlugin
+    from .preferences import Preferences
+    from .routing import Algorithm, Router, make_router
+    from .runner import RunResult, run
+    from .scenario import Scenario, load_scenario
+
+#: what ``from ehubsim import X`` loads X from, when first asked (``import ehubsim`` alone loads
+#: no numba, HiGHS, SUMO, Dask or matplotlib)
+_LAZY = {
+    **dict.fromkeys(("Hub", "HubCounters", "HubState", "load_layout", "parse_hubs"), ".hubs"),
+    **dict.fromkeys(("Journey", "Leg", "Place", "Status"), ".journey"),
+    **dict.fromkeys(("Mode", "mode_params"), ".modes"),
+    "Network": ".network", "EhubPlugin": ".plugin", "Preferences": ".preferences",
+    **dict.fromkeys(("Algorithm", "Router", "make_router"), ".routing"),
+    **dict.fromkeys(("RunResult", "run"), ".runner"),
+    **dict.fromkeys(("Scenario", "load_scenario"), ".scenario"),
+}
+
+
+def __getattr__(name: str):
+    if name in _LAZY:
+        value = getattr(importlib.import_module(_LAZY[name], __name__), name)
+        globals()[name] = value
+        return value
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+
+
+def __dir__():
+    return sorted(set(globals()) | set(_LAZY))
+
 
 __version__ = "0.2.0"
 

@@ -88,10 +88,7 @@ def _check_value(text, kind, path, where) -> None:
 
 def write_report(folder: str | Path) -> tuple[list[Path], str]:
     """(files written, a note) for the run whose ledger is in ``folder``."""
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    from matplotlib.figure import Figure  # no pyplot: no backend or global state is set
 
     from .outputs import atomic
 
@@ -108,7 +105,6 @@ def write_report(folder: str | Path) -> tuple[list[Path], str]:
         path = out / name
         with atomic(path, "wb") as fh:
             fig.savefig(fh, format="png")
-        plt.close(fig)
         files.append(path)
 
     by_slot: dict[tuple[str, str], list[dict]] = defaultdict(list)
@@ -121,7 +117,7 @@ def write_report(folder: str | Path) -> tuple[list[Path], str]:
         stockout_min[r["hub"]] += r["stockout_minutes"]
     modes = sorted({m for _, m in by_slot})
 
-    fig, axes = plt.subplots(len(modes), 1, figsize=(7.5, 2.4 * len(modes) + 0.6), dpi=100,
+    fig, axes = subplots(Figure, len(modes), 1, figsize=(7.5, 2.4 * len(modes) + 0.6), dpi=100,
                              squeeze=False)
     for ax, mode in zip(axes[:, 0], modes, strict=True):
         ranked = sorted((int(rs[-1]["pickups"]), hub) for (hub, m), rs in by_slot.items()
@@ -139,7 +135,7 @@ def write_report(folder: str | Path) -> tuple[list[Path], str]:
 
     hub_order = [h["hub"] for h in hubs]
     times = sorted({float(r["time_s"]) for r in series})
-    fig, axes = plt.subplots(1, len(modes), figsize=(4 * len(modes), 5.5), dpi=100,
+    fig, axes = subplots(Figure, 1, len(modes), figsize=(4 * len(modes), 5.5), dpi=100,
                              squeeze=False)
     for ax, mode in zip(axes[0], modes, strict=True):
         grid = np.full((len(hub_order), len(times)), np.nan)
@@ -163,7 +159,7 @@ def write_report(folder: str | Path) -> tuple[list[Path], str]:
         so[hub] += int(rs[-1]["stockouts"])
         fd[hub] += int(rs[-1]["full_docks"])
     worst = sorted(set(so) | set(fd), key=lambda h: -(so[h] + fd[h]))[:25]
-    fig, ax = plt.subplots(figsize=(8, 3.6), dpi=100)
+    fig, ax = subplots(Figure, figsize=(8, 3.6), dpi=100)
     x = np.arange(len(worst))
     ax.bar(x - 0.2, [so[h] for h in worst], 0.4, label="stock-outs")
     ax.bar(x + 0.2, [fd[h] for h in worst], 0.4, label="full docks")
@@ -174,7 +170,7 @@ def write_report(folder: str | Path) -> tuple[list[Path], str]:
 
     done = [t for t in trips if t["status"] == "completed"]
     combos = Counter(mode_combination(t["realised_modes"].split()) for t in done)
-    fig, ax = plt.subplots(figsize=(7, 3.4), dpi=100)
+    fig, ax = subplots(Figure, figsize=(7, 3.4), dpi=100)
     names = [c for c, _ in combos.most_common()]
     ax.barh(names[::-1], [combos[c] / max(len(done), 1) for c in names[::-1]])
     ax.set_xlabel("share of completed journeys")
@@ -184,7 +180,7 @@ def write_report(folder: str | Path) -> tuple[list[Path], str]:
     planned = np.sort([float(t["planned_travel_time_s"]) / 60 for t in done
                        if t["planned_travel_time_s"]])
     realised = np.sort([float(t["realised_travel_time_s"]) / 60 for t in done])
-    fig, ax = plt.subplots(figsize=(6, 3.6), dpi=100)
+    fig, ax = subplots(Figure, figsize=(6, 3.6), dpi=100)
     for vals, label in ((planned, "planned"), (realised, "realised")):
         if len(vals):
             ax.plot(vals, np.arange(1, len(vals) + 1) / len(vals), label=label)
@@ -207,7 +203,7 @@ def write_report(folder: str | Path) -> tuple[list[Path], str]:
             for p, r in zip(plan, real, strict=True):
                 if p["time_s"] > 0 and r["end_s"] == r["end_s"]:
                     ratios[p["mode"]].append((r["end_s"] - r["start_s"]) / p["time_s"])
-    fig, ax = plt.subplots(figsize=(6, 3.6), dpi=100)
+    fig, ax = subplots(Figure, figsize=(6, 3.6), dpi=100)
     labels = [m for m in ("walk", "ebike", "escooter", "ecar") if ratios.get(m)]
     if labels:
         ax.boxplot([ratios[m] for m in labels], showfliers=False)
@@ -313,3 +309,10 @@ def script_json(value) -> str:
     return (json.dumps(value).replace("<", "\\u003c").replace(">", "\\u003e")
             .replace("&", "\\u0026").replace("\u2028", "\\u2028")
             .replace("\u2029", "\\u2029"))
+
+
+def subplots(figure, nrows=1, ncols=1, *, figsize, dpi=100, squeeze=True):
+    """``pyplot.subplots`` on a bare :class:`~matplotlib.figure.Figure` (rendered by Agg when
+    saved), so that a report changes no matplotlib setting of the program calling it."""
+    fig = figure(figsize=figsize, dpi=dpi)
+    return fig, fig.subplots(nrows, ncols, squeeze=squeeze)

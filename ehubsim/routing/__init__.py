@@ -10,14 +10,27 @@ heuristics; :mod:`.layered` (the layered MILP) serves ``milp`` and ``milp-reduce
 from __future__ import annotations
 
 import enum
+import importlib
+from typing import TYPE_CHECKING
 
-from ..hubs import HubState
-from ..network import Network
 from .base import Router
-from .dijkstra import PaperRouter
-from .exact import ExactRouter
-from .milp import MilpRouter
-from .reduction import ReducedMilpRouter, ReducedPaperRouter
+
+if TYPE_CHECKING:  # the routers load numba and HiGHS: imported when first used
+    from ..hubs import HubState
+    from ..network import Network
+    from .dijkstra import PaperRouter
+    from .exact import ExactRouter
+    from .milp import MilpRouter
+    from .reduction import ReducedMilpRouter, ReducedPaperRouter
+
+_LAZY = {"PaperRouter": ".dijkstra", "ExactRouter": ".exact", "MilpRouter": ".milp",
+         "ReducedMilpRouter": ".reduction", "ReducedPaperRouter": ".reduction"}
+
+
+def __getattr__(name: str):
+    if name in _LAZY:
+        return getattr(importlib.import_module(_LAZY[name], __name__), name)
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
 
 
 class Algorithm(str, enum.Enum):
@@ -43,6 +56,11 @@ def make_router(network: Network, state: HubState, *,
     ``milp`` is given the study's reduced MILP as its incumbent (a feasible journey's cost,
     used only as an upper bound; HiGHS proves the optimum); build :class:`MilpRouter` directly
     for a MILP that uses nothing else."""
+    from .dijkstra import PaperRouter
+    from .exact import ExactRouter
+    from .milp import MilpRouter
+    from .reduction import ReducedMilpRouter, ReducedPaperRouter
+
     algorithm = Algorithm(algorithm)
     if algorithm is Algorithm.EXACT:
         return ExactRouter(network, state)

@@ -13,7 +13,6 @@ import itertools
 import logging
 import math
 import os
-import sys
 from dataclasses import dataclass
 
 import highspy
@@ -357,21 +356,10 @@ def _solve_cbc(h: highspy.Highs, n_cols: int, time_limit_s: float):
 
 def new_highs(time_limit_s: float, mip_rel_gap: float) -> highspy.Highs:
     """A HiGHS instance for one MILP: deterministic (seed 0, one thread), with these limits,
-    that prints nothing unless ehubsim logs at INFO (``-v``): its constructor writes a banner
-    to file descriptor 1, so that is pointed at /dev/null."""
+    that prints nothing unless ehubsim logs at INFO (``-v``), through its own option (HiGHS
+    1.16 writes nothing before its options are set)."""
     verbose = log.isEnabledFor(logging.INFO)
-    if verbose:
-        h = highspy.Highs()
-    else:
-        sys.stdout.flush()
-        saved, null = os.dup(1), os.open(os.devnull, os.O_WRONLY)
-        try:
-            os.dup2(null, 1)
-            h = highspy.Highs()
-        finally:
-            os.dup2(saved, 1)
-            os.close(saved)
-            os.close(null)
+    h = highspy.Highs()
     h.setOptionValue("output_flag", verbose)
     h.setOptionValue("time_limit", float(time_limit_s))
     h.setOptionValue("mip_rel_gap", float(mip_rel_gap))

@@ -248,9 +248,23 @@ def _run_study(study, scheduler, workers, serial, progress) -> StudyRun:
 
 
 def _run_dask(study, base, todo, save, scheduler, workers) -> None:
-    if not logging.getLogger("ehubsim").isEnabledFor(logging.INFO):  # quiet unless -v
-        os.environ.setdefault("DASK_LOGGING__DISTRIBUTED", "error")
+    quiet = logging.ERROR if not logging.getLogger("ehubsim").isEnabledFor(logging.INFO) \
+        else False  # Dask's messages only with -v
+    import distributed  # noqa: F401  (its loggers exist from here on)
+
+    dask_log = logging.getLogger("distributed")
+    level = dask_log.level
+    if quiet:  # for the study's time only: the level is given back at the end
+        dask_log.setLevel(quiet)
+    try:
+        _on_cluster(study, base, todo, save, scheduler, workers, quiet)
+    finally:
+        dask_log.setLevel(level)
+
+
+def _on_cluster(study, base, todo, save, scheduler, workers, quiet) -> None:
     from dask.distributed import Client, LocalCluster, as_completed
+
 
     cluster = None
     if scheduler:
@@ -261,7 +275,7 @@ def _run_dask(study, base, todo, save, scheduler, workers) -> None:
         # not 8787, so that a second study does not warn that the port is taken
         with _workers_ignore_sigint():
             cluster = LocalCluster(n_workers=n, threads_per_worker=1, processes=True,
-                                   dashboard_address=None,
+                                   dashboard_address=None, silence_logs=quiet,
                                    scheduler_kwargs={"dashboard_address": "127.0.0.1:0"})
         client = Client(cluster)
     interrupted = False

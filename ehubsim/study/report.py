@@ -151,10 +151,9 @@ def _numeric(study: Study, factor: str) -> list[float] | None:
 
 
 def _plots(study: Study, summ: list[dict], records: list[dict]) -> list[Path]:
-    import matplotlib
+    from matplotlib.figure import Figure  # no pyplot: no backend or global state is set
 
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    from ..report import subplots as _subplots
 
     out = study.output
     files = []
@@ -180,7 +179,7 @@ def _plots(study: Study, summ: list[dict], records: list[dict]) -> list[Path]:
             groups.setdefault(g, []).append((xv, row["mean"], row["ci_low"], row["ci_high"]))
         if not groups:
             continue
-        fig, ax = plt.subplots(figsize=(6.4, 4.0), dpi=110)
+        fig, ax = _subplots(Figure, figsize=(6.4, 4.0), dpi=110)
         for g, pts in groups.items():
             pts.sort()
             xv = [p[0] for p in pts]
@@ -196,11 +195,10 @@ def _plots(study: Study, summ: list[dict], records: list[dict]) -> list[Path]:
         fig.tight_layout()
         path = out / f"{y}_vs_{x}.png"
         _save(fig, path)
-        plt.close(fig)
         files.append(path)
     shares = [m for m in dict.fromkeys(r["metric"] for r in summ) if m.startswith("share_")]
     if shares:
-        fig, ax = plt.subplots(figsize=(max(6.4, 0.35 * len(study.cells) + 3), 5.0), dpi=110)
+        fig, ax = _subplots(Figure, figsize=(max(6.4, 0.35 * len(study.cells) + 3), 5.0), dpi=110)
         bottom = np.zeros(len(study.cells))
         for m in shares:
             vals = np.array([next((r["mean"] for r in summ if r["cell"] == c.label
@@ -223,7 +221,6 @@ def _plots(study: Study, summ: list[dict], records: list[dict]) -> list[Path]:
         fig.tight_layout()
         path = out / "mode_combinations.png"
         _save(fig, path)
-        plt.close(fig)
         files.append(path)
     return files
 

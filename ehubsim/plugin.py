@@ -38,53 +38,16 @@ from .network import Network
 from .preferences import Preferences
 from .routing import make_router
 from .routing.shortest import faster_routes, route_via_exits
-from .scenario import HOLD, Scenario, load_scenario
+from .scenario import Scenario, load_scenario
 from .sumo_bridge import WAIT_S, SumoBridge
 
 log = logging.getLogger(__name__)
-_MAX_REPLANS_PER_STEP = 4
 _PRESENCE_CHECK_S = 30.0  #: how often persons removed by SUMO are looked for (a list of all)
 _RECHECK_S = 1.0  #: how often a walker past its earliest arrival is looked at
 _RIDE_RECHECK_S = 30.0  #: a rider is looked at on its vehicle's arrival, else this often
 assert _RIDE_RECHECK_S < WAIT_S / 2  # a decision-point wait must outlast the plugin's look
-#: speeds read at t reach the router at t + this: the ride tables grow meanwhile on the other
-#: core (~0.15 s of it on Dublin; 30 simulated seconds take 0.3-0.9 s there), and a fixed lag
-#: keeps runs deterministic (readings more often than this: the interval)
-SPEED_LAG_S = 30.0
-#: rentals leave a hub at least this far apart: SUMO inserted two vehicles triggered at one spot
-#: in the same step on top of each other (collision at insertion, the second teleported); and a
-#: rider boards only once SUMO has inserted the rental that left before it from the same edge:
-#: at ten times the Dublin demand 19 riders unlocked at db032 while a queue stood over its point,
-#: and SUMO inserted their bikes all in one step when it cleared, on top of each other
-HUB_DEPARTURE_GAP_S = 3.0
-REROUTE_GAIN_S = 60.0  #: a rider under way is re-routed to save at least this ...
-REROUTE_SHARE = 0.2  #: ... and this share of the rest of its ride
-#: every LANE_END_CHECK_S, a rental that has stood LANE_END_WAIT_S at the end of a lane that does
-#: not lead on along its route (a lane change it found no gap for) is given a route on from
-#: the lane: at ten times the Dublin demand, bikes stood for good on the 0.2 m Leeson Street
-#: Upper edge, whose lane they came in on does not lead to Adelaide Road
-LANE_END_CHECK_S = 10.0
-LANE_END_WAIT_S = 30.0
-#: ... and one that has stood LANE_HELD_S at the head of its lane before a link that stays
-#: closed leaves through another of the lane's links: at ten times the demand, Bridge Street
-#: fills back from its exit onto the quay (a minor link yielding to the quay's traffic)
-LANE_HELD_S = 90.0
-#: a rider crossing the street at a hub to a ride on (or from) its other edge walks it in this
-#: time: SUMO boards no vehicle on another edge, and walks [e, e'] back along e to its start
-#: and on e' from its end (not the shorter way, and a stage's duration is spread over the length
-#: the other way), so the stage gets the speed that covers that walk in CROSS_S
-CROSS_S = 1.0
-#: a hub mode whose rental SUMO has not inserted EXIT_WAIT_S after its unlocking ended (a queue
-#: standing over the hub's point on the street: at ten times the Dublin demand, db019 at the
-#: stop line of a right-before-left junction held 200 riders so) takes no new rentals until SUMO
-#: has inserted it; those planned from it replan there, and it goes on taking returns
-EXIT_WAIT_S = 120.0
-#: a bike or scooter rider whose vehicle has stood DISMOUNT_S (SUMO's waiting time: it has not
-#: moved since) gets off where it stands, on a street with a footway, and walks it to the
-#: drop-off hub, as riders do in a queue that does not move: at ten times the Dublin demand,
-#: with no signal on the net, queues round junctions a few metres apart locked for good, and
-#: rentals were most of the vehicles in them
-DISMOUNT_S = 120.0
+# every tuned behaviour (the speed lag, the departure gap, re-routing, lane ends, held lanes,
+# the crossing, the exit wait, dismounting, replans per step) is a policy: ehubsim.policies
 PUSHED = (Mode.EBIKE, Mode.ESCOOTER)  #: the modes a rider can get off and walk
 
 
@@ -155,6 +118,7 @@ class EhubPlugin(traci.step.StepListener):
                  hubs=None, demand: list[TravellerSpec] | None = None,
                  ledger: Ledger | None = None, notes: dict | None = None):
         self.sc = scenario
+        self.policy = scenario.policies
         self.net = network or Network(scenario.net_file, scenario.params)
         hubs = hubs if hubs is not None else load_layout(scenario.hubs, self.net)
         self.state = HubState(hubs, self.net.params)
@@ -168,7 +132,7 @@ class EhubPlugin(traci.step.StepListener):
         self.rerouted = 0  #: rides given a faster route on the way
         self.lane_ends = 0  #: rides given a route on from a lane end they stood at
         self.dismounted = 0  #: riders who got off in a queue that stood and walked on
-        self._next_lane_check = LANE_END_CHECK_S
+        self._next_lane_check = self.policy.lane_end_check_s
         self._closed_exits: set[tuple[int, Mode]] = set()
         self.exits_closed = 0
         if demand is None:
@@ -182,11 +146,12 @@ class EhubPlugin(traci.step.StepListener):
         self.ledger = ledger if ledger is not None else Ledger(scenario.output)
         self.ledger.hubs(self._hub_places())
         self.gbfs = None
-        if scenario.gbfs_interval_s:
+        if scenario.policies.gbfs_interval_s:
             from .gbfs import FeedWriter
 
             self.gbfs = FeedWriter(scenario.output / "gbfs", self.state, self.net,
-                                   start=scenario.gbfs_start, ttl_s=scenario.gbfs_interval_s)
+                                   start=self.policy.gbfs_start,
+                                   ttl_s=self.policy.gbfs_interval_s)
         self.notes = dict(notes or {})
         self.active: dict[str, Traveller] = {}
         self.rentals: dict[str, Traveller] = {}  # SUMO vehicle id -> rider
@@ -200,7 +165,7 @@ class EhubPlugin(traci.step.StepListener):
         now = self.now = self.bridge.time()
         self._next_speed = now
         self._speeds_due: tuple[float, np.ndarray] | None = None
-        self._next_charge = now + scenario.charge_interval_s
+        self._next_charge = now + scenario.policies.charge_interval_s
         self._next_series = now
         self._next_presence = now
         self._next_gbfs = now
@@ -247,26 +212,27 @@ class EhubPlugin(traci.step.StepListener):
                 self._speeds_due = None
                 self._reroute()
             if now >= self._next_lane_check:
-                self._next_lane_check = now + LANE_END_CHECK_S
+                self._next_lane_check = now + self.policy.lane_end_check_s
                 on_net = self.bridge.vehicles()
                 self._standing(on_net)
                 self._watch_exits(on_net)
             if now >= self._next_speed:  # applied before the next is read
                 measured = self.net.measured_speeds(self.bridge.edge_speeds())
-                self._speeds_due = (now + min(SPEED_LAG_S, self.sc.speed_interval_s), measured)
+                lag = min(self.policy.speed_lag_s, self.sc.speed_interval_s)
+                self._speeds_due = (now + lag, measured)
                 self.router.prefetch_speeds(measured)
                 self._next_speed = now + self.sc.speed_interval_s
             if now >= self._next_charge:
-                self.state.charge(self.sc.charge_interval_s)
-                self._next_charge = now + self.sc.charge_interval_s
+                self.state.charge(self.policy.charge_interval_s)
+                self._next_charge = now + self.policy.charge_interval_s
             while self.pending and self.pending[-1].depart_s <= now:
                 self._spawn(self.pending.pop(), now)
             if now >= self._next_series:
                 self._series(now)
-                self._next_series = now + self.sc.series_interval_s
+                self._next_series = now + self.policy.series_interval_s
             if self.gbfs is not None and now >= self._next_gbfs:
                 self.gbfs.snapshot(now)
-                self._next_gbfs = now + self.sc.gbfs_interval_s
+                self._next_gbfs = now + self.policy.gbfs_interval_s
         finally:
             self.plugin_s += time.perf_counter() - start
         return True
@@ -370,7 +336,7 @@ class EhubPlugin(traci.step.StepListener):
         self._release(tr)
         tr.plan = [PlannedLeg(leg) for leg in legs]
         for p in tr.plan:
-            if p.leg.mode.is_vehicle and self.sc.reservation[p.leg.mode] == HOLD:
+            if p.leg.mode.is_vehicle and self.policy.holds(p.leg.mode):
                 p.vehicle = self.state.hold_vehicle(self.hub_index[p.leg.from_hub], p.leg.mode)
                 p.dock = self.state.hold_dock(self.hub_index[p.leg.to_hub], p.leg.mode)
 
@@ -503,20 +469,21 @@ class EhubPlugin(traci.step.StepListener):
         road, index = self.bridge.road(pid), self.net.edge_index
         if road != edge and road in index and self.net.opposite[index[road]] == index[edge]:
             metres = self.bridge.lane_pos(pid) + float(self.net.length_m[index[edge]]) - pos
-            self.bridge.append_walk(pid, (road, edge), pos, speed_mps=max(metres, 1.0) / CROSS_S)
-            return CROSS_S
+            self.bridge.append_walk(pid, (road, edge), pos,
+                                    speed_mps=max(metres, 1.0) / self.policy.cross_s)
+            return self.policy.cross_s
         return 0.0
 
     def _reroute(self) -> None:
-        """Riders under way whose rest of route the new speeds made REROUTE_GAIN_S slower than
+        """Riders under way whose rest of route the new speeds made reroute_gain_s slower than
         at free flow get a faster route to the same hub, if one gains that much (and
-        REROUTE_SHARE of the rest) within their vehicle's range, as a rider with a navigation
+        reroute_share of the rest) within their vehicle's range, as a rider with a navigation
         app would (SUMO's own rerouting device on the rentals made SUMO 5.5x slower)."""
         delay = {m: self.net.delay_s(m) for m in VEHICLE_MODES}
         rides: dict[Mode, dict[str, tuple]] = {}
         for sumo_id, tr in self._under_way():
             rental = tr.rental
-            if delay[rental.mode][rental.route].sum() < REROUTE_GAIN_S:
+            if delay[rental.mode][rental.route].sum() < self.policy.reroute_gain_s:
                 continue  # the whole route's delay bounds the rest's: not worth a look
             rest = self.bridge.rest_of_route(sumo_id)
             if rest is None or len(rest) < 2:
@@ -527,8 +494,8 @@ class EhubPlugin(traci.step.StepListener):
                 [self.net.edge_index[e] for e in rest], slack)
         for mode, asks in rides.items():
             for sumo_id, path in faster_routes(self.net, mode, asks, delay[mode],
-                                               min_gain_s=REROUTE_GAIN_S,
-                                               min_share=REROUTE_SHARE).items():
+                                               min_gain_s=self.policy.reroute_gain_s,
+                                               min_share=self.policy.reroute_share).items():
                 self.bridge.set_route(sumo_id, [self.net.edge_ids[e] for e in path])
                 self.rentals[sumo_id].rental.route = np.array(path, dtype=np.int64)
                 self.rerouted += 1
@@ -545,13 +512,14 @@ class EhubPlugin(traci.step.StepListener):
         held at its head by a link that stays closed, get the fastest route to the same hub
         that leaves through another edge their lane leads to (range unchecked: standing there
         the ride never ends; a flat battery docks at 0). Bike and scooter riders who have
-        stood DISMOUNT_S get off and walk."""
+        stood dismount_s get off and walk."""
         riding = [sid for sid, _ in self._under_way(on_net)]
         if not riding:
             return
-        waits = self.bridge.standing(riding, LANE_END_WAIT_S)
+        waits = self.bridge.standing(riding, self.policy.lane_end_wait_s)
         index = self.net.edge_index
-        for sid, (rest, exits) in self.bridge.at_lane_ends(waits, LANE_HELD_S).items():
+        held = self.policy.lane_held_s
+        for sid, (rest, exits) in self.bridge.at_lane_ends(waits, held).items():
             rental = self.rentals[sid].rental
             path = route_via_exits(self.net, rental.mode, [index[e] for e in rest],
                                    [index[e] for e in exits if e in index])
@@ -560,7 +528,7 @@ class EhubPlugin(traci.step.StepListener):
                 rental.route = np.array(path, dtype=np.int64)
                 self.lane_ends += 1
         for sid, wait in waits.items():
-            if wait >= DISMOUNT_S and self.rentals[sid].rental.mode in PUSHED:
+            if wait >= self.policy.dismount_s and self.rentals[sid].rental.mode in PUSHED:
                 self._dismount(sid)
 
     def _dismount(self, sid: str) -> None:
@@ -570,7 +538,7 @@ class EhubPlugin(traci.step.StepListener):
         place = next((p for p in self.bridge.vehicle_places(sid)
                       if walkable[self.net.edge_index[p[0]]]), None)
         if place is None:
-            return  # on a cycle path: looked at again in LANE_END_CHECK_S
+            return  # on a cycle path: looked at again in lane_end_check_s
         tr = self.rentals[sid]
         rental, now = tr.rental, self.now
         hub = self.state.hubs[rental.to_hub]
@@ -608,14 +576,14 @@ class EhubPlugin(traci.step.StepListener):
 
     def _watch_exits(self, on_net: set[str]) -> None:
         """Close the hub modes whose rentals SUMO has not inserted (not in ``on_net``)
-        EXIT_WAIT_S after their unlocking, and open again those it has inserted since."""
+        exit_wait_s after their unlocking, and open again those it has inserted since."""
         stuck = set()
         for sid, tr in self.rentals.items():
             rental = tr.rental
             if rental.arrived or sid in on_net or tr.current is None:
                 continue
             unlocked = tr.current.start_s + self.net.params[rental.mode].pickup_s
-            if self.now - unlocked > EXIT_WAIT_S + HUB_DEPARTURE_GAP_S:
+            if self.now - unlocked > self.policy.exit_wait_s + self.policy.hub_departure_gap_s:
                 stuck.add((rental.from_hub, rental.mode))
         for key in sorted(self._closed_exits - stuck, key=lambda k: (k[0], k[1].value)):
             self.state.close(*key, closed=False)
@@ -625,16 +593,16 @@ class EhubPlugin(traci.step.StepListener):
         self._closed_exits = stuck
 
     def _leave_at(self, hub: int, now: float, earliest: float) -> float:
-        """The first time from ``earliest`` a rental may leave ``hub``: HUB_DEPARTURE_GAP_S
+        """The first time from ``earliest`` a rental may leave ``hub``: hub_departure_gap_s
         from every other rental's departure there (booked)."""
         times = self._leaving.setdefault(hub, [])
-        times[:] = [s for s in times if s > now - HUB_DEPARTURE_GAP_S]
+        times[:] = [s for s in times if s > now - self.policy.hub_departure_gap_s]
         t = earliest
         for s in times:
-            if s >= t + HUB_DEPARTURE_GAP_S:
+            if s >= t + self.policy.hub_departure_gap_s:
                 break
-            if s > t - HUB_DEPARTURE_GAP_S:
-                t = s + HUB_DEPARTURE_GAP_S
+            if s > t - self.policy.hub_departure_gap_s:
+                t = s + self.policy.hub_departure_gap_s
         bisect.insort(times, t)
         return t
 
@@ -687,7 +655,7 @@ class EhubPlugin(traci.step.StepListener):
         if count:
             tr.record.replans += 1
         tr.replans_now += 1
-        if tr.replans_now > _MAX_REPLANS_PER_STEP:  # the router and the hub disagree: stop
+        if tr.replans_now > self.policy.max_replans_per_step:  # router and hub disagree: stop
             self._finish(tr, "failed", f"{why}; replanning at hub {h.id} did not converge", now)
             return
         journey = self._route(tr.record, Place(h.edge, h.pos_m), tr.spec.destination, tr.prefs)

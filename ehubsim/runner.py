@@ -89,10 +89,10 @@ def prepare(scenario: Scenario, *, gui: bool = False) -> Prepared:
     for w in warnings:
         log.warning("%s", w)
     net = Network(scenario.net_file, scenario.params)
-    if scenario.gbfs_interval_s and not net.has_geo:
+    if scenario.policies.gbfs_interval_s and not net.has_geo:
         raise ScenarioError("a GBFS feed gives stations in lon/lat, and the network has no geo "
                             "projection", file=scenario.path, field="policies.gbfs_interval_s",
-                            value=scenario.gbfs_interval_s)
+                            value=scenario.policies.gbfs_interval_s)
     hubs = load_layout(scenario.hubs, net)
     demand = travellers(scenario, net)
     notes = {"not_spawned": demand.not_spawned, "invalid_od": demand.invalid_od,
@@ -130,7 +130,7 @@ def _output_plan(scenario: Scenario):
                             value=str(out))
     plan = Outputs().inputs_from(scenario.inputs())
     files = [out / name for name in Ledger.FILES]
-    if scenario.gbfs_interval_s:
+    if scenario.policies.gbfs_interval_s:
         gbfs = out / "gbfs"
         if gbfs.exists() and not gbfs.is_dir():
             raise ScenarioError("the GBFS feed's folder is a file (or a broken link)",

@@ -21,13 +21,12 @@ Paths are relative to the scenario file. Every field (defaults in brackets)::
     router:
       algorithm: exact          # [exact]
       speed_interval_s: 60      # [60] how often live edge speeds are read from SUMO (each
-                                #   reading reaches the router 30 s later, plugin.SPEED_LAG_S)
-    policies:
+                                #   reading reaches the router policies.speed_lag_s later)
+    policies:                   # every tuned behaviour of the loop: ehubsim.policies.FIELDS
       reservation: {ebike: none, escooter: none, ecar: hold}   # [none] hold | none, per mode
       charge_interval_s: 60     # [60] how often docked vehicles recharge
-      series_interval_s: 60     # [60] how often the hub time series is written
       gbfs_interval_s: 60       # [none] write a GBFS 3.0 feed of the hubs under output/gbfs/
-      gbfs_start: "2026-01-01T08:00:00Z"   # [2026-01-01T00:00:00Z] the feed's time at 0 s
+      dismount_s: 120           # [120] ... and speed_lag_s, hub_departure_gap_s, ...
     modes: {}                   # [defaults] per-mode parameter overrides (see ehubsim.modes)
     seed: 42                    # [0] drives every random draw of the run
     output: ../out/run          # [out/<scenario name>] folder for the ledger
@@ -48,7 +47,8 @@ from pathlib import Path
 
 from ._files import input_file, read_csv, read_text, read_yaml
 from .errors import InputError, ScenarioError
-from .modes import VEHICLE_MODES, Mode, ModeParams, mode_params
+from .modes import Mode, ModeParams, mode_params
+from .policies import Policies, parse_policies
 from .preferences import Preferences, profile_from_mapping
 from .routing import Algorithm
 
@@ -57,9 +57,6 @@ _TOP = {"sumo", "hubs", "demand", "profiles", "router", "policies", "modes", "se
 _SUMO = {"config", "end_s", "gui", "args"}
 _DEMAND = {"od", "rates", "trips"}
 _ROUTER = {"algorithm", "speed_interval_s"}
-_POLICIES = {"reservation", "charge_interval_s", "series_interval_s", "gbfs_interval_s",
-             "gbfs_start"}
-HOLD, NO_HOLD = "hold", "none"
 MAX_PER_HOUR = 1_000_000  #: a rate above this is a typo (a city's whole hour of trips)
 
 
@@ -98,15 +95,11 @@ class Scenario:
     profiles: tuple[Profile, ...]
     algorithm: Algorithm
     speed_interval_s: float
-    reservation: Mapping[Mode, str]
-    charge_interval_s: float
-    series_interval_s: float
+    policies: Policies  #: every tuned behaviour of the closed loop (ehubsim.policies)
     params: Mapping[Mode, ModeParams]
     seed: int
     output: Path
     strict: bool = False  #: O-D pairs or trip rows that cannot be walked are an error
-    gbfs_interval_s: float | None = None  #: write a GBFS 3.0 feed of the hubs this often
-    gbfs_start: str = "2026-01-01T00:00:00Z"  #: the feed's clock at simulated time 0
 
 
     def inputs(self) -> list[Path]:
@@ -253,41 +246,7 @@ def load_scenario(path: str | Path) -> Scenario:
     speed_iv = _number(router.get("speed_interval_s", 60), path, "router.speed_interval_s",
                        positive=True)
 
-    pol = doc.get("policies", {})
-    _keys(pol, _POLICIES, path, "policies")
-    res_doc = pol.get("reservation", {})
-    if isinstance(res_doc, str):
-        res_doc = dict.fromkeys((m.value for m in VEHICLE_MODES), res_doc)
-    _keys(res_doc, {m.value for m in VEHICLE_MODES}, path, "policies.reservation")
-    reservation = {}
-    for m in VEHICLE_MODES:
-        value = res_doc.get(m.value, NO_HOLD)
-        if value not in (HOLD, NO_HOLD):
-            raise _err(f"must be '{HOLD}' or '{NO_HOLD}'", path, f"policies.reservation.{m}",
-                       value)
-        reservation[m] = value
-    charge_iv = _number(pol.get("charge_interval_s", 60), path, "policies.charge_interval_s",
-                        positive=True)
-    series_iv = _number(pol.get("series_interval_s", 60), path, "policies.series_interval_s",
-                        positive=True)
-    gbfs_iv = pol.get("gbfs_interval_s")
-    if gbfs_iv is not None:
-        gbfs_iv = _number(gbfs_iv, path, "policies.gbfs_interval_s", positive=True)
-    gbfs_start = pol.get("gbfs_start", "2026-01-01T00:00:00Z")
-    try:
-        import datetime as dt
-
-        when = dt.datetime.fromisoformat(str(gbfs_start).replace("Z", "+00:00"))
-        if when.tzinfo is None:
-            raise ValueError
-    except ValueError:
-        raise _err("must be an ISO 8601 date and time with a zone, e.g. 2026-01-01T08:00:00Z",
-                   path, "policies.gbfs_start", gbfs_start) from None
-    try:  # every stamp of the run must be a date: 9999-12-31T23:59Z plus an hour is none
-        (when + dt.timedelta(seconds=end_s)).astimezone(dt.timezone.utc)
-    except (OverflowError, ValueError):
-        raise _err(f"the feed's clock would pass the year 9999 within the run's {end_s:g} s",
-                   path, "policies.gbfs_start", gbfs_start) from None
+    policies = parse_policies(doc.get("policies"), path, end_s=end_s)
 
     try:
         params = mode_params(doc.get("modes") or {}, file=path)
@@ -307,8 +266,7 @@ def load_scenario(path: str | Path) -> Scenario:
     if trips is not None:
         _check_trips(trips, path)
     return Scenario(path, cfg, net_file, end_s, gui, tuple(args), hubs, od, tuple(rates), trips,
-                    tuple(profiles), algorithm, speed_iv, reservation, charge_iv, series_iv,
-                    params, seed, output, strict, gbfs_iv, str(gbfs_start))
+                    tuple(profiles), algorithm, speed_iv, policies, params, seed, output, strict)
 
 
 def _read_sumocfg(cfg: Path, path: Path) -> tuple[Path, float | None]:

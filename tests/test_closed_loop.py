@@ -19,16 +19,8 @@ import yaml
 from ehubsim.errors import ScenarioError, SimulationError
 from ehubsim.modes import Mode
 from ehubsim.network import Network
-from ehubsim.plugin import (
-    DISMOUNT_S,
-    EXIT_WAIT_S,
-    HUB_DEPARTURE_GAP_S,
-    LANE_END_CHECK_S,
-    LANE_END_WAIT_S,
-    LANE_HELD_S,
-    SPEED_LAG_S,
-    EhubPlugin,
-)
+from ehubsim.plugin import EhubPlugin
+from ehubsim.policies import Policies
 from ehubsim.runner import run
 from ehubsim.scenario import load_scenario
 
@@ -37,6 +29,11 @@ from .conftest import ROOT
 SCEN = ROOT / "tests" / "scenarios"
 EXPECTED = SCEN / "expected"
 BIKES_ONLY = {"name": "biker", "share": 1.0, "ban": ["ecar", "escooter"]}
+_P = Policies()  # the defaults the tests' timings are stated in
+DISMOUNT_S, EXIT_WAIT_S, HUB_DEPARTURE_GAP_S = _P.dismount_s, _P.exit_wait_s, _P.hub_departure_gap_s
+LANE_END_CHECK_S, LANE_END_WAIT_S, LANE_HELD_S = (_P.lane_end_check_s, _P.lane_end_wait_s,
+                                                  _P.lane_held_s)
+SPEED_LAG_S = _P.speed_lag_s
 
 
 def scenario(tmp_path, *, hubs=None, trips=None, **over):

@@ -24,6 +24,7 @@ from ..journey import Status
 from ..ledger import hub_stockouts, mode_combination
 from ..modes import VEHICLE_MODES, Mode
 from ..network import Network
+from ..policies import NUMERIC as POLICY_FACTORS
 from ..preferences import Preferences, load_profile
 from ..routing import make_router
 from ..scenario import Profile, Rate, load_scenario
@@ -265,11 +266,14 @@ def closed_scenario(scenario_path: Path, levels: Mapping, seed: int, out: Path):
         from ..routing import Algorithm
 
         changes["algorithm"] = Algorithm(levels["algorithm"])
+    policy = {k: v for k, v in levels.items() if k in POLICY_FACTORS}
     if "reservation" in levels:
         r = levels["reservation"]
-        changes["reservation"] = {m: (r if isinstance(r, str) else r.get(m.value,
-                                                                          sc.reservation[m]))
-                                  for m in VEHICLE_MODES}
+        policy["reservation"] = {m: (r if isinstance(r, str) else
+                                     r.get(m.value, sc.policies.reservation[m]))
+                                 for m in VEHICLE_MODES}
+    if policy:
+        changes["policies"] = sc.policies.replace(**policy)
     if "demand_scale" in levels:
         if sc.trips is not None:
             from ..errors import StudyError

@@ -24,7 +24,8 @@ offer: ``all`` = every mode at every hub whose street allows it, or a list), ``p
 profile file), ``alpha`` (``{mode: factor}``), ``ban`` (a list of modes), ``max_transitions``,
 ``algorithm``, ``speeds`` (``free``, or ``{sumocfg: F, at_s: T}``: SUMO's edge speeds at time T
 of that configuration's background traffic), and for closed-loop studies ``reservation``
-(``hold`` / ``none`` / per mode) and ``demand_scale`` (the scenario's rates x).
+(``hold`` / ``none`` / per mode), ``demand_scale`` (the scenario's rates x) and every numeric
+policy of :mod:`ehubsim.policies` (``dismount_s``, ``speed_lag_s``, ...).
 """
 
 from __future__ import annotations
@@ -42,12 +43,14 @@ from pathlib import Path
 from .._files import input_file, read_yaml
 from ..errors import InputError, StudyError
 from ..modes import VEHICLE_MODES, Mode
+from ..policies import NUMERIC as POLICY_FACTORS
+from ..policies import check_value as check_policy
 from ..routing import Algorithm
 
 KINDS = ("static", "closed-loop")
 STATIC_FACTORS = ("layout", "fleet_scale", "soc", "modes", "profile", "alpha", "ban",
                   "max_transitions", "algorithm", "speeds")
-CLOSED_FACTORS = (*STATIC_FACTORS[:-1], "reservation", "demand_scale")
+CLOSED_FACTORS = (*STATIC_FACTORS[:-1], "reservation", "demand_scale", *POLICY_FACTORS)
 _TOP = {"kind", "base", "factors", "cells", "seeds", "baseline", "metrics", "plots", "output",
         "name"}
 MAX_CELLS = 100_000
@@ -329,6 +332,11 @@ def _level(name, value, here, path, where, kind):
             raise _err("must be a time in (0, 86400] s", path, f"{where}.at_s", at)
         return {"sumocfg": str(_file(value["sumocfg"], here, path, f"{where}.sumocfg")),
                 "at_s": float(at)}
+    if name in POLICY_FACTORS:
+        try:
+            return check_policy(name, value, path, where)
+        except InputError as exc:
+            raise _err(str(exc).split(" (file")[0], path, where, value) from None
     if name == "reservation":
         if value in ("hold", "none"):
             return value

@@ -39,7 +39,7 @@ from .preferences import Preferences
 from .routing import make_router
 from .routing.shortest import faster_routes, route_via_exits
 from .scenario import Scenario, load_scenario
-from .sumo_bridge import WAIT_S, SumoBridge
+from .sumo_bridge import WAIT_S, Stage, SumoBridge
 
 log = logging.getLogger(__name__)
 _PRESENCE_CHECK_S = 30.0  #: how often persons removed by SUMO are looked for (a list of all)
@@ -96,6 +96,9 @@ class Traveller:
     inserted: bool = False
     spawn_s: float = 0.0
     token: int = 0  # bumps whenever a new stage is handed to SUMO
+    #: handles of the stages handed to SUMO, by role ("hub": the wait at a hub that ends the
+    #: walk or the ride; "walk"; "cross", "unlock", "ride": a rental's stages before it)
+    stages: dict[str, Stage] = field(default_factory=dict)
     rides: int = 0
     replan_at_dock: bool = False
     replans_now: int = 0
@@ -280,11 +283,11 @@ class EhubPlugin(traci.step.StepListener):
             tr = self.active.get(pid)
             if tr is None or token != tr.token:
                 continue  # finished, or its stage changed since this entry was made
-            remaining = self.bridge.remaining_stages(pid)
             if tr.phase is Phase.UNLOCKING:
-                self._board(tr, now, remaining)
+                self._board(tr, now)
                 continue
-            at_hub = remaining == 1 and tr.phase is not Phase.FINAL_WALK
+            at_hub = tr.phase is not Phase.FINAL_WALK and \
+                self.bridge.current_stage(pid) == tr.stages.get("hub")
             if not at_hub:  # the stage goes on: look again soon
                 riding = tr.phase is Phase.RIDING and not tr.rental.arrived
                 self._later(tr, now + (_RIDE_RECHECK_S if riding else _RECHECK_S))
@@ -363,10 +366,10 @@ class EhubPlugin(traci.step.StepListener):
             self._pickup(tr, now, wait_s)
             return
         if not initial:
-            self._cross(pid, leg.edges[0], leg.from_pos_m)
-        self.bridge.append_walk(pid, leg.edges, leg.to_pos_m)
+            self._cross(tr, pid, leg.edges[0], leg.from_pos_m)
+        tr.stages["walk"] = self.bridge.append_walk(pid, leg.edges, leg.to_pos_m)
         if len(tr.plan) > 1:
-            self.bridge.append_wait(pid, f"at hub {leg.to_hub}")
+            tr.stages["hub"] = self.bridge.append_wait(pid, f"at hub {leg.to_hub}")
             tr.phase = Phase.TO_PICKUP
         else:
             tr.phase = Phase.FINAL_WALK
@@ -417,15 +420,16 @@ class EhubPlugin(traci.step.StepListener):
         tr.rental.exit = (a, leg.edges[0])
         self.rentals[sumo_id] = tr
         self.bridge.add_vehicle(sumo_id, leg.mode, leg.edges, leg.from_pos_m, leg.to_pos_m)
-        ready = now + wait_s + self._cross(pid, leg.edges[0], leg.from_pos_m)
+        tr.stages.pop("unlock", None)
+        ready = now + wait_s + self._cross(tr, pid, leg.edges[0], leg.from_pos_m)
         unlock = 0.0 if tr.replan_at_dock else self.net.params[leg.mode].pickup_s
         board = self._leave_at(a, now, ready + unlock)
         hold = board > ready or tr.rental.exit in self._inserting
         if hold:  # a decision point: the plugin ends it at ``board``, or once the exit is free
-            self.bridge.append_wait(pid, f"unlocking at hub {leg.from_hub}",
-                                    board - ready + WAIT_S)
-        self.bridge.append_ride(pid, leg.edges[-1], sumo_id)
-        self.bridge.append_wait(pid, f"docking at hub {leg.to_hub}")
+            tr.stages["unlock"] = self.bridge.append_wait(
+                pid, f"unlocking at hub {leg.from_hub}", board - ready + WAIT_S)
+        tr.stages["ride"] = self.bridge.append_ride(pid, leg.edges[-1], sumo_id)
+        tr.stages["hub"] = self.bridge.append_wait(pid, f"docking at hub {leg.to_hub}")
         self.bridge.end_stage(pid)
         tr.current = RealisedLeg(leg.mode, now, from_hub=leg.from_hub, to_hub=leg.to_hub,
                                  vehicle=vid)
@@ -436,19 +440,21 @@ class EhubPlugin(traci.step.StepListener):
         else:
             self._boarded(tr, now)
 
-    def _board(self, tr: Traveller, now: float, remaining: int | None) -> None:
-        """A rider unlocking at a hub boards, unless it is still crossing (its unlocking wait,
-        the ride and the docking wait remain once it is not) or the rental that left before it
-        from the same edge is not on the network yet."""
-        if remaining == 3 and tr.rental.exit not in self._inserting:
+    def _board(self, tr: Traveller, now: float) -> None:
+        """A rider unlocking at a hub boards once its unlocking wait is current and the rental
+        that left before it from the same edge is on the network; before that (it is still
+        docking its last vehicle or crossing the street) it is looked at again. One whose
+        unlocking wait ran out (WAIT_S) was boarded by SUMO itself."""
+        current = self.bridge.current_stage(self._pid(tr.spec.id))
+        if current is None or current == tr.stages["hub"]:
+            self._finish(tr, "failed", f"left SUMO while {tr.phase.value}", now)
+        elif current == tr.stages["ride"]:  # SUMO boarded it itself, and may have inserted
+            self._boarded(tr, now, watch=False)  # the vehicle since
+        elif current == tr.stages.get("unlock") and tr.rental.exit not in self._inserting:
             self.bridge.end_stage(self._pid(tr.spec.id))
             self._boarded(tr, now)
-        elif remaining == 2:  # held past its wait's end (WAIT_S): SUMO boarded it itself,
-            self._boarded(tr, now, watch=False)  # and may have inserted the vehicle since
-        elif remaining is not None and remaining > 2:
-            self._later(tr, now + _RECHECK_S)
         else:
-            self._finish(tr, "failed", f"left SUMO while {tr.phase.value}", now)
+            self._later(tr, now + _RECHECK_S)
 
     def _boarded(self, tr: Traveller, now: float, *, watch: bool = True) -> None:
         """The rider is on its vehicle; ``watch``: its exit is busy until SUMO inserts it."""
@@ -463,14 +469,14 @@ class EhubPlugin(traci.step.StepListener):
         first = leg.distance_m / self.net.params[leg.mode].speed_mps
         self._later(tr, now + min(first, _RIDE_RECHECK_S))
 
-    def _cross(self, pid: str, edge: str, pos: float) -> float:
+    def _cross(self, tr: Traveller, pid: str, edge: str, pos: float) -> float:
         """A rider at a hub whose next leg starts on the street's other edge crosses to it;
         returns the crossing's time (0 if none)."""
         road, index = self.bridge.road(pid), self.net.edge_index
         if road != edge and road in index and self.net.opposite[index[road]] == index[edge]:
             metres = self.bridge.lane_pos(pid) + float(self.net.length_m[index[edge]]) - pos
-            self.bridge.append_walk(pid, (road, edge), pos,
-                                    speed_mps=max(metres, 1.0) / self.policy.cross_s)
+            tr.stages["cross"] = self.bridge.append_walk(
+                pid, (road, edge), pos, speed_mps=max(metres, 1.0) / self.policy.cross_s)
             return self.policy.cross_s
         return 0.0
 
@@ -548,7 +554,8 @@ class EhubPlugin(traci.step.StepListener):
             return
         (leg,) = walk.legs
         pid = self._pid(tr.spec.id)
-        self.bridge.dismount(pid, sid, leg.edges, leg.to_pos_m, f"docking at hub {hub.id}")
+        tr.stages["walk"], tr.stages["hub"] = self.bridge.dismount(
+            pid, sid, leg.edges, leg.to_pos_m, f"docking at hub {hub.id}")
         self._end_ride(tr, now)
         rental.walked_m = leg.distance_m
         tr.current = RealisedLeg(Mode.WALK, now, to_hub=hub.id, vehicle=rental.vehicle)

@@ -125,6 +125,16 @@ def sumo_errors(conn) -> tuple[type[Exception], ...]:
     return (*errors, native) if isinstance(native, type) else errors
 
 
+@dataclass(frozen=True)
+class Stage:
+    """A handle on one stage the bridge added to a person's plan (its kind and what tells it
+    apart: a waiting stage's unique description, a ride's vehicle, a walk's edges), so that the
+    plugin asks SUMO which of its stages is current instead of counting the stages left."""
+
+    kind: int
+    key: str
+
+
 @dataclass
 class StepEvents:
     """What SUMO reports after one step, read in a few list calls."""
@@ -147,6 +157,7 @@ class SumoBridge:
         self._error = conn.exceptions.TraCIException if self._traci else conn.TraCIException
         self._speed_edges: list[str] = []
         self._lane_length: dict[str, float] = {}  #: lanes looked at: a net's lengths are fixed
+        self._waits = 0  #: waiting stages added, for their unique descriptions
         for mode in VEHICLE_MODES:
             p = params[mode]
             base = "DEFAULT_VEHTYPE" if p.vclass in ("passenger", "taxi", "evehicle") \
@@ -172,13 +183,6 @@ class SumoBridge:
 
     def persons(self) -> set[str]:
         return set(self.conn.person.getIDList())
-
-    def remaining_stages(self, pid: str) -> int | None:
-        """Stages the person has left (the current one included); None if it is gone."""
-        try:
-            return int(self.conn.person.getRemainingStages(pid))
-        except self._error:
-            return None
 
     def road(self, pid: str) -> str:
         return self.conn.person.getRoadID(pid)
@@ -229,15 +233,35 @@ class SumoBridge:
         self.conn.person.setSpeedFactor(pid, float(speed_factor))
 
     def append_walk(self, pid: str, edges, arrival_pos: float, speed_mps: float = -1.0
-                    ) -> None:
+                    ) -> Stage:
         self.conn.person.appendWalkingStage(pid, list(edges), float(arrival_pos),
                                             speed=float(speed_mps))
+        return Stage(tc.STAGE_WALKING, " ".join(edges))
 
-    def append_wait(self, pid: str, description: str, duration_s: float = WAIT_S) -> None:
-        self.conn.person.appendWaitingStage(pid, float(duration_s), description)
+    def append_wait(self, pid: str, description: str, duration_s: float = WAIT_S) -> Stage:
+        self._waits += 1
+        text = f"{description} #{self._waits}"  # unique: a waiting stage is known by it
+        self.conn.person.appendWaitingStage(pid, float(duration_s), text)
+        return Stage(tc.STAGE_WAITING, text)
 
-    def append_ride(self, pid: str, to_edge: str, vehicle: str) -> None:
+    def append_ride(self, pid: str, to_edge: str, vehicle: str) -> Stage:
         self.conn.person.appendDrivingStage(pid, to_edge, vehicle)
+        return Stage(tc.STAGE_DRIVING, vehicle)
+
+    def current_stage(self, pid: str) -> Stage | None:
+        """The person's current stage as a :class:`Stage` (equal to the handle its append
+        returned); None if the person is gone."""
+        try:
+            st = self.conn.person.getStage(pid, 0)
+        except self._error:
+            return None
+        if st.type == tc.STAGE_WAITING:  # SUMO reports the description as "waiting (...)"
+            text = st.description
+            inner = text[text.find("(") + 1:-1] if text.endswith(")") and "(" in text else text
+            return Stage(st.type, inner)
+        if st.type == tc.STAGE_DRIVING:
+            return Stage(st.type, st.line)
+        return Stage(st.type, " ".join(st.edges))
 
     def end_stage(self, pid: str) -> None:
         """End the person's current stage (its decision-point wait)."""
@@ -314,19 +338,22 @@ class SumoBridge:
         last = (route[i], float(self.conn.lane.getLength(f"{route[i]}_0")))
         return [last, (route[i + 1], 0.0)] if i + 1 < len(route) else [last]
 
-    def dismount(self, pid: str, vid: str, edges, arrival_pos: float, description: str) -> None:
+    def dismount(self, pid: str, vid: str, edges, arrival_pos: float, description: str
+                 ) -> tuple[Stage, Stage]:
         """The rider of ``vid`` gets off where the vehicle stands, walks ``edges`` (the first is
         the vehicle's) to ``arrival_pos`` and waits there (``description``); the vehicle
         leaves the network. Aborting the driving stage ends it at the vehicle's position, with
         the length driven (``last_stage``), but the stage after it stays on the edge it was
         appended on, the ride's last (the rider would jump there), so that one is replaced
-        first; removing the vehicle with its rider aboard drops the rider at the ride's end."""
+        first; removing the vehicle with its rider aboard drops the rider at the ride's end.
+        Returns the handles of the walk and the wait."""
         person = self.conn.person
         person.removeStage(pid, 1)  # the docking wait that followed the ride
-        person.appendWalkingStage(pid, list(edges), float(arrival_pos))
-        person.appendWaitingStage(pid, WAIT_S, description)
+        walk = self.append_walk(pid, edges, arrival_pos)
+        wait = self.append_wait(pid, description)
         person.removeStage(pid, 0)  # off the vehicle, where it stands
         self.conn.vehicle.remove(vid)
+        return walk, wait
 
     def set_route(self, vid: str, edges) -> None:
         """Give a driving vehicle a new route from its current edge (same last edge: its

@@ -24,9 +24,9 @@ from .errors import (
 if TYPE_CHECKING:
     from .hubs import Hub, HubCounters, HubState, load_layout, parse_hubs
     from .journey import Journey, Leg, Place, Status
+    from .loop import EhubPlugin
     from .modes import Mode, mode_params
     from .network import Network
-    from .plugin import EhubPlugin
     from .preferences import Preferences
     from .routing import Algorithm, Router, make_router
     from .runner import RunResult, run
@@ -38,7 +38,7 @@ _LAZY = {
     **dict.fromkeys(("Hub", "HubCounters", "HubState", "load_layout", "parse_hubs"), ".hubs"),
     **dict.fromkeys(("Journey", "Leg", "Place", "Status"), ".journey"),
     **dict.fromkeys(("Mode", "mode_params"), ".modes"),
-    "Network": ".network", "EhubPlugin": ".plugin", "Preferences": ".preferences",
+    "Network": ".network", "EhubPlugin": ".loop", "Preferences": ".preferences",
     **dict.fromkeys(("Algorithm", "Router", "make_router"), ".routing"),
     **dict.fromkeys(("RunResult", "run"), ".runner"),
     **dict.fromkeys(("Scenario", "load_scenario"), ".scenario"),

@@ -35,8 +35,8 @@ from .errors import (
 )
 from .hubs import load_layout
 from .ledger import Ledger, summarise
+from .loop import EhubPlugin
 from .network import Network
-from .plugin import EhubPlugin
 from .scenario import Scenario, time_value
 
 log = logging.getLogger(__name__)

@@ -127,12 +127,12 @@ def sumo_errors(conn) -> tuple[type[Exception], ...]:
 
 @dataclass(frozen=True)
 class Stage:
-    """A handle on one stage the bridge added to a person's plan (its kind and what tells it
-    apart: a waiting stage's unique description, a ride's vehicle, a walk's edges), so that the
-    plugin asks SUMO which of its stages is current instead of counting the stages left."""
+    """A handle on one stage the bridge added to a person's plan, so that the plugin asks
+    SUMO whether that stage is current (:meth:`SumoBridge.is_current`) instead of counting the
+    stages it has left."""
 
-    kind: int
-    key: str
+    serial: int
+    kind: str  #: walk, wait or ride
 
 
 @dataclass
@@ -157,7 +157,8 @@ class SumoBridge:
         self._error = conn.exceptions.TraCIException if self._traci else conn.TraCIException
         self._speed_edges: list[str] = []
         self._lane_length: dict[str, float] = {}  #: lanes looked at: a net's lengths are fixed
-        self._waits = 0  #: waiting stages added, for their unique descriptions
+        self._serial = 0  #: stages added
+        self._plans: dict[str, list[Stage]] = {}  #: per person, the stages added, in order
         for mode in VEHICLE_MODES:
             p = params[mode]
             base = "DEFAULT_VEHTYPE" if p.vclass in ("passenger", "taxi", "evehicle") \
@@ -236,32 +237,52 @@ class SumoBridge:
                     ) -> Stage:
         self.conn.person.appendWalkingStage(pid, list(edges), float(arrival_pos),
                                             speed=float(speed_mps))
-        return Stage(tc.STAGE_WALKING, " ".join(edges))
+        return self._added(pid, "walk")
 
     def append_wait(self, pid: str, description: str, duration_s: float = WAIT_S) -> Stage:
-        self._waits += 1
-        text = f"{description} #{self._waits}"  # unique: a waiting stage is known by it
-        self.conn.person.appendWaitingStage(pid, float(duration_s), text)
-        return Stage(tc.STAGE_WAITING, text)
+        self.conn.person.appendWaitingStage(pid, float(duration_s), description)
+        return self._added(pid, "wait")
 
     def append_ride(self, pid: str, to_edge: str, vehicle: str) -> Stage:
         self.conn.person.appendDrivingStage(pid, to_edge, vehicle)
-        return Stage(tc.STAGE_DRIVING, vehicle)
+        return self._added(pid, "ride")
 
-    def current_stage(self, pid: str) -> Stage | None:
-        """The person's current stage as a :class:`Stage` (equal to the handle its append
-        returned); None if the person is gone."""
+    def _added(self, pid: str, kind: str) -> Stage:
+        self._serial += 1
+        stage = Stage(self._serial, kind)
+        self._plans.setdefault(pid, []).append(stage)
+        return stage
+
+    def is_current(self, pid: str, stage: Stage | None) -> bool | None:
+        """Whether ``stage`` is the person's current stage; None if the person is gone."""
+        role = self.current_role(pid, {"it": stage} if stage is not None else {})
+        return None if role is None else role == "it"
+
+    def current_role(self, pid: str, stages: dict) -> str | None:
+        """Which of ``stages`` (role -> :class:`Stage`) is the person's current stage: its
+        role, "" if none is, None if the person is gone. SUMO keeps the current stage and the
+        ones after it, so a stage is current when the stages left are it and the ones the
+        bridge added after it: one call to SUMO, whatever the number of stages asked about."""
+        remaining = self.remaining_stages(pid)
+        if remaining is None:
+            return None
+        plan = self._plans.get(pid, [])
+        for role, stage in stages.items():
+            if stage is not None and stage in plan and \
+                    remaining == len(plan) - plan.index(stage):
+                return role
+        return ""
+
+    def remaining_stages(self, pid: str) -> int | None:
+        """Stages the person has left (the current one included); None if it is gone."""
         try:
-            st = self.conn.person.getStage(pid, 0)
+            return int(self.conn.person.getRemainingStages(pid))
         except self._error:
             return None
-        if st.type == tc.STAGE_WAITING:  # SUMO reports the description as "waiting (...)"
-            text = st.description
-            inner = text[text.find("(") + 1:-1] if text.endswith(")") and "(" in text else text
-            return Stage(st.type, inner)
-        if st.type == tc.STAGE_DRIVING:
-            return Stage(st.type, st.line)
-        return Stage(st.type, " ".join(st.edges))
+
+    def forget(self, pid: str) -> None:
+        """The person's stages are no longer asked about (it has its final record)."""
+        self._plans.pop(pid, None)
 
     def end_stage(self, pid: str) -> None:
         """End the person's current stage (its decision-point wait)."""
@@ -349,6 +370,9 @@ class SumoBridge:
         Returns the handles of the walk and the wait."""
         person = self.conn.person
         person.removeStage(pid, 1)  # the docking wait that followed the ride
+        plan = self._plans.get(pid, [])
+        if plan and plan[-1].kind == "wait":  # it was the last stage added
+            plan.pop()
         walk = self.append_walk(pid, edges, arrival_pos)
         wait = self.append_wait(pid, description)
         person.removeStage(pid, 0)  # off the vehicle, where it stands

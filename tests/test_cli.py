@@ -110,7 +110,7 @@ def test_milp_output_is_json_lines_only(capfd):
 def test_an_internal_error_is_one_line_and_exit_1(tmp_path, monkeypatch, capsys):
     import pytest
 
-    from ehubsim.plugin import EhubPlugin
+    from ehubsim.loop import EhubPlugin
     from ehubsim.scenario import load_scenario
 
     from .test_closed_loop import scenario

@@ -17,9 +17,9 @@ import traci.constants as tc
 import yaml
 
 from ehubsim.errors import ScenarioError, SimulationError
+from ehubsim.loop import EhubPlugin
 from ehubsim.modes import Mode
 from ehubsim.network import Network
-from ehubsim.plugin import EhubPlugin
 from ehubsim.policies import Policies
 from ehubsim.runner import run
 from ehubsim.scenario import load_scenario

@@ -136,7 +136,7 @@ def test_the_command_line_exits_143_on_sigterm_with_the_ledger_closed(tmp_path):
     slow = tmp_path / "slow_cli.py"
     slow.write_text("import sys, time\n"
                     "from ehubsim.cli import main\n"
-                    "from ehubsim.plugin import EhubPlugin\n"
+                    "from ehubsim.loop import EhubPlugin\n"
                     "step = EhubPlugin.step\n"
                     "EhubPlugin.step = lambda self, t=0: (time.sleep(0.01), step(self, t))[1]\n"
                     "raise SystemExit(main(sys.argv[1:]))\n")
@@ -192,7 +192,7 @@ def test_a_decision_point_the_plugin_misses_ends_in_one_failed_record(tmp_path, 
     """A wait at a hub lasts WAIT_S (SUMO scans every pending wait end on each removeStage, so
     waits are kept short): should the plugin never look (here its looks at r1 walking to its
     pickup are dropped), r1 leaves SUMO when the wait runs out and its one record says so."""
-    from ehubsim.plugin import EhubPlugin, Phase
+    from ehubsim.loop import EhubPlugin, Phase
     from ehubsim.sumo_bridge import WAIT_S
 
     from .test_closed_loop import TWO_RIDERS

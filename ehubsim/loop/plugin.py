@@ -1,0 +1,337 @@
+"""The closed loop: a SUMO step listener that spawns, routes, inserts and tracks travellers.
+
+Use from your own TraCI (or libsumo) script, in two lines::
+
+    plugin = EhubPlugin.from_scenario("scenario.yaml", traci)   # after traci.start(...)
+    traci.addStepListener(plugin)
+
+Each step: read SUMO's events in one batch; at each traveller's decision point (a waiting stage
+at a hub) pick up, dock, go on to another hub, or replan; every ``speed_interval_s`` give the
+router the live edge speeds; every ``charge_interval_s`` recharge docked vehicles; spawn the
+travellers due now, route them with the scenario's router and insert them. Every traveller
+that enters ends in exactly one final record of the ledger, whatever ends the run
+(:meth:`EhubPlugin.close`). :mod:`ehubsim.runner` starts, steps and closes SUMO around it.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import heapq
+import logging
+import time
+from collections import Counter
+
+import numpy as np
+import traci.step
+
+from ..demand import TravellerSpec, travellers
+from ..hubs import HubCounters, HubState, load_layout
+from ..journey import Leg, Place
+from ..ledger import Ledger, RealisedLeg, TripRecord
+from ..modes import VEHICLE_MODES, Mode
+from ..network import Network
+from ..routing import make_router
+from ..scenario import Scenario, load_scenario
+from ..sumo_bridge import SumoBridge
+from .books import Bookkeeping
+from .exits import HubExits
+from .rides import Rides
+from .traveller import (
+    _PRESENCE_CHECK_S,
+    _RECHECK_S,
+    _RIDE_RECHECK_S,
+    Event,
+    Phase,
+    PlannedLeg,
+    Traveller,
+)
+from .unjam import Unjamming
+
+log = logging.getLogger(__name__)
+
+
+class EhubPlugin(Bookkeeping, HubExits, Rides, Unjamming, traci.step.StepListener):
+    """The ehubsim closed loop over one SUMO run.
+
+    Parameters
+    ----------
+    conn : ``libsumo``, ``traci`` or a ``traci.Connection``, already started.
+    scenario : the validated scenario; ``network``, ``hubs``, ``demand`` and the ``ledger``
+        are built from it unless given (the runner builds them before SUMO starts, so bad
+        input fails first). ``notes`` go into the summary as they are (what the demand left
+        out, warnings).
+    """
+
+    def __init__(self, conn, scenario: Scenario, *, network: Network | None = None,
+                 hubs=None, demand: list[TravellerSpec] | None = None,
+                 ledger: Ledger | None = None, notes: dict | None = None):
+        self.sc = scenario
+        self.policy = scenario.policies
+        self.net = network or Network(scenario.net_file, scenario.params)
+        hubs = hubs if hubs is not None else load_layout(scenario.hubs, self.net)
+        self.state = HubState(hubs, self.net.params)
+        self.router = make_router(self.net, self.state, algorithm=scenario.algorithm)
+        self.hub_index = self.state.index
+        self.profiles = {p.name: p.prefs for p in scenario.profiles}
+        self.patience = {p.name: p.max_stockouts for p in scenario.profiles}
+        self.walk_only = {p.name: dataclasses.replace(p.prefs, banned=frozenset(VEHICLE_MODES))
+                          for p in scenario.profiles}  # for those who give up on vehicles
+        self.gave_up = 0
+        self.rerouted = 0  #: rides given a faster route on the way
+        self.lane_ends = 0  #: rides given a route on from a lane end they stood at
+        self.dismounted = 0  #: riders who got off in a queue that stood and walked on
+        self._next_lane_check = self.policy.lane_end_check_s
+        self._closed_exits: set[tuple[int, Mode]] = set()
+        self.exits_closed = 0
+        if demand is None:
+            built = travellers(scenario, self.net)
+            demand = built.travellers
+            notes = {"not_spawned": built.not_spawned, "invalid_od": built.invalid_od,
+                     **(notes or {})}
+        self.pending = list(demand)
+        self.pending.reverse()  # pop() takes the earliest
+        self.bridge = SumoBridge(conn, self.net.params)
+        self.ledger = ledger if ledger is not None else Ledger(scenario.output)
+        self.ledger.hubs(self._hub_places())
+        self.gbfs = None
+        if scenario.policies.gbfs_interval_s:
+            from ..gbfs import FeedWriter
+
+            self.gbfs = FeedWriter(scenario.output / "gbfs", self.state, self.net,
+                                   start=self.policy.gbfs_start,
+                                   ttl_s=self.policy.gbfs_interval_s)
+        self.notes = dict(notes or {})
+        self.active: dict[str, Traveller] = {}
+        self.rentals: dict[str, Traveller] = {}  # SUMO vehicle id -> rider
+        self.counts = HubCounters(self.state.slots())
+        self.initial_stock = {s: self.state.stock(*s) for s in self.state.slots()}
+        self.lost: Counter = Counter()  # (mode, reason) of vehicles that never came back
+        self.spawned = 0
+        self.router_ms: list[float] = []
+        self.plugin_s = 0.0
+        self.closed = False
+        now = self.now = self.bridge.time()
+        self._next_speed = now
+        self._speeds_due: tuple[float, np.ndarray] | None = None
+        self._next_charge = now + scenario.policies.charge_interval_s
+        self._next_series = now
+        self._next_presence = now
+        self._next_gbfs = now
+        self._due: list[tuple[float, str, int]] = []  # (time, person, token) heap
+        self._leaving: dict[int, list[float]] = {}  # hub -> when its rentals leave, sorted
+        self._inserting: dict[tuple[int, str], str] = {}  # (hub, edge) -> rental boarded there
+        # and not yet inserted by SUMO
+        ridden = np.any([self.net.allows[m] for m in VEHICLE_MODES], axis=0)
+        self.bridge.watch_edge_speeds([self.net.edge_ids[i] for i in np.flatnonzero(ridden)])
+        # SUMO's nonInteracting model adds a step to each edge's walk unless it takes a whole
+        # number of steps (MSPModel_NonInteracting::PState::computeDuration): n - 1 extra steps
+        # for n edges is then a lower bound but for that rare case, where the look is 1 s late
+        self._edge_step_s = 1.0 if self.bridge.pedestrian_model() == "nonInteracting" else 0.0
+        self.bridge.show_hubs(hubs)
+
+    @classmethod
+    def from_scenario(cls, path, conn) -> EhubPlugin:
+        return cls(conn, load_scenario(path))
+
+    # ------------------------------------------------------------------ step
+    def step(self, t=0) -> bool:
+        """One step of the loop; returns False (listener done) once the run is closed."""
+        if self.closed:
+            return False
+        start = time.perf_counter()
+        now = self.now = self.bridge.time()  # the listener's argument is not the time
+        try:
+            ev = self.bridge.events()
+            self._vehicles(ev)
+            self._persons(ev, now)
+            if self._speeds_due is not None and now >= self._speeds_due[0]:
+                self.net.update_speeds(self._speeds_due[1])
+                self._speeds_due = None
+                self._reroute()
+            if now >= self._next_lane_check:
+                self._next_lane_check = now + self.policy.lane_end_check_s
+                on_net = self.bridge.vehicles()
+                self._standing(on_net)
+                self._watch_exits(on_net)
+            if now >= self._next_speed:  # applied before the next is read
+                measured = self.net.measured_speeds(self.bridge.edge_speeds())
+                lag = min(self.policy.speed_lag_s, self.sc.speed_interval_s)
+                self._speeds_due = (now + lag, measured)
+                self.router.prefetch_speeds(measured)
+                self._next_speed = now + self.sc.speed_interval_s
+            if now >= self._next_charge:
+                self.state.charge(self.policy.charge_interval_s)
+                self._next_charge = now + self.policy.charge_interval_s
+            while self.pending and self.pending[-1].depart_s <= now:
+                self._spawn(self.pending.pop(), now)
+            if now >= self._next_series:
+                self._series(now)
+                self._next_series = now + self.policy.series_interval_s
+            if self.gbfs is not None and now >= self._next_gbfs:
+                self.gbfs.snapshot(now)
+                self._next_gbfs = now + self.policy.gbfs_interval_s
+        finally:
+            self.plugin_s += time.perf_counter() - start
+        return True
+
+    # ---------------------------------------------------------------- events
+    def _vehicles(self, ev) -> None:
+        for vid in ev.departed:
+            rider = self.rentals.get(vid)
+            if rider is not None and self._inserting.get(rider.rental.exit) == vid:
+                del self._inserting[rider.rental.exit]
+        for vid in ev.teleporting:
+            rider = self.rentals.get(vid)
+            if rider is not None:
+                rider.record.teleported = True
+        for vid in ev.arrived_vehicles:
+            rider = self.rentals.get(vid)
+            if rider is not None:
+                rider.rental.arrived = True
+                self._later(rider, ev.time_s)  # the rider now waits at the drop-off hub
+
+    def _persons(self, ev, now: float) -> None:
+        for pid in sorted(ev.arrived_persons & self.active.keys()):
+            tr = self.active[pid]
+            if tr.phase is Phase.FINAL_WALK and tr.record.teleported:
+                self._close_leg(tr, now, tr.plan[0].leg.distance_m)
+                self._finish(tr, "teleported", "SUMO teleported the rider's vehicle", now)
+            elif tr.phase is Phase.FINAL_WALK:
+                self._close_leg(tr, now, tr.plan[0].leg.distance_m)
+                self._finish(tr, "completed", "", now)
+            else:
+                self._finish(tr, "failed", f"left SUMO while {tr.phase.value}", now)
+        if now >= self._next_presence:  # persons SUMO removed without arriving
+            present = self.bridge.persons()
+            for pid in sorted(self.active.keys() - present):
+                tr = self.active[pid]
+                if tr.inserted:
+                    reason = "removed by SUMO mid-ride" if tr.phase is Phase.RIDING \
+                        else "removed by SUMO"
+                    self._finish(tr, "failed", reason, now)
+                elif tr.spawn_s < now:
+                    tr.inserted = True  # SUMO inserts a person one step after it is added
+            self._next_presence = now + _PRESENCE_CHECK_S
+        while self._due and self._due[0][0] <= now:
+            _, pid, token = heapq.heappop(self._due)
+            tr = self.active.get(pid)
+            if tr is None or token != tr.token:
+                continue  # finished, or its stage changed since this entry was made
+            if tr.phase is Phase.UNLOCKING:
+                self._board(tr, now)
+                continue
+            at_hub = tr.phase is not Phase.FINAL_WALK and \
+                self.bridge.is_current(pid, tr.stages.get("hub")) is True
+            if not at_hub:  # the stage goes on: look again soon
+                riding = tr.phase is Phase.RIDING and not tr.rental.arrived
+                self._later(tr, now + (_RIDE_RECHECK_S if riding else _RECHECK_S))
+                continue
+            tr.inserted = True
+            tr.replans_now = 0
+            if tr.phase is Phase.TO_PICKUP:
+                self._close_leg(tr, now, tr.plan[0].leg.distance_m)
+                tr.plan.pop(0)
+                self._next_leg(tr, now)
+            else:
+                self._dropoff(tr, now)
+
+    def _later(self, tr: Traveller, when: float) -> None:
+        """Look at the traveller's stage again at ``when`` (its current stage cannot end
+        before then); a newer call supersedes an older one."""
+        heapq.heappush(self._due, (when, self._pid(tr.spec.id), tr.token))
+
+    # ------------------------------------------------------------- travellers
+    def _spawn(self, spec: TravellerSpec, now: float) -> None:
+        prefs = self.profiles[spec.profile]
+        record = TripRecord(spec.id, spec.profile, now, spec.origin.edge,
+                            spec.destination.edge)
+        tr = Traveller(spec, prefs, record, spawn_s=now)
+        pid = self._pid(spec.id)
+        self.active[pid] = tr  # from here on, whatever happens ends in its one record
+        self.spawned += 1
+        journey = self._route(record, spec.origin, spec.destination, prefs)
+        if not journey.ok:
+            self._finish(tr, "failed", f"no journey: {journey.reason}", now)
+            return
+        record.planned = journey.legs
+        record.planned_cost = journey.cost
+        record.planned_travel_time_s = journey.travel_time_s
+        self._adopt(tr, journey.legs)
+        self.bridge.add_person(pid, spec.origin.edge, spec.origin.pos_m, spec.walk_speed_factor)
+        self._next_leg(tr, now, initial=True)
+
+    def _pid(self, traveller_id: str) -> str:
+        return f"ehub_{traveller_id}"
+
+    def _route(self, record: TripRecord, origin: Place, dest: Place, prefs):
+        journey = self.router.route(origin, dest, prefs)
+        self.router_ms.append(journey.solve_ms)
+        return journey
+
+    def _adopt(self, tr: Traveller, legs) -> None:
+        """Make ``legs`` the traveller's plan, holding vehicles and docks where the policy says."""
+        self._release(tr)
+        tr.plan = [PlannedLeg(leg) for leg in legs]
+        for p in tr.plan:
+            if p.leg.mode.is_vehicle and self.policy.holds(p.leg.mode):
+                p.vehicle = self.state.hold_vehicle(self.hub_index[p.leg.from_hub], p.leg.mode)
+                p.dock = self.state.hold_dock(self.hub_index[p.leg.to_hub], p.leg.mode)
+
+    def _release(self, tr: Traveller) -> None:
+        """Give back every hold of the traveller's plan."""
+        for p in tr.plan:
+            if p.vehicle is not None:
+                self.state.release_vehicle(self.hub_index[p.leg.from_hub], p.leg.mode,
+                                           p.vehicle)
+                p.vehicle = None
+            if p.dock:
+                self.state.release_dock(self.hub_index[p.leg.to_hub], p.leg.mode)
+                p.dock = False
+
+    def _next_leg(self, tr: Traveller, now: float, *, initial: bool = False,
+                  wait_s: float = 0.0) -> None:
+        """Hand SUMO the traveller's next leg; the traveller stands at a hub (or the origin)."""
+        pid = self._pid(tr.spec.id)
+        while not initial and len(tr.plan) > 1 and tr.plan[0].leg.mode is Mode.WALK \
+                and tr.plan[0].leg.distance_m <= 1e-9:
+            tr.plan.pop(0)  # a zero-length walk between two rentals at one hub
+        leg = tr.plan[0].leg
+        if leg.mode.is_vehicle:
+            self._pickup(tr, now, wait_s)
+            return
+        if not initial:
+            self._cross(tr, pid, leg.edges[0], leg.from_pos_m)
+        tr.stages["walk"] = self.bridge.append_walk(pid, leg.edges, leg.to_pos_m)
+        if len(tr.plan) > 1:
+            tr.stages["hub"] = self.bridge.append_wait(pid, f"at hub {leg.to_hub}")
+            tr.move(Event.WALK_TO_HUB)
+        else:
+            tr.move(Event.WALK_HOME)
+        tr.current = RealisedLeg(Mode.WALK, now, from_hub=leg.from_hub, to_hub=leg.to_hub)
+        tr.token += 1  # earlier looks are void; a final walk ends in SUMO's arrivals
+        if tr.phase is Phase.TO_PICKUP:  # look when the walk can first have ended
+            self._later(tr, self._walk_end(tr, leg, now + wait_s))
+        if not initial:
+            self.bridge.end_stage(pid)
+
+    def _walk_end(self, tr: Traveller, leg: Leg, start: float) -> float:
+        """The soonest a walk over ``leg`` begun at ``start`` can end in SUMO, at the
+        traveller's speed."""
+        speed = self.net.params[Mode.WALK].speed_mps * tr.spec.walk_speed_factor
+        return start + leg.distance_m / speed + self._edge_step_s * (len(leg.edges) - 1)
+
+    def _replan(self, tr: Traveller, hub: int, now: float, why: str, *, count=True,
+                wait_s: float = 0.0) -> None:
+        h = self.state.hubs[hub]
+        if count:
+            tr.record.replans += 1
+        tr.replans_now += 1
+        if tr.replans_now > self.policy.max_replans_per_step:  # router and hub disagree: stop
+            self._finish(tr, "failed", f"{why}; replanning at hub {h.id} did not converge", now)
+            return
+        journey = self._route(tr.record, Place(h.edge, h.pos_m), tr.spec.destination, tr.prefs)
+        if not journey.ok:
+            self._finish(tr, "failed", f"{why}; no journey on from hub {h.id}", now)
+            return
+        self._adopt(tr, journey.legs)
+        self._next_leg(tr, now, wait_s=wait_s)

@@ -21,7 +21,6 @@ from __future__ import annotations
 import argparse
 import csv
 import dataclasses
-import json
 import tempfile
 import time
 from pathlib import Path
@@ -97,12 +96,12 @@ def turning_round(scenario, records) -> tuple[int, int]:
     net = Network(scenario.net_file, scenario.params)
     ends = {e: (net.from_node[i], net.to_node[i]) for e, i in net.edge_index.items()}
     rides = turns = 0
-    for row in records:
-        for leg in json.loads(row["planned_legs"]):
-            if leg["mode"] == "walk":
+    for record in records:
+        for leg in record.planned_legs:
+            if not leg.mode.is_vehicle:
                 continue
             rides += 1
-            edges = leg["edges"]
+            edges = leg.edges
             pairs = [edges[:2], edges[-2:]] if len(edges) > 1 else []
             turns += any(ends[a][::-1] == ends[b] for a, b in pairs)
     return rides, turns

@@ -9,6 +9,8 @@ from __future__ import annotations
 
 import contextlib
 import csv
+import dataclasses
+import enum
 import functools
 import itertools
 import json
@@ -65,20 +67,76 @@ class TripRecord:
     replans: int = 0
     teleported: bool = False
 
-    def row(self, status: str, reason: str, end_s: float) -> dict:
-        done = status == "completed"
+    def final(self, status: TripStatus, reason: str, end_s: float) -> FinalRecord:
+        """The traveller's one final record, as ``trips.csv`` has it."""
+        status = TripStatus(status)
+        done = status is TripStatus.COMPLETED
+        return FinalRecord(
+            self.traveller, self.profile, self.spawn_s, self.origin_edge, self.destination_edge,
+            status, reason, end_s, _num(self.planned_cost), _num(self.planned_travel_time_s),
+            tuple(self.planned), _num(end_s - self.spawn_s) if done else None,
+            tuple(dataclasses.replace(leg) for leg in self.realised), self.replans,
+            self.teleported)
+
+
+class TripStatus(str, enum.Enum):
+    """How a traveller's trip ended."""
+
+    COMPLETED = "completed"
+    FAILED = "failed"
+    TELEPORTED = "teleported"  #: completed, but SUMO teleported the rider's vehicle
+
+    def __str__(self) -> str:
+        return self.value
+
+
+@dataclass(frozen=True)
+class FinalRecord:
+    """A traveller's one final record: a row of ``trips.csv`` (times in seconds, rounded to
+    the millisecond as written; None where the file has an empty cell)."""
+
+    traveller: str
+    profile: str
+    spawn_s: float
+    origin_edge: str
+    destination_edge: str
+    status: TripStatus
+    reason: str
+    end_s: float
+    planned_cost: float | None
+    planned_travel_time_s: float | None
+    planned_legs: tuple[Leg, ...]
+    realised_travel_time_s: float | None
+    realised_legs: tuple[RealisedLeg, ...]
+    replans: int
+    teleported: bool
+
+    @property
+    def completed(self) -> bool:
+        return self.status is TripStatus.COMPLETED
+
+    @property
+    def planned_modes(self) -> tuple[str, ...]:
+        return tuple(leg.mode.value for leg in self.planned_legs)
+
+    @property
+    def realised_modes(self) -> tuple[str, ...]:
+        return tuple(leg.mode.value for leg in self.realised_legs)
+
+    def row(self) -> dict:
+        """The record as a row of ``trips.csv`` (:data:`TRIP_COLUMNS`)."""
         return {
             "traveller": self.traveller, "profile": self.profile, "spawn_s": self.spawn_s,
             "origin_edge": self.origin_edge, "destination_edge": self.destination_edge,
-            "status": status, "reason": reason, "end_s": end_s,
-            "planned_cost": _r(self.planned_cost),
-            "planned_travel_time_s": _r(self.planned_travel_time_s),
-            "planned_modes": " ".join(leg.mode.value for leg in self.planned),
-            "realised_travel_time_s": _r(end_s - self.spawn_s) if done else "",
-            "realised_modes": " ".join(leg.mode.value for leg in self.realised),
+            "status": self.status.value, "reason": self.reason, "end_s": self.end_s,
+            "planned_cost": _cell(self.planned_cost),
+            "planned_travel_time_s": _cell(self.planned_travel_time_s),
+            "planned_modes": " ".join(self.planned_modes),
+            "realised_travel_time_s": _cell(self.realised_travel_time_s),
+            "realised_modes": " ".join(self.realised_modes),
             "replans": self.replans, "teleported": int(self.teleported),
-            "planned_legs": "[" + ", ".join(map(_leg_json, self.planned)) + "]",
-            "realised_legs": json.dumps([leg.as_dict() for leg in self.realised]),
+            "planned_legs": "[" + ", ".join(map(_leg_json, self.planned_legs)) + "]",
+            "realised_legs": json.dumps([leg.as_dict() for leg in self.realised_legs]),
         }
 
 
@@ -88,8 +146,13 @@ def _leg_json(leg: Leg) -> str:
     return json.dumps(leg.as_dict())
 
 
-def _r(x: float):
-    return "" if x != x else round(float(x), 3)
+def _num(x: float) -> float | None:
+    """A time or cost as the ledger keeps it: rounded to the millisecond; None for NaN."""
+    return None if x != x else round(float(x), 3)
+
+
+def _cell(x: float | None):
+    return "" if x is None else x
 
 
 class Ledger:
@@ -121,7 +184,7 @@ class Ledger:
         self._series_fh = (self.folder / "hub_series.csv").open("w", newline="")
         self._series = csv.writer(self._series_fh)
         self.rows_written = {"trips.csv": 0, "hub_series.csv": 0}
-        self.final: dict[str, dict] = {}
+        self.final: dict[str, FinalRecord] = {}
         self.failure: OutputError | None = None  # the first failed write
         self._failed: set[str] = set()
         self.closed = False
@@ -157,8 +220,9 @@ class Ledger:
         """The one final record of a traveller (kept, and written unless a write failed)."""
         if record.traveller in self.final:
             raise RuntimeError(f"traveller {record.traveller} already has a final record")
-        row = record.row(status, reason, end_s)
-        self.final[record.traveller] = row
+        final = record.final(TripStatus(status), reason, end_s)
+        self.final[record.traveller] = final
+        row = final.row()
         self._write("trips.csv", self._trips_fh, lambda: self._trips.writerow(row), 1)
 
     def hub_rows(self, rows) -> None:
@@ -220,36 +284,37 @@ def mode_combination(modes) -> str:
     return "walk only" if not vehicles else " + ".join(["walk", *vehicles])
 
 
-def summarise(final: dict[str, dict], counters: dict, timing: dict) -> dict:
+def summarise(final: dict[str, FinalRecord], counters: dict, timing: dict) -> dict:
     """The run summary from the final trip records and the hub counters.
 
     Travellers by vehicle mode and by mode combination count completed travellers by the modes
-    they really used; energy counts every realised ride, completed or not."""
+    they really used; energy counts every realised ride, completed or not (each leg's energy
+    as the ledger writes it)."""
     rows = list(final.values())
-    done = [r for r in rows if r["status"] == "completed"]
-    planned = [float(r["planned_travel_time_s"]) for r in done if r["planned_travel_time_s"] != ""]
-    realised = [float(r["realised_travel_time_s"]) for r in done]
+    done = [r for r in rows if r.completed]
+    planned = [r.planned_travel_time_s for r in done if r.planned_travel_time_s is not None]
+    realised = [r.realised_travel_time_s for r in done]
     by_mode = Counter()
     combos = Counter()
     energy = Counter()
     for r in rows:
-        for leg in json.loads(r["realised_legs"]):
-            if leg["mode"] != "walk":
-                energy[leg["mode"]] += leg["energy_wh"]
+        for leg in r.realised_legs:
+            if leg.mode is not Mode.WALK:
+                energy[leg.mode.value] += round(leg.energy_wh, 4)
     for r in done:
-        used = set(r["realised_modes"].split())
+        used = set(r.realised_modes)
         combos[mode_combination(used)] += 1
         for m in VEHICLE_MODES:
             by_mode[m.value] += m.value in used
-    reasons = Counter(r["reason"] for r in rows if r["status"] == "failed")
+    reasons = Counter(r.reason for r in rows if r.status is TripStatus.FAILED)
     med = lambda xs: round(statistics.median(xs), 3) if xs else None  # noqa: E731
     mean = lambda xs: round(statistics.fmean(xs), 3) if xs else None  # noqa: E731
     share = lambda n: round(n / len(done), 4) if done else None  # noqa: E731
     return {
         "travellers": len(rows),
         "completed": len(done),
-        "failed": sum(r["status"] == "failed" for r in rows),
-        "teleported": sum(r["status"] == "teleported" for r in rows),
+        "failed": sum(r.status is TripStatus.FAILED for r in rows),
+        "teleported": sum(r.status is TripStatus.TELEPORTED for r in rows),
         "completion_rate": round(len(done) / len(rows), 4) if rows else None,
         "failed_by_reason": dict(sorted(reasons.items())),
         "planned_travel_time_s": {"median": med(planned), "mean": mean(planned)},
@@ -258,8 +323,8 @@ def summarise(final: dict[str, dict], counters: dict, timing: dict) -> dict:
                                        for m, n in by_mode.items()},
         "mode_combinations": {c: {"travellers": n, "share": share(n)}
                               for c, n in sorted(combos.items(), key=lambda kv: -kv[1])},
-        "replans": sum(int(r["replans"]) for r in rows),
-        "teleported_trips": sum(int(r["teleported"]) for r in rows),
+        "replans": sum(r.replans for r in rows),
+        "teleported_trips": sum(int(r.teleported) for r in rows),
         "energy_used_wh": {m.value: round(energy[m.value], 2) for m in VEHICLE_MODES},
         **counters,
         **timing,

@@ -2,7 +2,7 @@
 close the ledger whatever ends the run.
 
     result = run(load_scenario("scenario.yaml"))      # a RunResult
-    result.summary["completion_rate"], result.records[0]["status"]
+    result.summary["completion_rate"], result.records[0].status   # a TripStatus
 
 Before SUMO starts: the network, layout, demand and SUMO's options (``sumo --save-
 configuration`` parses them without loading the net) are validated, the output folder is
@@ -34,7 +34,7 @@ from .errors import (
     SimulationError,
 )
 from .hubs import load_layout
-from .ledger import Ledger, summarise
+from .ledger import FinalRecord, Ledger, summarise
 from .loop import EhubPlugin
 from .network import Network
 from .scenario import Scenario, time_value
@@ -45,11 +45,12 @@ EXIT_CODES = {"completed": 0, "SIGINT": 130, "SIGTERM": 143}
 
 @dataclass
 class RunResult:
-    """What a run leaves: its summary, every traveller's final record (the rows of
-    ``trips.csv``, kept in memory even where a write failed) and the output folder."""
+    """What a run leaves: its summary, every traveller's final record (a
+    :class:`~ehubsim.ledger.FinalRecord` per row of ``trips.csv``, kept in memory even where a
+    write failed) and the output folder."""
 
     summary: dict
-    records: list[dict]
+    records: list[FinalRecord]
     output: Path
 
     @property

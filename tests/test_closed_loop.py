@@ -378,7 +378,7 @@ def test_bad_scenarios_fail_before_sumo_starts(tmp_path, what, change, field):
 def test_a_trip_row_that_cannot_be_walked_is_left_out_and_reported(tmp_path):
     trips = [("ok", 1, "x00", "x33", 1, 1), ("bad", 2, "x00", "nowhere", 1, 1)]
     res = run(scenario(tmp_path / "lax", trips=trips))
-    assert [r["traveller"] for r in res.records] == ["ok"]
+    assert [r.traveller for r in res.records] == ["ok"]
     assert res.summary["invalid_od"] == {"count": 1,
                                          "first": [["bad", "unknown to edge 'nowhere'"]]}
 

@@ -175,7 +175,7 @@ def test_every_router_runs_the_closed_loop_through_a_full_dock_and_a_stock_out(t
     assert s["outcome"] == "completed" and s["completed"] == 3
     assert s["full_dock_events"] == 1 and s["stockouts"] == 1
     # r3 walks to A, finds it empty, and walks on from there
-    assert {r["traveller"]: r["realised_modes"] for r in res.records}["r3"] == "walk walk"
+    assert {r.traveller: r.realised_modes for r in res.records}["r3"] == ("walk", "walk")
 
 
 def test_a_default_scenario_run_is_a_subprocess_that_prints_its_outcome(tmp_path):

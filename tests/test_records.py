@@ -1,0 +1,39 @@
+"""Results as types: each traveller's final record is a FinalRecord with a TripStatus, the one
+written to trips.csv, and the summary is computed from the records, not re-read from the file."""
+
+from __future__ import annotations
+
+import csv
+import json
+import statistics
+
+from ehubsim.journey import Leg
+from ehubsim.ledger import FinalRecord, TripStatus
+from ehubsim.runner import run
+
+from .test_closed_loop import scenario
+
+
+def test_records_are_typed_and_are_what_trips_csv_holds(tmp_path):
+    res = run(scenario(tmp_path))
+    with (res.output / "trips.csv").open(newline="") as fh:
+        rows = {r["traveller"]: r for r in csv.DictReader(fh)}
+    assert len(res.records) == len(rows) == res.summary["travellers"] > 0
+    for rec in res.records:
+        assert isinstance(rec, FinalRecord) and isinstance(rec.status, TripStatus)
+        assert all(isinstance(leg, Leg) for leg in rec.planned_legs)
+        written = rows[rec.traveller]
+        assert {k: str(v) for k, v in rec.row().items()} == written
+        assert " ".join(rec.realised_modes) == written["realised_modes"]
+    done = [r for r in rows.values() if r["status"] == "completed"]
+    s = res.summary  # the same figures, by hand from the file
+    assert s["completed"] == len(done) == sum(r.completed for r in res.records)
+    assert s["realised_travel_time_s"]["median"] == round(statistics.median(
+        float(r["realised_travel_time_s"]) for r in done), 3)
+    energy = sum(leg["energy_wh"] for r in rows.values() for leg in json.loads(r["realised_legs"])
+                 if leg["mode"] == "ebike")
+    assert s["energy_used_wh"]["ebike"] == round(energy, 2)
+
+
+def test_a_status_is_its_word():
+    assert str(TripStatus.COMPLETED) == "completed" == TripStatus("completed")

@@ -74,9 +74,9 @@ def compare(net, od, sizes, prefs) -> None:
                          net.params)
         exact = make_router(net, state)
         routers = {"exact": exact, "milp": MilpRouter(net, state),
-                   "milp-reduced": ReducedMilpRouter(net, state, tables=exact),
-                   "paper-reduced": ReducedPaperRouter(net, state, tables=exact),
-                   "paper": PaperRouter(net, state, tables=exact)}
+                   "milp-reduced": ReducedMilpRouter(net, state, tables=exact.tables),
+                   "paper-reduced": ReducedPaperRouter(net, state, tables=exact.tables),
+                   "paper": PaperRouter(net, state, tables=exact.tables)}
         ms = {n: [] for n in routers}
         cost = {n: [] for n in routers}
         for o, d in od:

@@ -42,7 +42,7 @@ def cross_check(net, hubs, state, exact, o, d, prefs, oracle=None):
         oracle.recompute(want, prefs, {h.id: h for h in hubs})
     heuristics = []
     for cls in (ReducedPaperRouter, ReducedMilpRouter, PaperRouter):
-        j = cls(net, state, tables=exact).route(o, d, prefs)
+        j = cls(net, state, tables=exact.tables).route(o, d, prefs)
         assert not j.exact
         if j.ok:
             assert j.cost >= want.cost * (1 - REL) - ABS, (cls.name, j.cost, want.cost)

@@ -241,20 +241,23 @@ def test_random_instances_under_random_live_speeds_match_brute_force(grid_net, g
 
 
 def test_tables_grown_in_the_worker_equal_the_ones_grown_here(grid_net, monkeypatch):
+    import threading
+
     import ehubsim.routing.tables as exact
 
-    calls = []
+    calls = []  # searches made in the loop's thread, not the prefetch thread's
     real = exact.shortest_rows
-    monkeypatch.setattr(exact, "shortest_rows",
-                        lambda *a, **k: calls.append(1) or real(*a, **k))
+    monkeypatch.setattr(exact, "shortest_rows", lambda *a, **k: (
+        threading.current_thread() is threading.main_thread() and calls.append(1))
+        or real(*a, **k))
     rng = np.random.default_rng(3)
     layout = random_layout(grid_net, rng, 6)
     for n, hub in enumerate(layout):
         hub["modes"]["ecar"] = {"vehicles": 1, "docks": 2, "soc": 0.9} if n % 2 else \
             {"vehicles": 0, "docks": 2}
         hub["modes"].setdefault("escooter", {"vehicles": 1, "docks": 2, "soc": 0.8})
-    _, _, here = build(grid_net, layout)
-    _, _, there = build(grid_net, layout)
+    here_r, there_r = build(grid_net, layout)[2], build(grid_net, layout)[2]
+    here, there = here_r.tables, there_r.tables  # the exact router's tables
     slow = grid_net.measured_speeds({e: float(rng.uniform(1, 12)) for e in grid_net.edge_ids})
     other = grid_net.measured_speeds({e: 3.0 for e in grid_net.edge_ids})
     try:
@@ -273,9 +276,10 @@ def test_tables_grown_in_the_worker_equal_the_ones_grown_here(grid_net, monkeypa
                 assert np.array_equal(theirs.T, mine.T) and theirs.loops == mine.loops
                 assert np.array_equal(theirs.tpred, mine.tpred)
             o, d = Place("x00", 10.0), Place("-y43", 20.0)
-            assert there.route(o, d, Preferences()).legs == here.route(o, d, Preferences()).legs
+            assert there_r.route(o, d, Preferences()).legs == \
+                here_r.route(o, d, Preferences()).legs
     finally:
-        there.close()
+        there_r.close()
         grid_net.reset_speeds()
 
 

@@ -62,3 +62,20 @@ def invalid_query(net: Network, origin: Place, destination: Place, algorithm: st
         if why:
             return Journey(Status.INVALID, algorithm=algorithm, exact=exact, reason=why)
     return None
+
+
+def found(net: Network, legs, cost: float, name: str, exact: bool, t0: float, *,
+          reason: str = "") -> Journey:
+    """The journey a router found: its legs, its cost, its travel time (the legs' and the mode
+    changes' between them, docking and unlocking) and the time since ``t0`` (perf_counter);
+    every router ends a successful query here."""
+    import itertools
+    import time
+
+    from ._legs import change_time_s
+
+    legs = tuple(legs)
+    travel = sum(leg.time_s for leg in legs) + sum(
+        change_time_s(net, a.mode, b.mode) for a, b in itertools.pairwise(legs))
+    return Journey(Status.OK, legs, cost, travel, name, exact,
+                   (time.perf_counter() - t0) * 1e3, reason=reason)

@@ -27,11 +27,12 @@ import time
 import numpy as np
 
 from ..hubs import HubState
-from ..journey import Journey, Leg, Place, Status
+from ..journey import Journey, Place, Status
 from ..modes import VEHICLE_MODES, Mode
 from ..network import Network
 from ..preferences import Preferences
 from ._legs import change_time_s
+from .base import found as found_journey
 from .base import invalid_query
 from .layered import FullGraphs, LayerGraph
 from .tables import HubTables, TablesOnDemand
@@ -203,8 +204,5 @@ class PaperRouter(TablesOnDemand):
                 current = (gi, [])
                 legs.append((graphs[gi][1], current[1]))
             current[1].append(arc)
-        out: list[Leg] = self.graphs.legs(legs, origin, destination)
-        travel = sum(leg.time_s for leg in out) + sum(
-            change_time_s(net, x.mode, y.mode) for x, y in itertools.pairwise(out))
-        return Journey(Status.OK, tuple(out), cost, travel, self.name, False,
-                       (time.perf_counter() - t0) * 1e3, reason="heuristic: may miss the optimum")
+        return found_journey(net, self.graphs.legs(legs, origin, destination), cost, self.name,
+                             False, t0, reason="heuristic: may miss the optimum")

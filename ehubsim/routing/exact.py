@@ -30,15 +30,16 @@ from ..journey import Journey, Leg, Place, Status
 from ..modes import VEHICLE_MODES, Mode
 from ..preferences import Preferences
 from ._legs import change_time_s
-from .base import invalid_query
+from .base import found, invalid_query
 from .tables import HubTables
 
 INF = math.inf
 _EPS = 1e-9
 
 
-class ExactRouter(HubTables):
-    """Exact multi-modal router over a hub layout: the query over the :class:`HubTables`.
+class ExactRouter:
+    """Exact multi-modal router over a hub layout: the query over the :class:`HubTables` it
+    holds (``tables``; the study's heuristics may share them).
 
     Parameters
     ----------
@@ -48,28 +49,39 @@ class ExactRouter(HubTables):
 
     name = "exact"
     exact = True
-    lazy_range = True  # a ride's range is checked when a journey would use it
 
     def __init__(self, network, state):
-        super().__init__(network, state)
+        self.net, self.state = network, state
+        # a ride's range is checked when a journey would use it
+        self.tables = HubTables(network, state, lazy_range=True)
         self._changes: dict[tuple[Mode, ...], np.ndarray] = {}
+
+    def nearest_dock(self, mode: Mode, hub: int, soc: float) -> Leg | None:
+        return self.tables.nearest_dock(mode, hub, soc)
+
+    def prefetch_speeds(self, measured: np.ndarray) -> None:
+        self.tables.prefetch_speeds(measured)
+
+    def close(self) -> None:
+        self.tables.close()
 
     def route(self, origin: Place, destination: Place, prefs: Preferences) -> Journey:
         """The optimal journey from ``origin`` to ``destination`` for ``prefs``.
 
         A place off the walking network, or beyond its edge, gives ``Status.INVALID``."""
         t_start = time.perf_counter()
+        t = self.tables
         bad = invalid_query(self.net, origin, destination, self.name, self.exact)
         if bad is not None:
             return bad
-        self.refresh()
+        t.refresh()
         net = self.net
         eo, ed = net.edge_index[origin.edge], net.edge_index[destination.edge]
-        wo, wd = self.place_walk(eo, origin.pos_m), self.place_walk(ed, destination.pos_m)
+        wo, wd = t.place_walk(eo, origin.pos_m), t.place_walk(ed, destination.pos_m)
         aw = prefs.factor(Mode.WALK)
-        ws = self.walk_speed
-        k = self.k
-        modes = [m for m in VEHICLE_MODES if m in self.ride and prefs.allows(m)]
+        ws = t.walk_speed
+        k = t.k
+        modes = [m for m in VEHICLE_MODES if m in t.ride and prefs.allows(m)]
         tmax = prefs.max_transitions
 
         via_hub = wo + wd
@@ -84,8 +96,8 @@ class ExactRouter(HubTables):
             if change is None:  # the change times of these modes (the net's, fixed)
                 change = self._changes[every] = np.array(
                     [[change_time_s(net, a, b) for b in every] for a in every])
-            args = (aw * wo / ws, aw * wd / ws, tuple(self.ride[m].R for m in modes),
-                    self._W_s, np.stack([self.state.best_soc[m] >= 0 for m in modes]),
+            args = (aw * wo / ws, aw * wd / ws, tuple(t.ride[m].R for m in modes),
+                    t._W_s, np.stack([self.state.best_soc[m] >= 0 for m in modes]),
                     np.stack([self.state.free_docks[m] > 0 for m in modes]),
                     np.array([prefs.factor(m) for m in modes]), aw, change, tmax, best, *par)
             while True:  # rides still at their range's lower bound are checked, then re-solved
@@ -93,9 +105,9 @@ class ExactRouter(HubTables):
                 if layer < 0:
                     break
                 steps = self._steps(layer, hub, mode, par, every)
-                if not any(self._resolve(self.ride[m2], h1, h2)
+                if not any(t._resolve(t.ride[m2], h1, h2)
                            for (h1, _), (h2, m2) in itertools.pairwise(steps)
-                           if m2 is not Mode.WALK and self.ride[m2].pending[h1, h2]):
+                           if m2 is not Mode.WALK and t.ride[m2].pending[h1, h2]):
                     best = cost
                     final = (cost, steps)
                     break
@@ -103,7 +115,7 @@ class ExactRouter(HubTables):
         walk_only = None
         if final is None or walk_lb < best:
             limit = best * ws / aw + 1e-6  # best: the best journey, or the via-hub walk bound
-            metres, path = self.direct_walk((eo, origin.pos_m), (ed, destination.pos_m), limit)
+            metres, path = t.direct_walk((eo, origin.pos_m), (ed, destination.pos_m), limit)
             if path is not None and (final is None or aw * metres / ws <= best + _EPS):
                 walk_only = (metres, path)
         solve_ms = (time.perf_counter() - t_start) * 1e3
@@ -111,17 +123,12 @@ class ExactRouter(HubTables):
             metres, path = float(walk_only[0]), walk_only[1]
             leg = Leg(Mode.WALK, tuple(net.edge_ids[e] for e in path), origin.pos_m,
                       destination.pos_m, metres, metres / ws)
-            return Journey(Status.OK, (leg,), aw * leg.time_s, leg.time_s, self.name, True,
-                           (time.perf_counter() - t_start) * 1e3)
+            return found(net, (leg,), aw * leg.time_s, self.name, True, t_start)
         if final is None:
             return Journey(Status.NO_JOURNEY, algorithm=self.name, solve_ms=solve_ms,
                            reason="no walk or hub journey connects origin and destination")
-        legs = self._legs(final[1], origin, destination, eo, ed)
-        cost = final[0]
-        travel = sum(leg.time_s for leg in legs) + sum(
-            change_time_s(net, a.mode, b.mode) for a, b in itertools.pairwise(legs))
-        return Journey(Status.OK, tuple(legs), cost, travel, self.name, True,
-                       (time.perf_counter() - t_start) * 1e3)
+        return found(net, self._legs(final[1], origin, destination, eo, ed), final[0],
+                     self.name, True, t_start)
 
     @staticmethod
     def _steps(layer: int, hub: int, mode: int, par, every) -> list[tuple[int, Mode]]:
@@ -134,9 +141,10 @@ class ExactRouter(HubTables):
         return steps[::-1]
 
     def _legs(self, steps, origin: Place, destination: Place, eo: int, ed: int) -> list[Leg]:
-        legs: list[Leg] = [self.place_leg(steps[0][0], eo, origin.pos_m, toward_hub=True)]
+        t = self.tables
+        legs: list[Leg] = [t.place_leg(steps[0][0], eo, origin.pos_m, toward_hub=True)]
         for (h1, _), (h2, m2) in itertools.pairwise(steps):
-            legs.append(self.hub_leg(h1, h2) if m2 is Mode.WALK else self.ride_leg(m2, h1, h2))
-        legs.append(self.place_leg(steps[-1][0], ed, destination.pos_m, toward_hub=False))
+            legs.append(t.hub_leg(h1, h2) if m2 is Mode.WALK else t.ride_leg(m2, h1, h2))
+        legs.append(t.place_leg(steps[-1][0], ed, destination.pos_m, toward_hub=False))
         return legs
 

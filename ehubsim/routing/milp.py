@@ -38,7 +38,6 @@ MILP), used only as a tighter upper bound when the relaxation's optimum breaks a
 
 from __future__ import annotations
 
-import itertools
 import math
 import time
 from collections.abc import Callable
@@ -48,8 +47,7 @@ from ..journey import Journey, Place, Status
 from ..modes import VEHICLE_MODES
 from ..network import Network
 from ..preferences import Preferences
-from ._legs import change_time_s
-from .base import invalid_query
+from .base import found, invalid_query
 from .layered import FullGraphs, solve_layered
 from .tables import HubTables, TablesOnDemand
 
@@ -107,10 +105,8 @@ class MilpRouter(TablesOnDemand):
             reason = {Status.NO_JOURNEY: "the MILP is infeasible",
                       Status.TIME_LIMIT: "HiGHS stopped at its time limit"}[status]
             return Journey(status, algorithm=self.name, solve_ms=ms, reason=reason)
-        out = self.graphs.legs(legs, origin, destination)
-        travel = sum(leg.time_s for leg in out) + sum(
-            change_time_s(self.net, a.mode, b.mode) for a, b in itertools.pairwise(out))
-        return Journey(Status.OK, tuple(out), cost, travel, self.name, True, ms)
+        return found(self.net, self.graphs.legs(legs, origin, destination), cost, self.name,
+                     True, t0)
 
     def _incumbent(self, origin: Place, destination: Place, prefs: Preferences) -> float:
         self.incumbent_calls += 1

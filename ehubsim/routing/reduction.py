@@ -34,7 +34,7 @@ from ..modes import VEHICLE_MODES, Mode
 from ..network import Network
 from ..preferences import Preferences
 from ._legs import change_time_s
-from .base import invalid_query
+from .base import found, invalid_query
 from .layered import LayerGraph, solve_layered
 from .tables import HubTables
 
@@ -165,10 +165,8 @@ class ReducedGraph:
 def _journey(name, legs, net, prefs, t0) -> Journey:
     cost = sum(prefs.factor(leg.mode) * leg.time_s for leg in legs)
     changes = sum(change_time_s(net, a.mode, b.mode) for a, b in itertools.pairwise(legs))
-    travel = sum(leg.time_s for leg in legs) + changes
-    return Journey(Status.OK, tuple(legs), cost + changes, travel, name, False,
-                   (time.perf_counter() - t0) * 1e3,
-                   reason="heuristic: may miss the optimum")
+    return found(net, legs, cost + changes, name, False, t0,
+                 reason="heuristic: may miss the optimum")
 
 
 class _OnTables:

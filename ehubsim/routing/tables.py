@@ -93,11 +93,12 @@ class HubTables:
     state : live hub state; stock, charge and holds are read from it at every refresh.
     """
 
-    lazy_range = False  #: check ranges only for the rides a journey uses (the exact router)
+    #: lazy_range: check ranges only for the rides a journey uses (the exact router's tables)
 
-    def __init__(self, network: Network, state: HubState):
+    def __init__(self, network: Network, state: HubState, *, lazy_range: bool = False):
         self.net = network
         self.state = state
+        self.lazy_range = lazy_range
         self.k = len(state.hubs)
         self.hub_ids = [h.id for h in state.hubs]
         self.h_edge = np.array([network.edge_index[h.edge] for h in state.hubs], dtype=np.int64)

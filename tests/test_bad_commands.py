@@ -84,7 +84,7 @@ def test_duplicate_station_ids_give_a_layout_that_loads(tmp_path, capsys):
     from ehubsim.hubs import load_layout
     from ehubsim.network import Network
 
-    from .test_gbfs import net_through, stations
+    from .helpers import net_through, stations
 
     net = net_through(stations("v3.0"), tmp_path / "paris.net.xml")
 
@@ -154,7 +154,7 @@ def test_sites_onto_a_folder_is_refused_and_without_o_goes_to_stdout(tmp_path, c
 # --------------------------------------------------------------------------------- report
 def _run_folder(tmp: Path) -> Path:
     """A real run's output folder (the grid scenario)."""
-    from .test_outputs import grid_scenario
+    from .helpers import grid_scenario
 
     sc = grid_scenario(tmp)
     assert main(["run", str(sc), "--no-progress"]) == 0
@@ -192,7 +192,7 @@ def test_report_on_damaged_tables_is_a_typed_error(tmp_path, capsys):
 
 # ------------------------------------------------------------------------------- policies
 def test_a_feed_clock_past_the_year_9999_is_refused_before_sumo(tmp_path):
-    from .test_outputs import grid_scenario
+    from .helpers import grid_scenario
 
     sc = grid_scenario(tmp_path, policies={"gbfs_interval_s": 60,
                                            "gbfs_start": "9999-12-31T23:59:00Z"})
@@ -203,7 +203,7 @@ def test_a_feed_clock_past_the_year_9999_is_refused_before_sumo(tmp_path):
 
 # ---------------------------------------------------------------------------------- study
 def _study(tmp: Path, **over) -> Path:
-    from .test_study import closed_doc, write_study
+    from .helpers import closed_doc, write_study
 
     doc = closed_doc(**over)
     doc["seeds"] = [3]
@@ -252,7 +252,7 @@ def test_demand_scale_over_a_trips_file_is_refused_before_any_worker(tmp_path, c
     ({}, ["--scheduler", "ftp://example.org:21"], ["--scheduler", "ftp://"]),
 ])
 def test_study_names_metrics_and_scheduler_are_checked(tmp_path, capsys, over, args, words):
-    from .test_study import static_doc, write_study
+    from .helpers import static_doc, write_study
 
     doc = {k: v for k, v in {**static_doc(tmp_path), **over}.items() if v is not None}
     if "metrics" in over:
@@ -264,7 +264,7 @@ def test_study_names_metrics_and_scheduler_are_checked(tmp_path, capsys, over, a
 
 
 def test_a_study_refuses_another_studys_folder_unless_fresh(tmp_path, capsys):
-    from .test_study import static_doc, write_study
+    from .helpers import static_doc, write_study
 
     first = write_study(tmp_path, static_doc(tmp_path, seeds=1), "first.yaml")
     second = write_study(tmp_path, static_doc(tmp_path, seeds=1), "second.yaml")
@@ -281,7 +281,7 @@ def test_a_study_refuses_another_studys_folder_unless_fresh(tmp_path, capsys):
 
 
 def test_a_study_refuses_to_write_its_tables_over_an_input(tmp_path, capsys):
-    from .test_study import static_doc, write_study
+    from .helpers import static_doc, write_study
 
     doc = static_doc(tmp_path, seeds=1, output=".")
     od = tmp_path / "od.csv"
@@ -298,7 +298,7 @@ def test_a_study_refuses_to_write_its_tables_over_an_input(tmp_path, capsys):
 def test_a_damaged_cell_result_is_computed_again_with_one_warning(tmp_path, caplog):
     from ehubsim.study import load_study, run_study
 
-    from .test_study import static_doc, write_study
+    from .helpers import static_doc, write_study
 
     path = write_study(tmp_path, static_doc(tmp_path, seeds=1))
     first = run_study(load_study(path), serial=True)
@@ -321,7 +321,7 @@ def test_ctrl_c_in_a_study_on_dask_prints_one_line_and_the_rerun_resumes(tmp_pat
     import sys
     import time
 
-    from .test_study import closed_doc, write_study
+    from .helpers import closed_doc, write_study
 
     doc = closed_doc()
     doc["seeds"] = list(range(24))

@@ -113,7 +113,7 @@ def test_an_internal_error_is_one_line_and_exit_1(tmp_path, monkeypatch, capsys)
     from ehubsim.loop import EhubPlugin
     from ehubsim.scenario import load_scenario
 
-    from .test_closed_loop import scenario
+    from .helpers import scenario
 
     path = scenario(tmp_path).path
     monkeypatch.setattr(EhubPlugin, "_series", lambda *a, **k: 1 / 0)

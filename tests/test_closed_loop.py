@@ -25,10 +25,20 @@ from ehubsim.runner import run
 from ehubsim.scenario import load_scenario
 
 from .conftest import ROOT
+from .helpers import (
+    BIKES_ONLY,
+    HUB_A,
+    HUB_B,
+    HUB_C,
+    SCEN,
+    TWO_RIDERS,
+    checked,
+    dublin_scenario,
+    ledger,
+    scenario,
+)
 
-SCEN = ROOT / "tests" / "scenarios"
 EXPECTED = SCEN / "expected"
-BIKES_ONLY = {"name": "biker", "share": 1.0, "ban": ["ecar", "escooter"]}
 _P = Policies()  # the defaults the tests' timings are stated in
 DISMOUNT_S, EXIT_WAIT_S, HUB_DEPARTURE_GAP_S = _P.dismount_s, _P.exit_wait_s, _P.hub_departure_gap_s
 LANE_END_CHECK_S, LANE_END_WAIT_S, LANE_HELD_S = (_P.lane_end_check_s, _P.lane_end_wait_s,
@@ -36,32 +46,8 @@ LANE_END_CHECK_S, LANE_END_WAIT_S, LANE_HELD_S = (_P.lane_end_check_s, _P.lane_e
 SPEED_LAG_S = _P.speed_lag_s
 
 
-def scenario(tmp_path, *, hubs=None, trips=None, **over):
-    """A grid scenario in tmp_path; ``hubs`` and ``trips`` replace the shipped ones."""
-    tmp_path.mkdir(parents=True, exist_ok=True)
-    doc = yaml.safe_load((SCEN / "grid.yaml").read_text())
-    doc["sumo"]["config"] = str(SCEN / "grid.sumocfg")
-    doc["hubs"] = str(ROOT / "tests" / "data" / "grid_hubs.yaml")
-    doc["demand"]["trips"] = str(SCEN / "grid_trips.csv")
-    doc["output"] = str(tmp_path / "out")
-    if hubs is not None:
-        (tmp_path / "hubs.yaml").write_text(yaml.safe_dump({"hubs": hubs}))
-        doc["hubs"] = str(tmp_path / "hubs.yaml")
-    if trips is not None:
-        with (tmp_path / "trips.csv").open("w", newline="") as fh:
-            w = csv.writer(fh)
-            w.writerow(["id", "depart_s", "from_edge", "to_edge", "from_pos", "to_pos"])
-            w.writerows(trips)
-        doc["demand"]["trips"] = str(tmp_path / "trips.csv")
-    for key, value in over.items():
-        doc[key] = value
-    path = tmp_path / "scenario.yaml"
-    path.write_text(yaml.safe_dump(doc))
-    return load_scenario(path)
 
 
-def checked(plugin, conn):
-    plugin.check_invariants()
 
 
 def stop_car(conn, edge: str, pos: float, duration_s: float) -> None:
@@ -72,9 +58,6 @@ def stop_car(conn, edge: str, pos: float, duration_s: float) -> None:
     conn.vehicle.setStop("blocker", edge, pos=pos, laneIndex=1, duration=duration_s)
 
 
-def ledger(sc):
-    with (sc.output / "trips.csv").open(newline="") as fh:
-        return {r["traveller"]: r for r in csv.DictReader(fh)}
 
 
 def expected_ids(sc):
@@ -159,11 +142,6 @@ def test_holds_prevent_the_stock_out(tmp_path):
     assert summary["completed"] == 4
 
 
-HUB_A = {"id": "A", "edge": "x00", "pos": 60,
-         "modes": {"ebike": {"vehicles": 2, "docks": 2, "soc": [0.9, 0.9]}}}
-HUB_B = {"id": "B", "edge": "x30", "pos": 100, "modes": {"ebike": {"vehicles": 0, "docks": 1}}}
-HUB_C = {"id": "C", "edge": "x31", "pos": 100, "modes": {"ebike": {"vehicles": 0, "docks": 3}}}
-TWO_RIDERS = [("r1", 1, "x00", "x30", 55, 120), ("r2", 2, "x00", "x30", 56, 120)]
 
 
 def test_a_rider_at_a_full_dock_goes_on_to_the_nearest_free_one(tmp_path):
@@ -397,18 +375,6 @@ class _NoSumo:
         raise AssertionError("SUMO started before the input was validated")
 
 
-def dublin_scenario(tmp_path, end_s: float):
-    """The Dublin scenario with 5 minutes of demand (2,400/h) through the 100 hubs."""
-    doc = yaml.safe_load((ROOT / "sumo_scenarios/dublin_cc/scenario.yaml").read_text())
-    base = ROOT / "sumo_scenarios" / "dublin_cc"
-    doc["sumo"] = {"config": str(base / "dcc.sumocfg"), "end_s": end_s}
-    doc["hubs"] = str(ROOT / "hub_layouts" / "dublin_bikes_100.yaml")
-    doc["demand"] = {"od": str(base / "od_pairs.csv"),
-                     "rates": [{"begin_s": 0, "end_s": 300, "per_hour": 2400}]}
-    doc["output"] = str(tmp_path / "dublin")
-    path = tmp_path / "dublin.yaml"
-    path.write_text(yaml.safe_dump(doc))
-    return load_scenario(path)
 
 
 def test_dublin_short_run_keeps_the_invariants(tmp_path):

@@ -19,7 +19,7 @@ from ehubsim.errors import OutputError, RunInterrupted
 from ehubsim.runner import run
 
 from .conftest import ROOT
-from .test_closed_loop import BIKES_ONLY, HUB_A, HUB_B, HUB_C, SCEN, scenario
+from .helpers import BIKES_ONLY, HUB_A, HUB_B, HUB_C, SCEN, scenario
 
 GRID_OD = ROOT / "tests" / "data" / "grid_od.csv"
 
@@ -195,7 +195,7 @@ def test_a_decision_point_the_plugin_misses_ends_in_one_failed_record(tmp_path, 
     from ehubsim.loop import EhubPlugin, Phase
     from ehubsim.sumo_bridge import WAIT_S
 
-    from .test_closed_loop import TWO_RIDERS
+    from .helpers import TWO_RIDERS
 
     later = EhubPlugin._later
 

@@ -3,10 +3,7 @@ stations, a feed built from the Dublin Bikes list onto Dublin, and bad feeds."""
 
 from __future__ import annotations
 
-import csv
-import itertools
 import json
-import math
 import shutil
 
 import pytest
@@ -17,44 +14,9 @@ from ehubsim.errors import GBFSError
 from ehubsim.gbfs import import_feed
 from ehubsim.hubs import load_layout
 from ehubsim.modes import Mode
-from ehubsim.network import Network
-from ehubsim.osm_edges import build_net
 
 from .conftest import ROOT
-
-FEEDS = ROOT / "tests" / "data" / "gbfs"
-COLS = ["u", "v", "key", "osmid", "oneway", "lanes", "name", "highway", "maxspeed", "reversed",
-        "length", "ref", "geometry", "access"]
-
-
-def net_through(points, path):
-    """A street network with a 60 m east-west street centred on each point, the streets joined
-    in a chain (both directions, sidewalks, all modes), built like the Dublin net: an
-    osmnx-style edge list through netconvert. Each point lies mid-edge, as a station on a
-    street does."""
-    pts = sorted(set(points))
-    nodes = []
-    for lon, lat in pts:
-        d = 30.0 / (111_320.0 * math.cos(math.radians(lat)))
-        nodes += [(lon - d, lat), (lon + d, lat)]
-    rows = []
-    for n, (a, b) in enumerate(itertools.pairwise(nodes)):
-        for u, v, p, q in ((n, n + 1, a, b), (n + 1, n, b, a)):
-            rows.append({"u": u, "v": v, "key": 0, "osmid": 0, "oneway": "False", "lanes": "",
-                         "name": "", "highway": "residential", "maxspeed": "", "reversed": "",
-                         "length": "", "ref": "", "access": "",
-                         "geometry": f"LINESTRING ({p[0]} {p[1]}, {q[0]} {q[1]})"})
-    edges = path.with_suffix(".csv")
-    with edges.open("w", newline="") as fh:
-        w = csv.DictWriter(fh, COLS)
-        w.writeheader()
-        w.writerows(rows)
-    return Network(build_net(edges, path))
-
-
-def stations(version):
-    doc = json.loads((FEEDS / version / "station_information.json").read_text())
-    return [(s["lon"], s["lat"]) for s in doc["data"]["stations"]]
+from .helpers import FEEDS, net_through, stations
 
 
 @pytest.fixture(scope="module")
@@ -193,7 +155,7 @@ def _validate(doc, name):
 def test_the_closed_loop_writes_a_valid_gbfs_3_feed_that_imports_back(tmp_path, grid_net):
     from ehubsim.runner import run
 
-    from .test_closed_loop import scenario
+    from .helpers import scenario
 
     sc = scenario(tmp_path, policies={"reservation": "none", "gbfs_interval_s": 60,
                                       "gbfs_start": "2026-12-15T08:00:00Z"})

@@ -15,41 +15,15 @@ from ehubsim.modes import Mode
 from ehubsim.preferences import Preferences
 from ehubsim.routing import (
     MilpRouter,
-    PaperRouter,
-    ReducedMilpRouter,
-    ReducedPaperRouter,
     make_router,
 )
 
 from .conftest import ROOT, build
-from .test_properties import instances
-from .test_router import DEST, ORIG, random_layout, range_layout
+from .helpers import ABS, DEST, ORIG, REL, cross_check, instances, random_layout, range_layout
 
-REL = 1e-6
-ABS = 1e-6  #: seconds; costs near 0 (origin at a hub) compare absolutely
 SOCS = [0.9, 0.07, 0.075, 0.081, 0.09, 0.1, 0.2, 0.5, 0.06, 0.3]
 
 
-def cross_check(net, hubs, state, exact, o, d, prefs, oracle=None):
-    milp = MilpRouter(net, state)
-    want = milp.route(o, d, prefs)
-    got = exact.route(o, d, prefs)
-    assert got.status is want.status
-    if not want.ok:
-        return want, []
-    assert math.isclose(got.cost, want.cost, rel_tol=REL, abs_tol=ABS), (got.cost, want.cost)
-    if oracle is not None:
-        oracle.recompute(want, prefs, {h.id: h for h in hubs})
-    heuristics = []
-    for cls in (ReducedPaperRouter, ReducedMilpRouter, PaperRouter):
-        j = cls(net, state, tables=exact.tables).route(o, d, prefs)
-        assert not j.exact
-        if j.ok:
-            assert j.cost >= want.cost * (1 - REL) - ABS, (cls.name, j.cost, want.cost)
-            if oracle is not None:
-                oracle.recompute(j, prefs, {h.id: h for h in hubs})
-        heuristics.append(j)
-    return want, heuristics
 
 
 def random_place(net, rng):

@@ -21,10 +21,8 @@ from ehubsim.cli import main
 from ehubsim.outputs import FolderLock, OutputBusy, atomic, write_together
 
 from .conftest import ROOT
+from .helpers import DATA, NET, grid_scenario
 
-DATA = ROOT / "tests" / "data"
-NET = ROOT / "tests" / "nets" / "grid.net.xml"
-SCEN = ROOT / "tests" / "scenarios"
 FEED = DATA / "gbfs" / "v3.0"
 CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
 
@@ -41,20 +39,6 @@ def grid_inputs(tmp: Path) -> dict[str, Path]:
             "od": Path(shutil.copy(DATA / "grid_od.csv", tmp / "od.csv"))}
 
 
-def grid_scenario(tmp: Path, **over) -> Path:
-    """The grid scenario with its files in ``tmp`` (output ``out``)."""
-    for src in (SCEN / "grid.sumocfg", SCEN / "grid_trips.csv"):
-        shutil.copy(src, tmp / src.name)
-    cfg = (tmp / "grid.sumocfg").read_text().replace("../nets/grid.net.xml", str(NET))
-    (tmp / "grid.sumocfg").write_text(cfg)
-    shutil.copy(DATA / "grid_hubs.yaml", tmp / "grid_hubs.yaml")
-    doc = {"sumo": {"config": "grid.sumocfg", "end_s": 1800}, "hubs": "grid_hubs.yaml",
-           "demand": {"trips": "grid_trips.csv"},
-           "profiles": [{"name": "neutral", "share": 1.0, "alpha": {"walk": 2.0}}],
-           "seed": 7, "output": "out", **over}
-    path = tmp / "scenario.yaml"
-    path.write_text(yaml.safe_dump(doc))
-    return path
 
 
 # ------------------------------------------------------------------ outputs onto inputs
@@ -290,7 +274,7 @@ def test_embedded_json_cannot_end_the_script_block():
 @pytest.mark.skipif(CHROMIUM is None, reason="Debian's chromium is not installed (apt-get "
                     "install chromium; .ci/run installs it)")
 def test_hostile_ids_and_names_show_as_text_in_headless_chromium(tmp_path):
-    from .test_report import render
+    from .helpers import render
 
     _evil_run(tmp_path / "run")
     assert main(["report", str(tmp_path / "run")]) == 0

@@ -25,8 +25,7 @@ from ehubsim.preferences import Preferences
 from ehubsim.routing import make_router
 
 from .conftest import NETS
-from .test_report import CHROMIUM, render
-from .test_router import random_layout
+from .helpers import CHROMIUM, random_layout, render
 
 GRID = NETS / "grid.net.xml"
 
@@ -303,7 +302,7 @@ def test_bad_placement_input_is_a_typed_error(grid_net, tmp_path, capsys):
 def test_fleet_rounds_move_spare_vehicles_to_the_hub_that_ran_out(grid_net, tmp_path):
     from ehubsim.placement.fleet import size_fleet
 
-    from .test_closed_loop import scenario
+    from .helpers import scenario
 
     hubs = [{"id": "a", "edge": "x00", "pos": 20, "modes": {"ebike": {"vehicles": 0,
                                                                       "docks": 4}}},
@@ -337,7 +336,7 @@ def test_fleet_rounds_with_several_seeds_run_on_a_local_cluster(grid_net, tmp_pa
     per-hub figures are means over them."""
     from ehubsim.placement.fleet import size_fleet
 
-    from .test_closed_loop import scenario
+    from .helpers import scenario
 
     hubs = [{"id": "a", "edge": "x00", "pos": 20, "modes": {"ebike": {"vehicles": 1,
                                                                       "docks": 4}}},

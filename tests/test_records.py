@@ -11,7 +11,7 @@ from ehubsim.journey import Leg
 from ehubsim.ledger import FinalRecord, TripStatus
 from ehubsim.runner import run
 
-from .test_closed_loop import scenario
+from .helpers import scenario
 
 
 def test_records_are_typed_and_are_what_trips_csv_holds(tmp_path):

@@ -4,8 +4,6 @@ from __future__ import annotations
 
 import csv
 import re
-import shutil
-import subprocess
 
 import pytest
 
@@ -13,9 +11,8 @@ from ehubsim.cli import main
 from ehubsim.report import write_report
 from ehubsim.runner import run
 
-from .test_closed_loop import dublin_scenario, scenario
+from .helpers import CHROMIUM, dublin_scenario, render, scenario
 
-CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
 PLOTS = {"stock_busiest_hubs.png", "stock_heatmap.png", "stockouts_full_docks.png",
          "mode_combinations.png", "travel_time_cdf.png", "realised_over_planned.png"}
 
@@ -49,14 +46,6 @@ def test_report_of_a_folder_that_is_no_run_is_a_typed_error(tmp_path, capsys):
     assert "trips.csv" in capsys.readouterr().err
 
 
-def render(page, profile):
-    """Debian's headless Chromium loads the page; its DOM on stdout, console on stderr."""
-    return subprocess.run(
-        [CHROMIUM, "--headless", "--no-sandbox", "--disable-gpu", "--disable-quic",
-         "--no-first-run", "--disable-background-networking", "--disable-component-update",
-         "--disable-sync", f"--user-data-dir={profile}", "--enable-logging=stderr",
-         "--v=0", "--virtual-time-budget=5000", "--dump-dom", page.as_uri()],
-        capture_output=True, text=True, timeout=120, check=False)
 
 
 @pytest.mark.skipif(CHROMIUM is None, reason="Debian's chromium is not installed (apt-get "

@@ -12,20 +12,13 @@ from ehubsim.modes import VEHICLE_MODES, Mode
 from ehubsim.preferences import Preferences
 
 from .conftest import build, stock_of
+from .helpers import DEST, ORIG, random_layout, range_layout
 
 BIKE = Mode.EBIKE
 
 
-def range_layout(soc, docks_b=2):
-    return [
-        {"id": "hA", "edge": "e0", "pos": 400, "modes": {"ebike": {"vehicles": 1, "docks": 2,
-                                                                    "soc": soc}}},
-        {"id": "hB", "edge": "e2", "pos": 100, "modes": {"ebike": {"vehicles": 0,
-                                                                    "docks": docks_b}}},
-    ]
 
 
-ORIG, DEST = Place("e0", 300.0), Place("e2", 200.0)
 
 
 def check(oracle, hubs, state, router, o, d, prefs):
@@ -183,24 +176,6 @@ def test_a_queue_measured_on_the_fast_detour_sends_the_bike_down_the_slow_street
         range_net.reset_speeds()
 
 
-def random_layout(net, rng, k):
-    edges = [e for i, e in enumerate(net.edge_ids)
-             if all(net.main_component[m][i] for m in Mode)]
-    layout = []
-    for n in range(k):
-        modes = {}
-        for m in ("ebike", "escooter", "ecar"):
-            if rng.random() < 0.6:
-                docks = int(rng.integers(0, 4))
-                veh = int(rng.integers(0, docks + 1))
-                modes[m] = {"vehicles": veh, "docks": docks,
-                            "soc": [float(x) for x in rng.choice([0.06, 0.1, 0.3, 1.0], veh)]}
-        if not modes:
-            modes["ebike"] = {"vehicles": 1, "docks": 2, "soc": 0.5}
-        e = edges[int(rng.integers(len(edges)))]
-        pos = float(rng.uniform(0, net.length_m[net.edge_index[e]]))
-        layout.append({"id": f"h{n}", "edge": e, "pos": pos, "modes": modes})
-    return layout
 
 
 @pytest.mark.parametrize("seed", range(12))

@@ -23,9 +23,17 @@ from ehubsim.preferences import Preferences
 from ehubsim.runner import run
 
 from .conftest import ROOT, build
-from .test_closed_loop import BIKES_ONLY, HUB_A, HUB_C, TWO_RIDERS, checked, ledger, scenario
-from .test_milp import cross_check
-from .test_router import random_layout
+from .helpers import (
+    BIKES_ONLY,
+    HUB_A,
+    HUB_C,
+    TWO_RIDERS,
+    checked,
+    cross_check,
+    ledger,
+    random_layout,
+    scenario,
+)
 
 FEED = ROOT / "tests" / "data" / "gbfs" / "v3.0"
 E, S, C = Mode.EBIKE, Mode.ESCOOTER, Mode.ECAR

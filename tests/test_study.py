@@ -5,7 +5,6 @@ from __future__ import annotations
 
 import math
 import os
-import shutil
 from pathlib import Path
 
 import pytest
@@ -17,46 +16,7 @@ from ehubsim.study import execute, load_study, run_study
 from ehubsim.study.report import ci95, summary_rows
 
 from .conftest import ROOT
-
-DATA = ROOT / "tests" / "data"
-NET = ROOT / "tests" / "nets" / "grid.net.xml"
-SMALL = {"hubs": [
-    {"id": "west", "edge": "x00", "pos": 20, "modes": {"ebike": {"vehicles": 1, "docks": 5}}},
-    {"id": "middle", "edge": "x20", "pos": 100,
-     "modes": {"ebike": {"vehicles": 0, "docks": 4},
-               "escooter": {"vehicles": 2, "docks": 4, "soc": 0.7}}}]}
-
-
-def write_study(tmp: Path, doc: dict, name="study.yaml") -> Path:
-    (tmp / "small.yaml").write_text(yaml.safe_dump(SMALL))
-    shutil.copy(DATA / "grid_hubs.yaml", tmp / "grid_hubs.yaml")
-    path = tmp / name
-    path.write_text(yaml.safe_dump(doc))
-    return path
-
-
-def od_file(tmp: Path) -> Path:
-    """40 walkable pairs on the grid, so that a sample of 10 differs by seed."""
-    edges = ["x00", "x11", "x20", "x31", "-y43", "x12", "x33", "x02"]
-    rows = [f"p{n},{a},{b},5,7" for n, (a, b) in enumerate(
-        (a, b) for a in edges for b in edges if a != b)][:40]
-    path = tmp / "od.csv"
-    path.write_text("id,from_edge,to_edge,from_pos,to_pos\n" + "\n".join(rows) + "\n")
-    return path
-
-
-def static_doc(tmp, **over):
-    return {"kind": "static", "base": {"net": str(NET), "od": str(od_file(tmp)), "sample": 10},
-            "factors": {"layout": ["grid_hubs.yaml", "small.yaml"], "algorithm": ["exact",
-                                                                                    "paper"]},
-            "seeds": 2, "baseline": {"layout": "grid_hubs", "algorithm": "exact"},
-            "output": "out", **over}
-
-
-def closed_doc(**over):
-    return {"kind": "closed-loop", "base": str(ROOT / "tests" / "scenarios" / "grid.yaml"),
-            "factors": {"layout": ["grid_hubs.yaml", "small.yaml"]}, "seeds": [3, 4],
-            "baseline": {"layout": "grid_hubs"}, "output": "out", **over}
+from .helpers import DATA, closed_doc, static_doc, write_study
 
 
 @pytest.mark.parametrize("kind", ["static", "closed-loop"])

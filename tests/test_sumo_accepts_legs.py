@@ -13,7 +13,7 @@ from ehubsim.modes import Mode
 from ehubsim.preferences import Preferences
 
 from .conftest import NETS, build
-from .test_router import random_layout
+from .helpers import random_layout
 
 libsumo = pytest.importorskip("libsumo")
 

@@ -10,7 +10,7 @@ import pytest
 from ehubsim.loop import TRANSITIONS, Event, Phase, Traveller
 from ehubsim.runner import run
 
-from .test_closed_loop import BIKES_ONLY, HUB_A, HUB_B, HUB_C, TWO_RIDERS, scenario
+from .helpers import BIKES_ONLY, HUB_A, HUB_B, HUB_C, TWO_RIDERS, scenario
 
 
 def test_an_event_a_phase_does_not_allow_is_refused():

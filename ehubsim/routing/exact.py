@@ -31,13 +31,13 @@ from ..modes import VEHICLE_MODES, Mode
 from ..preferences import Preferences
 from ._legs import change_time_s
 from .base import found, invalid_query
-from .tables import HubTables
+from .tables import HoldsTables, HubTables
 
 INF = math.inf
 _EPS = 1e-9
 
 
-class ExactRouter:
+class ExactRouter(HoldsTables):
     """Exact multi-modal router over a hub layout: the query over the :class:`HubTables` it
     holds (``tables``; the study's heuristics may share them).
 
@@ -55,15 +55,6 @@ class ExactRouter:
         # a ride's range is checked when a journey would use it
         self.tables = HubTables(network, state, lazy_range=True)
         self._changes: dict[tuple[Mode, ...], np.ndarray] = {}
-
-    def nearest_dock(self, mode: Mode, hub: int, soc: float) -> Leg | None:
-        return self.tables.nearest_dock(mode, hub, soc)
-
-    def prefetch_speeds(self, measured: np.ndarray) -> None:
-        self.tables.prefetch_speeds(measured)
-
-    def close(self) -> None:
-        self.tables.close()
 
     def route(self, origin: Place, destination: Place, prefs: Preferences) -> Journey:
         """The optimal journey from ``origin`` to ``destination`` for ``prefs``.

@@ -36,7 +36,7 @@ from ..preferences import Preferences
 from ._legs import change_time_s
 from .base import found, invalid_query
 from .layered import LayerGraph, solve_layered
-from .tables import HubTables
+from .tables import HoldsTables, HubTables
 
 INF = math.inf
 
@@ -169,7 +169,7 @@ def _journey(name, legs, net, prefs, t0) -> Journey:
                  reason="heuristic: may miss the optimum")
 
 
-class _OnTables:
+class _OnTables(HoldsTables):
     """A heuristic over the hub tables; the closed loop's calls go to the tables."""
 
     name = ""
@@ -183,15 +183,6 @@ class _OnTables:
 
     def _invalid(self, origin: Place, destination: Place) -> Journey | None:
         return invalid_query(self.net, origin, destination, self.name, self.exact)
-
-    def nearest_dock(self, mode: Mode, hub: int, soc: float) -> Leg | None:
-        return self.tables.nearest_dock(mode, hub, soc)
-
-    def prefetch_speeds(self, measured: np.ndarray) -> None:
-        self.tables.prefetch_speeds(measured)
-
-    def close(self) -> None:
-        self.tables.close()
 
 
 class ReducedMilpRouter(_OnTables):

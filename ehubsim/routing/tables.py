@@ -637,6 +637,22 @@ class HubTables:
                    net.params[mode].energy_wh(metres), self.hub_ids[a], self.hub_ids[b])
 
 
+class HoldsTables:
+    """The closed loop's calls of a router that holds :class:`HubTables` (``tables``): they go
+    to the tables."""
+
+    tables: HubTables
+
+    def nearest_dock(self, mode: Mode, hub: int, soc: float) -> Leg | None:
+        return self.tables.nearest_dock(mode, hub, soc)
+
+    def prefetch_speeds(self, measured: np.ndarray) -> None:
+        self.tables.prefetch_speeds(measured)
+
+    def close(self) -> None:
+        self.tables.close()
+
+
 class TablesOnDemand:
     """The closed loop's calls for a router that does not use the hub tables itself (the
     MILP, the full-graph Dijkstra): ``nearest_dock`` builds them on its first call."""

@@ -351,13 +351,14 @@ def station_docks(offered: list[Mode], sets: list[tuple[frozenset, int]], total:
                 own[m] = max(0, own[m] - row)
             shared.append([frozenset(singles), max(0, min(row, total - sum(own.values())))])
         else:  # more docks than the station has: the free ones go, largest first
+            def spare(p):
+                if p[0] == "own":
+                    return own[p[1]] - vehicles.get(p[1], 0)
+                return shared[p[1]][1] - sum(max(0, vehicles.get(m, 0) - own[m])
+                                             for m in shared[p[1]][0])
+
             pools = [("own", m) for m in offered] + [("shared", i) for i in range(len(shared))]
             while excess > 0:
-                def spare(p):
-                    if p[0] == "own":
-                        return own[p[1]] - vehicles.get(p[1], 0)
-                    return shared[p[1]][1] - sum(max(0, vehicles.get(m, 0) - own[m])
-                                                 for m in shared[p[1]][0])
                 best = max(pools, key=spare)
                 cut = min(excess, spare(best))
                 if cut <= 0:

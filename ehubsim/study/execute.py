@@ -149,8 +149,6 @@ def _claim(study: Study, fresh: bool) -> None:
             plan.file(inp, "output (a plot)")
     try:
         plan.check()
-    except StudyError:
-        raise
     except EhubsimError as exc:
         raise StudyError(str(exc).split(" (field")[0], file=study.path, field="output",
                          value=str(out)) from None

@@ -137,12 +137,6 @@ def write_text(path, text: str) -> Path:
     return Path(path)
 
 
-def write_bytes(path, data: bytes) -> Path:
-    with atomic(path, "wb") as fh:
-        fh.write(data)
-    return Path(path)
-
-
 def write_together(writers: Mapping[Path, Callable[[Path], None]]) -> list[Path]:
     """Files that belong together: each ``writer(tmp_path)`` writes one to a temporary path;
     only once all are written are they renamed over the old ones (which stay whole if any

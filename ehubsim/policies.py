@@ -31,54 +31,59 @@ HOLD, NO_HOLD = "hold", "none"
 class Field:
     name: str
     unit: str
-    default: object
     doc: str
     minimum: float = 0.0
     positive: bool = True
     integer: bool = False
 
+    @property
+    def default(self):
+        """Today's default: the :class:`Policies` field's own (one place for it)."""
+        value = getattr(Policies(), self.name)
+        return NO_HOLD if self.name == "reservation" else value
+
 
 #: every policy: name, unit, default, what it does
 FIELDS: tuple[Field, ...] = (
-    Field("reservation", "hold | none per mode", NO_HOLD,
+    Field("reservation", "hold or none, per mode",
           "hold the vehicle and the dock a plan uses from the moment it is made (per mode, or "
           "one word for all)"),
-    Field("charge_interval_s", "s", 60.0, "how often docked vehicles recharge"),
-    Field("series_interval_s", "s", 60.0, "how often the hub time series is written"),
-    Field("gbfs_interval_s", "s", None,
+    Field("charge_interval_s", "s", "how often docked vehicles recharge"),
+    Field("series_interval_s", "s", "how often the hub time series is written"),
+    Field("gbfs_interval_s", "s",
           "write a GBFS 3.0 feed of the hubs under output/gbfs/ this often (none: no feed)"),
-    Field("gbfs_start", "ISO 8601 time", "2026-01-01T00:00:00Z", "the feed's clock at 0 s"),
-    Field("speed_lag_s", "s", 30.0,
+    Field("gbfs_start", "ISO 8601 time", "the feed's clock at 0 s"),
+    Field("speed_lag_s", "s",
           "speeds read at t reach the router at t + this (or at the next reading, if sooner): "
           "the ride tables grow meanwhile beside SUMO, and a fixed lag keeps runs "
           "deterministic"),
-    Field("hub_departure_gap_s", "s", 3.0,
+    Field("hub_departure_gap_s", "s",
           "rentals leave a hub at least this far apart, and a rider boards only once SUMO has "
           "inserted the rental that left before it from the same edge (SUMO inserted two "
           "vehicles triggered at one spot in one step on top of each other)"),
-    Field("reroute_gain_s", "s", 60.0,
+    Field("reroute_gain_s", "s",
           "a rider under way is re-routed to save at least this ..."),
-    Field("reroute_share", "share of the rest of the ride", 0.2,
+    Field("reroute_share", "share of the rest of the ride",
           "... and this share of the rest of its ride", positive=False),
-    Field("lane_end_check_s", "s", 10.0,
+    Field("lane_end_check_s", "s",
           "how often rentals standing at lane ends, held at lane heads, or standing in a queue "
           "are looked for"),
-    Field("lane_end_wait_s", "s", 30.0,
+    Field("lane_end_wait_s", "s",
           "a rental that has stood this long at the end of a lane that does not lead on along "
           "its route is given a route on from the lane"),
-    Field("lane_held_s", "s", 90.0,
+    Field("lane_held_s", "s",
           "a rental that has stood this long at the head of its lane before a link that stays "
           "closed leaves through another of the lane's links"),
-    Field("cross_s", "s", 1.0,
+    Field("cross_s", "s",
           "a rider crossing the street at a hub to a ride on its other edge walks it in this "
           "time (SUMO boards no vehicle on another edge)"),
-    Field("exit_wait_s", "s", 120.0,
+    Field("exit_wait_s", "s",
           "a hub mode whose rental SUMO has not inserted this long after its unlocking takes no "
           "new rentals until SUMO has inserted it"),
-    Field("dismount_s", "s", 120.0,
+    Field("dismount_s", "s",
           "a bike or scooter rider whose vehicle has stood this long gets off and walks it to "
           "the drop-off hub, as riders do in a queue that does not move"),
-    Field("max_replans_per_step", "replans", 4,
+    Field("max_replans_per_step", "replans",
           "a traveller replanned more often than this in one step (the router and the hub "
           "disagree) fails instead", minimum=1, integer=True),
 )
@@ -117,7 +122,6 @@ class Policies:
 
 
 assert tuple(f.name for f in dataclasses.fields(Policies)) == NAMES
-assert all(f.default == getattr(Policies(), f.name) for f in FIELDS if f.name != "reservation")
 
 
 def _err(msg, path, fld, value=None):

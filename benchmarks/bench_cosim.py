@@ -82,9 +82,9 @@ def one_record_each(scenario, summary) -> int:
     """The ledger has exactly one record per traveller that entered the run."""
     with (scenario.output / "trips.csv").open(newline="") as fh:
         ids = [row["traveller"] for row in csv.DictReader(fh)]
-    if len(ids) != len(set(ids)) or len(ids) != summary["travellers"]:
+    if len(ids) != len(set(ids)) or len(ids) != summary.travellers:
         raise AssertionError(f"{len(ids)} records ({len(set(ids))} travellers) for "
-                             f"{summary['travellers']} travellers")
+                             f"{summary.travellers} travellers")
     return len(ids)
 
 
@@ -119,36 +119,36 @@ def one(scenario, conn, label: str, no_teleport: bool = False) -> dict:
     s = result.summary
     wall = time.perf_counter() - t
     records = one_record_each(scenario, s)
-    sumo, plugin = s["sumo_step_s"], s["plugin_s"]
-    router = s["router_ms"]
-    print(f"[{label}] scenario {scenario.path.name}: {s['travellers']} travellers over "
-          f"{s['steps']} simulated seconds")
-    print(f"[{label}] wall {wall:.1f} s (set-up and SUMO start {wall - s['wall_s']:.1f} s, "
-          f"loop {s['wall_s']:.1f} s): SUMO stepping {sumo:.1f} s, plugin {plugin:.1f} s "
+    sumo, plugin = s.sumo_step_s, s.plugin_s
+    router = s.router_ms
+    print(f"[{label}] scenario {scenario.path.name}: {s.travellers} travellers over "
+          f"{s.steps} simulated seconds")
+    print(f"[{label}] wall {wall:.1f} s (set-up and SUMO start {wall - s.wall_s:.1f} s, "
+          f"loop {s.wall_s:.1f} s): SUMO stepping {sumo:.1f} s, plugin {plugin:.1f} s "
           f"= {plugin / sumo:.1%} of SUMO's stepping time (target <= 25%)")
-    if router["routings"]:
-        print(f"[{label}] router: {router['routings']} routings, {router['total_s']:.2f} s in "
-              f"total, median {router['median']:.3f} ms = {1e3 / router['median']:.0f} "
+    if router.routings:
+        print(f"[{label}] router: {router.routings} routings, {router.total_s:.2f} s in "
+              f"total, median {router.median:.3f} ms = {1e3 / router.median:.0f} "
               f"routings/s (target >= 300/s)")
-    p, r = s["planned_travel_time_s"], s["realised_travel_time_s"]
-    if p["median"] and r["median"]:
-        print(f"[{label}] travel time of completed trips: planned median {p['median']:.0f} s, "
-              f"realised median {r['median']:.0f} s (ratio {r['median'] / p['median']:.2f})")
-    print(f"[{label}] completed {s['completed']} ({s['completion_rate'] or 0:.1%}), failed "
-          f"{s['failed']}, teleported {s['teleported']}; replans {s['replans']}, stock-outs "
-          f"{s['stockouts']}, full docks {s['full_dock_events']}; "
-          f"{s['walked_after_stockouts']} travellers gave up on vehicles and walked the rest")
-    print(f"[{label}] queues: {s['rerouted_on_the_way']} rides re-routed on the way, "
-          f"{s['rerouted_from_lane_ends']} from lane ends, {s['got_off_in_standing_queues']} "
+    p, r = s.planned_travel_time_s, s.realised_travel_time_s
+    if p.median and r.median:
+        print(f"[{label}] travel time of completed trips: planned median {p.median:.0f} s, "
+              f"realised median {r.median:.0f} s (ratio {r.median / p.median:.2f})")
+    print(f"[{label}] completed {s.completed} ({s.completion_rate or 0:.1%}), failed "
+          f"{s.failed}, teleported {s.teleported}; replans {s.replans}, stock-outs "
+          f"{s.stockouts}, full docks {s.full_dock_events}; "
+          f"{s.walked_after_stockouts} travellers gave up on vehicles and walked the rest")
+    print(f"[{label}] queues: {s.rerouted_on_the_way} rides re-routed on the way, "
+          f"{s.rerouted_from_lane_ends} from lane ends, {s.got_off_in_standing_queues} "
           f"riders got off in a queue that stood and walked on, "
-          f"{s['hubs_closed_while_rentals_wait']} hub modes closed while a rental waited")
-    combos = ", ".join(f"{c} {v['share']:.1%}" for c, v in s["mode_combinations"].items())
+          f"{s.hubs_closed_while_rentals_wait} hub modes closed while a rental waited")
+    combos = ", ".join(f"{c} {v.share:.1%}" for c, v in s.mode_combinations.items())
     print(f"[{label}] journeys: {combos}")
     rides, turns = turning_round(scenario, result.records)
     print(f"[{label}] planned rides turning round next to their first or last hub: {turns} of "
           f"{rides} ({turns / max(rides, 1):.0%})")
     print(f"[{label}] invariants: stock and charge held at all {hook.checks} checks (every "
-          f"{Invariants.STEP_S} s); {records} records for {s['travellers']} travellers, one each")
+          f"{Invariants.STEP_S} s); {records} records for {s.travellers} travellers, one each")
     if watch is not None:
         print(f"[{label}] teleporting off: the longest any vehicle stood still was "
               f"{watch.longest:.0f} s ({watch.where}), any rental {watch.rental_longest:.0f} s "
@@ -185,9 +185,9 @@ def main(argv=None) -> int:
                 rates=tuple(dataclasses.replace(r, per_hour=r.per_hour * args.demand_scale)
                             for r in scenario.rates))
             b = one(big, libsumo, f"demand x{args.demand_scale:g}", args.no_teleport)
-            print(f"demand x{args.demand_scale:g}: {b['travellers']} travellers against "
-                  f"{a['travellers']}; plugin share {b['plugin_s'] / b['sumo_step_s']:.1%} "
-                  f"against {a['plugin_s'] / a['sumo_step_s']:.1%} (target <= 20 %)")
+            print(f"demand x{args.demand_scale:g}: {b.travellers} travellers against "
+                  f"{a.travellers}; plugin share {b.plugin_s / b.sumo_step_s:.1%} "
+                  f"against {a.plugin_s / a.sumo_step_s:.1%} (target <= 20 %)")
             return 0
         if args.traci:
             scenario = dataclasses.replace(scenario, output=Path(tmp) / "libsumo")
@@ -197,9 +197,9 @@ def main(argv=None) -> int:
                     args.no_teleport)
             same = (Path(tmp) / "libsumo" / "trips.csv").read_bytes() == \
                 (Path(tmp) / "traci" / "trips.csv").read_bytes()
-            print(f"traci / libsumo loop wall time: {b['wall_s'] / a['wall_s']:.2f}x "
-                  f"(target <= 2x); plugin {b['plugin_s'] / a['plugin_s']:.2f}x, SUMO stepping "
-                  f"{b['sumo_step_s'] / a['sumo_step_s']:.2f}x; same ledger: {same}")
+            print(f"traci / libsumo loop wall time: {b.wall_s / a.wall_s:.2f}x "
+                  f"(target <= 2x); plugin {b.plugin_s / a.plugin_s:.2f}x, SUMO stepping "
+                  f"{b.sumo_step_s / a.sumo_step_s:.2f}x; same ledger: {same}")
     return 0
 
 

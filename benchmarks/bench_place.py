@@ -45,13 +45,13 @@ def closed_loop(layouts: dict[str, Path]) -> None:
         for name, layout in layouts.items():
             s = run(dataclasses.replace(base, hubs=layout, output=Path(tmp) / name)).summary
             rows[name] = s
-    keys = [("travellers", lambda s: s["travellers"]),
-            ("completed", lambda s: f"{s['completion_rate']:.1%}"),
+    keys = [("travellers", lambda s: s.travellers),
+            ("completed", lambda s: f"{s.completion_rate:.1%}"),
             ("journeys with a vehicle", lambda s: f"{1 - _walk_share(s):.1%}"),
             ("median realised travel time (min)",
-             lambda s: f"{s['realised_travel_time_s']['median'] / 60:.1f}"),
-            ("stock-outs", lambda s: s["stockouts"]), ("replans", lambda s: s["replans"]),
-            ("full docks", lambda s: s["full_dock_events"])]
+             lambda s: f"{s.realised_travel_time_s.median / 60:.1f}"),
+            ("stock-outs", lambda s: s.stockouts), ("replans", lambda s: s.replans),
+            ("full docks", lambda s: s.full_dock_events)]
     print("\n| closed loop, default scenario | " + " | ".join(rows) + " |")
     print("|---|" + "---|" * len(rows))
     for label, get in keys:
@@ -59,8 +59,8 @@ def closed_loop(layouts: dict[str, Path]) -> None:
 
 
 def _walk_share(s) -> float:
-    combos = s.get("mode_combinations", {})
-    return combos.get("walk only", {}).get("share", 0.0)
+    walk = s.mode_combinations.get("walk only")
+    return walk.share if walk else 0.0
 
 
 def main(argv=None) -> int:
@@ -91,8 +91,8 @@ def main(argv=None) -> int:
           f"({', '.join(f'{s:.1f}' for s in searches)}; {swaps} swaps); set-up + search "
           f"{t_setup + statistics.median(searches):.1f} s (target <= 120 s)")
     for label, s in (("chosen 50", mine), ("shipped 50", theirs)):
-        print(f"   {label}: cost saved {s['objective']:.1f} s per traveller, vehicle share "
-              f"{s['vehicle_share']:.1%}, mean generalised cost {s['mean_cost_s'] / 60:.2f} min")
+        print(f"   {label}: cost saved {s.objective:.1f} s per traveller, vehicle share "
+              f"{s.vehicle_share:.1%}, mean generalised cost {s.mean_cost_s / 60:.2f} min")
     print(f"   chosen / shipped objective: {mine['objective'] / theirs['objective']:.2f}x")
     vehicles = {name: sum(m.vehicles for h in sites if h.id in ids for m in h.modes.values())
                 for name, ids in (("chosen", set(found.ids)), ("shipped", set(shipped)))}

@@ -24,6 +24,7 @@ from .network import Network
 from .outputs import atomic
 from .preferences import MAX_TRANSITIONS, Preferences, load_profile
 from .routing import Algorithm, make_router
+from .summary import RunSummary
 
 log = logging.getLogger("ehubsim")
 DEFAULT_SCENARIO = Path(__file__).resolve().parent.parent / "sumo_scenarios" / "dublin_cc" / \
@@ -429,29 +430,25 @@ def cmd_study(args) -> int:
     return 1 if done.failed else 0
 
 
-def _print_summary(scenario, s: dict) -> None:
-    outcome = s.get("outcome", "error")
-    print(f"{scenario.path.name} (run {outcome}): {s['travellers']} travellers, {s['completed']} "
-          f"completed ({(s['completion_rate'] or 0):.1%}), {s['failed']} failed, "
-          f"{s['teleported']} teleported; {s.get('replans', 0)} replans, "
-          f"{s.get('stockouts', 0)} stock-outs, {s.get('full_dock_events', 0)} full docks")
-    if s.get("reason"):
-        print(f"  {s['reason']}")
-    p, r = s["planned_travel_time_s"]["median"], s["realised_travel_time_s"]["median"]
+def _print_summary(scenario, s: RunSummary) -> None:
+    print(f"{scenario.path.name} (run {s.outcome}): {s.travellers} travellers, {s.completed} "
+          f"completed ({(s.completion_rate or 0):.1%}), {s.failed} failed, "
+          f"{s.teleported} teleported; {s.replans} replans, "
+          f"{s.stockouts} stock-outs, {s.full_dock_events} full docks")
+    if s.reason:
+        print(f"  {s.reason}")
+    p, r = s.planned_travel_time_s.median, s.realised_travel_time_s.median
     if p and r:
         print(f"  median travel time planned {p / 60:.1f} min, realised {r / 60:.1f} min")
-    combos = s.get("mode_combinations", {})
-    if combos:
+    if s.mode_combinations:
         print("  journeys (completed): " + ", ".join(
-            f"{c} {v['share']:.0%}" for c, v in combos.items()))
-    skipped = s.get("not_spawned", {}).get("travellers", 0)
-    bad = s.get("invalid_od", {}).get("count", 0)
-    if skipped or bad:
-        print(f"  left out: {skipped} travellers not spawned, {bad} O-D rows not walkable")
-    router = s.get("router_ms", {})
-    if router:
-        print(f"  router: {router['routings']} routings, median {router['median']} ms; "
-              f"SUMO stepping {s.get('sumo_step_s')} s, plugin {s.get('plugin_s')} s")
+            f"{c} {v.share:.0%}" for c, v in s.mode_combinations.items()))
+    if s.not_spawned.travellers or s.invalid_od.count:
+        print(f"  left out: {s.not_spawned.travellers} travellers not spawned, "
+              f"{s.invalid_od.count} O-D rows not walkable")
+    if s.router_ms.routings:
+        print(f"  router: {s.router_ms.routings} routings, median {s.router_ms.median} ms; "
+              f"SUMO stepping {s.sumo_step_s} s, plugin {s.plugin_s} s")
     print(f"  ledger: {scenario.output}/trips.csv, hub_series.csv, summary.json")
 
 

@@ -15,14 +15,16 @@ import functools
 import itertools
 import json
 import os
-import statistics
-from collections import Counter
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from .errors import OutputError
 from .journey import Leg
 from .modes import VEHICLE_MODES, Mode
+
+if TYPE_CHECKING:
+    from .summary import RunSummary
 
 TRIP_COLUMNS = [
     "traveller", "profile", "spawn_s", "origin_edge", "destination_edge", "status", "reason",
@@ -229,19 +231,20 @@ class Ledger:
         self._write("hub_series.csv", self._series_fh, lambda: self._series.writerows(rows),
                     len(rows))
 
-    def close(self, summary: dict) -> None:
-        """Write the summary and close the files; never raises (see :attr:`failure`)."""
+    def close(self, summary: RunSummary) -> RunSummary:
+        """Write the summary and close the files; never raises (see :attr:`failure`). Returns
+        the summary as written (with the output error, if a write failed)."""
         if self.closed:
-            return
+            return summary
         self.closed = True
         if self.failure is not None:
-            summary["output_error"] = str(self.failure)
-            if summary.get("outcome") == "completed":  # the run ended, its ledger did not
-                summary["outcome"], summary["reason"] = "error", str(self.failure)
+            summary = summary.replace(output_error=str(self.failure))
+            if summary.outcome == "completed":  # the run ended, its ledger did not
+                summary = summary.replace(outcome="error", reason=str(self.failure))
         for fh in (self._trips_fh, self._series_fh):
             with contextlib.suppress(OSError):  # already reported as the failure
                 fh.close()
-        text = json.dumps(summary, indent=2) + "\n"
+        text = json.dumps(summary.to_json(), indent=2) + "\n"
         try:
             self._summary_fh.seek(0)
             self._summary_fh.write(text)
@@ -254,6 +257,7 @@ class Ledger:
                                            file=self.folder / "summary.json")
             with contextlib.suppress(OSError):
                 self._summary_fh.close()
+        return summary
 
 
 def hub_stockouts(series: list[dict]) -> list[dict]:
@@ -282,50 +286,3 @@ def mode_combination(modes) -> str:
     used = {str(m) for m in modes}
     vehicles = [m.value for m in VEHICLE_MODES if m.value in used]
     return "walk only" if not vehicles else " + ".join(["walk", *vehicles])
-
-
-def summarise(final: dict[str, FinalRecord], counters: dict, timing: dict) -> dict:
-    """The run summary from the final trip records and the hub counters.
-
-    Travellers by vehicle mode and by mode combination count completed travellers by the modes
-    they really used; energy counts every realised ride, completed or not (each leg's energy
-    as the ledger writes it)."""
-    rows = list(final.values())
-    done = [r for r in rows if r.completed]
-    planned = [r.planned_travel_time_s for r in done if r.planned_travel_time_s is not None]
-    realised = [r.realised_travel_time_s for r in done]
-    by_mode = Counter()
-    combos = Counter()
-    energy = Counter()
-    for r in rows:
-        for leg in r.realised_legs:
-            if leg.mode is not Mode.WALK:
-                energy[leg.mode.value] += round(leg.energy_wh, 4)
-    for r in done:
-        used = set(r.realised_modes)
-        combos[mode_combination(used)] += 1
-        for m in VEHICLE_MODES:
-            by_mode[m.value] += m.value in used
-    reasons = Counter(r.reason for r in rows if r.status is TripStatus.FAILED)
-    med = lambda xs: round(statistics.median(xs), 3) if xs else None  # noqa: E731
-    mean = lambda xs: round(statistics.fmean(xs), 3) if xs else None  # noqa: E731
-    share = lambda n: round(n / len(done), 4) if done else None  # noqa: E731
-    return {
-        "travellers": len(rows),
-        "completed": len(done),
-        "failed": sum(r.status is TripStatus.FAILED for r in rows),
-        "teleported": sum(r.status is TripStatus.TELEPORTED for r in rows),
-        "completion_rate": round(len(done) / len(rows), 4) if rows else None,
-        "failed_by_reason": dict(sorted(reasons.items())),
-        "planned_travel_time_s": {"median": med(planned), "mean": mean(planned)},
-        "realised_travel_time_s": {"median": med(realised), "mean": mean(realised)},
-        "travellers_by_vehicle_mode": {m: {"travellers": n, "share": share(n)}
-                                       for m, n in by_mode.items()},
-        "mode_combinations": {c: {"travellers": n, "share": share(n)}
-                              for c, n in sorted(combos.items(), key=lambda kv: -kv[1])},
-        "replans": sum(r.replans for r in rows),
-        "teleported_trips": sum(int(r.teleported) for r in rows),
-        "energy_used_wh": {m.value: round(energy[m.value], 2) for m in VEHICLE_MODES},
-        **counters,
-        **timing,
-    }

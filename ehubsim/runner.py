@@ -2,7 +2,7 @@
 close the ledger whatever ends the run.
 
     result = run(load_scenario("scenario.yaml"))      # a RunResult
-    result.summary["completion_rate"], result.records[0].status   # a TripStatus
+    result.summary.completion_rate, result.records[0].status   # a TripStatus
 
 Before SUMO starts: the network, layout, demand and SUMO's options (``sumo --save-
 configuration`` parses them without loading the net) are validated, the output folder is
@@ -34,10 +34,11 @@ from .errors import (
     SimulationError,
 )
 from .hubs import load_layout
-from .ledger import FinalRecord, Ledger, summarise
+from .ledger import FinalRecord, Ledger
 from .loop import EhubPlugin
 from .network import Network
 from .scenario import Scenario, time_value
+from .summary import InvalidOD, LeftOut, RunSummary, Timing
 
 log = logging.getLogger(__name__)
 EXIT_CODES = {"completed": 0, "SIGINT": 130, "SIGTERM": 143}
@@ -49,13 +50,13 @@ class RunResult:
     :class:`~ehubsim.ledger.FinalRecord` per row of ``trips.csv``, kept in memory even where a
     write failed) and the output folder."""
 
-    summary: dict
+    summary: RunSummary
     records: list[FinalRecord]
     output: Path
 
     @property
     def outcome(self) -> str:
-        return self.summary.get("outcome", "error")
+        return self.summary.outcome
 
 
 @dataclass
@@ -262,15 +263,19 @@ def _run_locked(scenario: Scenario, prepared: Prepared, gui: bool, progress: boo
             what = str(exc) if isinstance(exc, EhubsimError) else f"{type(exc).__name__}: {exc}"
             reason = f"run interrupted: {what}"
         finally:
-            timing = {"steps": steps, "sumo_step_s": round(sumo_s, 3),
-                      "plugin_s": round(plugin.plugin_s, 3) if plugin else 0.0,
-                      "wall_s": round(time.perf_counter() - wall, 3)}
-            if plugin is not None:
-                summary = plugin.close(reason, timing, outcome=outcome)
-            else:  # SUMO or the plugin did not start: nobody entered
-                summary = {"outcome": outcome, "reason": reason,
-                           **summarise({}, {}, timing), **prepared.notes}
-                ledger.close(summary)
+            timing = Timing(steps, round(sumo_s, 3),
+                            round(plugin.plugin_s, 3) if plugin else 0.0,
+                            round(time.perf_counter() - wall, 3))
+            closed = plugin.close(reason, timing, outcome=outcome) if plugin else None
+            if closed is None:  # SUMO or the plugin did not start: nobody entered
+                notes = prepared.notes
+                closed = ledger.close(RunSummary(
+                    outcome, reason, timing=timing,
+                    not_spawned=LeftOut(sum(notes["not_spawned"].values()),
+                                        dict(notes["not_spawned"])),
+                    invalid_od=InvalidOD(**notes["invalid_od"]),
+                    warnings=list(notes["warnings"])))
+            summary = closed
             bridge.close(conn)
     if error is None and ledger.failure is not None:
         outcome, error = "error", ledger.failure

@@ -23,6 +23,7 @@ from ehubsim.network import Network
 from ehubsim.policies import Policies
 from ehubsim.runner import run
 from ehubsim.scenario import load_scenario
+from ehubsim.summary import InvalidOD, Share
 
 from .conftest import ROOT
 from .helpers import (
@@ -69,10 +70,10 @@ def test_every_traveller_ends_in_one_record_and_stock_balances(tmp_path):
     sc = scenario(tmp_path)
     summary = run(sc, on_step=checked).summary
     rows = ledger(sc)
-    assert set(rows) == expected_ids(sc) and summary["travellers"] == len(rows) == 4
-    assert summary["completed"] == 4
-    assert summary["stockouts"] == 1 and summary["replans"] == 1  # no holds: c finds no bike
-    assert summary["pickups"] == summary["dropoffs"]
+    assert set(rows) == expected_ids(sc) and summary.travellers == len(rows) == 4
+    assert summary.completed == 4
+    assert summary.stockouts == 1 and summary.replans == 1  # no holds: c finds no bike
+    assert summary.pickups == summary.dropoffs
     for r in rows.values():
         assert float(r["realised_travel_time_s"]) > 0
         assert r["realised_modes"].split()[0] == r["realised_modes"].split()[-1] == "walk"
@@ -121,7 +122,7 @@ def test_a_traveller_turned_away_max_stockouts_times_walks_the_rest(tmp_path):
     sc = scenario(tmp_path, profiles=[impatient])
     summary = run(sc, on_step=checked).summary
     rows = ledger(sc)
-    assert summary["stockouts"] == 1 and summary["walked_after_stockouts"] == 1
+    assert summary.stockouts == 1 and summary.walked_after_stockouts == 1
     assert rows["b"]["status"] == "completed" and rows["b"]["replans"] == "1"
     assert rows["b"]["realised_modes"] == "walk walk"  # to west, then on foot to -y43
     walked = json.loads(rows["b"]["realised_legs"])
@@ -138,8 +139,8 @@ def test_max_stockouts_defaults_to_three_and_null_never_gives_up(tmp_path):
 def test_holds_prevent_the_stock_out(tmp_path):
     sc = scenario(tmp_path, policies={"reservation": "hold"})
     summary = run(sc, on_step=checked).summary
-    assert summary["stockouts"] == 0 and summary["replans"] == 0
-    assert summary["completed"] == 4
+    assert summary.stockouts == 0 and summary.replans == 0
+    assert summary.completed == 4
 
 
 
@@ -148,7 +149,7 @@ def test_a_rider_at_a_full_dock_goes_on_to_the_nearest_free_one(tmp_path):
     sc = scenario(tmp_path, hubs=[HUB_A, HUB_B, HUB_C], trips=TWO_RIDERS, profiles=[BIKES_ONLY])
     summary = run(sc, on_step=checked).summary
     rows = ledger(sc)
-    assert summary["full_dock_events"] == 1 and summary["completed"] == 2
+    assert summary.full_dock_events == 1 and summary.completed == 2
     late = max(rows.values(), key=lambda r: float(r["end_s"]))
     assert late["realised_modes"] == "walk ebike ebike walk" and int(late["replans"]) >= 1
 
@@ -170,7 +171,7 @@ def test_rentals_leave_a_hub_apart_even_when_their_riders_unlock_together(tmp_pa
                 entered.setdefault(vid, plugin.now)
 
     summary = run(sc, on_step=watch).summary
-    assert summary["completed"] == 3 and summary["teleported"] == 0
+    assert summary.completed == 3 and summary.teleported == 0
     unlocked = sorted(float(json.loads(r["realised_legs"])[1]["start_s"])
                       for r in ledger(sc).values())
     assert unlocked[0] == unlocked[1]  # the case: two unlocks begun in the same step
@@ -188,7 +189,7 @@ def test_a_rider_is_rerouted_round_a_jam_measured_ahead_of_it(tmp_path, monkeypa
     jammed = lambda self: {**real(self), **({"x20": 0.0} if self.time() >= 40 else {})}  # noqa: E731
     monkeypatch.setattr(bridge.SumoBridge, "edge_speeds", jammed)
     summary = run(sc, on_step=checked).summary
-    assert summary["completed"] == 1 and summary["rerouted_on_the_way"] == 1
+    assert summary.completed == 1 and summary.rerouted_on_the_way == 1
     row = next(iter(ledger(sc).values()))
     planned = json.loads(row["planned_legs"])[1]
     assert planned["mode"] == "ebike" and "x20" in planned["edges"]  # planned before the jam
@@ -201,7 +202,7 @@ def test_charge_too_low_for_the_planned_leg_replans(tmp_path):
     b = dict(HUB_B, modes={"ebike": {"vehicles": 0, "docks": 3}})
     sc = scenario(tmp_path, hubs=[a, b], trips=TWO_RIDERS, profiles=[BIKES_ONLY])
     summary = run(sc, on_step=checked).summary
-    assert summary["low_soc_replans"] == 1 and summary["completed"] == 2
+    assert summary.low_soc_replans == 1 and summary.completed == 2
     # the second rider finds only the flat bike, replans at the hub and walks on
     assert sorted(r["realised_modes"] for r in ledger(sc).values()) == ["walk ebike walk",
                                                                         "walk walk"]
@@ -221,8 +222,8 @@ def test_a_vehicle_removed_mid_ride_fails_its_rider_and_is_lost(tmp_path):
     summary = run(sc, on_step=remove_rental).summary
     row = ledger(sc)["r1"]
     assert removed and row["status"] == "failed" and "mid-ride" in row["reason"]
-    assert summary["vehicles_lost"] == {"ebike": {"removed by SUMO mid-ride": 1}}
-    assert summary["vehicles_in_use_at_end"]["ebike"] == 0
+    assert summary.vehicles_lost == {"ebike": {"removed by SUMO mid-ride": 1}}
+    assert summary.vehicles_in_use_at_end["ebike"] == 0
 
 
 def test_the_run_ending_early_fails_every_open_traveller(tmp_path):
@@ -230,7 +231,7 @@ def test_the_run_ending_early_fails_every_open_traveller(tmp_path):
     summary = run(sc, on_step=checked).summary
     rows = ledger(sc)
     assert set(rows) == expected_ids(sc)
-    assert summary["failed"] == 4
+    assert summary.failed == 4
     assert {r["reason"] for r in rows.values()} == {"simulation ended before arrival"}
 
 
@@ -249,7 +250,7 @@ def test_sumo_dying_mid_run_closes_the_ledger(tmp_path):
     rows = ledger(sc)
     assert set(rows) == expected_ids(sc)  # every traveller that entered has its record
     failed = [r for r in rows.values() if r["status"] == "failed"]
-    assert len(failed) == summary["failed"] == 4
+    assert len(failed) == summary.failed == 4
     assert all(r["reason"].startswith("run interrupted: SUMO stopped") for r in failed)
     on_disk = json.loads((sc.output / "summary.json").read_text())
     assert on_disk["outcome"] == "error" and on_disk["failed"] == 4
@@ -273,10 +274,10 @@ def test_a_fatal_sumo_error_in_libsumo_ends_the_run_and_closes_the_ledger(tmp_pa
         run(sc, conn=FailingLibsumo(), on_step=checked)
     summary = err.value.result.summary
     rows = ledger(sc)
-    assert set(rows) == expected_ids(sc) and summary["failed"] == 4
+    assert set(rows) == expected_ids(sc) and summary.failed == 4
     assert all(r["reason"] == "run interrupted: SUMO stopped: Person 'x' has no sidewalk on "
                "edge 'e'" for r in rows.values())
-    assert summary["steps"] == 100 and (sc.output / "summary.json").is_file()
+    assert summary.steps == 100 and (sc.output / "summary.json").is_file()
 
 
 def test_gui_runs_start_sumo_gui_playing_with_hubs_labelled(tmp_path, monkeypatch):
@@ -314,7 +315,7 @@ def test_the_plugin_is_a_step_listener_in_two_lines(tmp_path):
         summary = plugin.close()
     finally:
         libsumo.close()
-    assert summary["completed"] == 4
+    assert summary.completed == 4
 
 
 BAD = [
@@ -357,8 +358,7 @@ def test_a_trip_row_that_cannot_be_walked_is_left_out_and_reported(tmp_path):
     trips = [("ok", 1, "x00", "x33", 1, 1), ("bad", 2, "x00", "nowhere", 1, 1)]
     res = run(scenario(tmp_path / "lax", trips=trips))
     assert [r.traveller for r in res.records] == ["ok"]
-    assert res.summary["invalid_od"] == {"count": 1,
-                                         "first": [["bad", "unknown to edge 'nowhere'"]]}
+    assert res.summary.invalid_od == InvalidOD(1, [["bad", "unknown to edge 'nowhere'"]])
 
 
 def test_strict_makes_a_trip_row_that_cannot_be_walked_an_error(tmp_path):
@@ -388,9 +388,9 @@ def test_dublin_short_run_keeps_the_invariants(tmp_path):
 
     summary = run(sc, on_step=every_ten).summary
     rows = ledger(sc)
-    assert len(rows) == summary["travellers"] == summary["spawned"] >= 150
-    assert summary["completion_rate"] > 0.9
-    assert summary["pickups"] > 50
+    assert len(rows) == summary.travellers == summary.spawned >= 150
+    assert summary.completion_rate > 0.9
+    assert summary.pickups > 50
 
 
 def test_expected_ledger_is_committed():
@@ -413,14 +413,14 @@ def test_vehicles_ridden_at_the_end_are_in_use_not_lost_and_their_energy_counts(
     sc = scenario(tmp_path, hubs=[HUB_A, HUB_B, HUB_C], trips=TWO_RIDERS, profiles=[BIKES_ONLY],
                   sumo={"config": str(SCEN / "grid.sumocfg"), "end_s": 150})
     s = run(sc, on_step=checked).summary
-    assert s["vehicles_in_use_at_end"]["ebike"] == 2 and s["vehicles_lost"] == {}
-    assert s["completed"] == 0 and s["energy_used_wh"]["ebike"] == 0  # no ride has ended
+    assert s.vehicles_in_use_at_end["ebike"] == 2 and s.vehicles_lost == {}
+    assert s.completed == 0 and s.energy_used_wh["ebike"] == 0  # no ride has ended
     s = run(scenario(tmp_path / "all", hubs=[HUB_A, HUB_B, HUB_C], trips=TWO_RIDERS,
                      profiles=[BIKES_ONLY]), on_step=checked).summary
-    rode = s["travellers_by_vehicle_mode"]
-    assert rode["ebike"]["travellers"] == 2 and rode["ecar"]["travellers"] == 0
-    assert s["mode_combinations"] == {"walk + ebike": {"travellers": 2, "share": 1.0}}
-    assert s["energy_used_wh"]["ebike"] > 0
+    rode = s.travellers_by_vehicle_mode
+    assert rode["ebike"].travellers == 2 and rode["ecar"].travellers == 0
+    assert s.mode_combinations == {"walk + ebike": Share(2, 1.0)}
+    assert s.energy_used_wh["ebike"] > 0
 
 
 def test_the_mesoscopic_model_runs_the_same_loop(tmp_path):
@@ -431,8 +431,8 @@ def test_the_mesoscopic_model_runs_the_same_loop(tmp_path):
                                   "args": ["--mesosim", "true"]})
     summary = run(sc, on_step=checked).summary
     rows = ledger(sc)
-    assert set(rows) == expected_ids(sc) and summary["completed"] == 4
-    assert summary["pickups"] == summary["dropoffs"] > 0 and summary["teleported"] == 0
+    assert set(rows) == expected_ids(sc) and summary.completed == 4
+    assert summary.pickups == summary.dropoffs > 0 and summary.teleported == 0
     rides = [leg for r in rows.values() for leg in json.loads(r["realised_legs"])
              if leg["mode"] != "walk"]
     assert rides and all(leg["end_s"] > leg["start_s"] and leg["distance_m"] > 0
@@ -508,7 +508,7 @@ def test_a_rental_standing_at_a_lane_end_that_does_not_lead_on_is_routed_on(tmp_
     leads, and not back through f to g; the rider docks at k. On the old code it stood there to
     the end of the run."""
     summary, row, stood, lanes = ride_e_f_g_k_closing(tmp_path, conn, ("f_2",))
-    assert summary["rerouted_from_lane_ends"] == 1 and summary["teleported"] == 0
+    assert summary.rerouted_from_lane_ends == 1 and summary.teleported == 0
     assert row["status"] == "completed" and row["realised_modes"] == "walk ebike walk"
     assert LANE_END_WAIT_S <= stood < LANE_END_WAIT_S + LANE_END_CHECK_S + 1
     assert {"f_1", "h_1"} <= lanes and "g_1" not in lanes
@@ -522,7 +522,7 @@ def test_a_rental_held_at_the_head_of_its_lane_leaves_by_another_link(tmp_path, 
     lane's other link, up, and on by down to k; the rider docks. On the old code it stood there
     to the end of the run."""
     summary, row, stood, lanes = ride_e_f_g_k_closing(tmp_path, conn, ("f_1", "f_2"))
-    assert summary["rerouted_from_lane_ends"] == 1 and summary["teleported"] == 0
+    assert summary.rerouted_from_lane_ends == 1 and summary.teleported == 0
     assert row["status"] == "completed" and row["realised_modes"] == "walk ebike walk"
     assert LANE_HELD_S <= stood < LANE_HELD_S + LANE_END_CHECK_S + 1
     assert {"up_1", "down_1"} <= lanes and not any(lane.startswith("f_") for lane in lanes)
@@ -543,7 +543,7 @@ def test_riders_cross_the_street_at_a_hub_to_ride_from_and_dock_on_its_other_edg
                   profiles=[BIKES_ONLY])
     summary = run(sc, on_step=checked).summary
     row = ledger(sc)["r1"]
-    assert summary["completed"] == 1 and summary["teleported"] == 0
+    assert summary.completed == 1 and summary.teleported == 0
     planned = json.loads(row["planned_legs"])
     ride = planned[1]
     assert ride["edges"][0] == "-x10" and ride["from_pos_m"] == 0.0
@@ -579,7 +579,7 @@ def test_a_hub_whose_rentals_sumo_cannot_let_out_closes_until_it_does(tmp_path):
     assert rows["r2"]["planned_modes"] == "walk"
     assert rows["r1"]["status"] == "completed" and rows["r1"]["realised_modes"] == \
         "walk ebike walk"
-    assert summary["hubs_closed_while_rentals_wait"] == 1 and summary["completed"] == 2
+    assert summary.hubs_closed_while_rentals_wait == 1 and summary.completed == 2
 
 
 @pytest.mark.parametrize(("mode", "street"), [("ebike", "x20"), ("ecar", "x21")])
@@ -608,18 +608,18 @@ def test_a_rider_whose_vehicle_stands_in_a_queue_that_does_not_move_gets_off_and
             stood.append((plugin.now, conn.vehicle.getWaitingTime("ehub_r1_r1")))
 
     summary, row, plugin = run(sc, on_step=block).summary, ledger(sc)["r1"], seen["plugin"]
-    assert row["status"] == "completed" and summary["pickups"] == summary["dropoffs"] == 1
+    assert row["status"] == "completed" and summary.pickups == summary.dropoffs == 1
     legs = json.loads(row["realised_legs"])
     ride = next(leg for leg in json.loads(row["planned_legs"]) if leg["mode"] == mode)
     params = plugin.net.params[Mode(mode)]
     assert street in ride["edges"]
     if mode == "ecar":
-        assert summary["got_off_in_standing_queues"] == 0
+        assert summary.got_off_in_standing_queues == 0
         assert row["realised_modes"] == "walk ecar walk"
         assert max(w for _, w in stood) > 2 * DISMOUNT_S
         return
     assert row["realised_modes"] == "walk ebike walk walk"
-    assert summary["got_off_in_standing_queues"] == 1
+    assert summary.got_off_in_standing_queues == 1
     _, rode, walked, _ = legs
     assert walked["vehicle"] == rode["vehicle"] == "A/ebike/0" and walked["to_hub"] == "B"
     assert walked["energy_wh"] == 0 and 100 < walked["distance_m"] < 300
@@ -653,7 +653,7 @@ def test_a_rider_standing_on_a_junction_gets_off_at_the_edge_it_came_from(tmp_pa
     summary = run(sc, on_step=hold).summary
     row = ledger(sc)["r1"]
     assert row["status"] == "completed" and row["realised_modes"] == "walk ebike walk walk"
-    assert summary["got_off_in_standing_queues"] == 1 and summary["dropoffs"] == 1
+    assert summary.got_off_in_standing_queues == 1 and summary.dropoffs == 1
     _, rode, walked, _ = json.loads(row["realised_legs"])
     assert 0 <= rode["end_s"] - held["at"] - DISMOUNT_S <= 2 * LANE_END_CHECK_S
     net = Network(ROOT / "tests" / "nets" / "grid.net.xml")
@@ -693,5 +693,5 @@ def test_riders_who_unlock_while_a_queue_stands_over_the_hub_board_one_at_a_time
     rides = sorted(t for v, t in departed.items() if v.startswith("ehub_"))
     assert len(rides) == 3 and rides[0] > 100  # all three unlocked while the car stood there
     assert max(aboard_waiting) == 1 and len(set(rides)) == 3
-    assert summary["completed"] == 3 and summary["dropoffs"] == 3
-    assert summary["teleported"] == 0
+    assert summary.completed == 3 and summary.dropoffs == 3
+    assert summary.teleported == 0

@@ -66,7 +66,8 @@ def test_a_signal_closes_the_ledger_with_every_open_traveller_failed(tmp_path, s
     assert open_rows and summary["reason"] == f"run interrupted: {name}"
     assert all(float(r["end_s"]) == 300 for r in open_rows)  # stopped before the next step
     assert summary["not_spawned"]["reasons"]["the run ended before their departure"] > 0
-    assert err.value.result.summary == summary and len(err.value.result.records) == len(rows)
+    assert err.value.result.summary.to_json() == summary
+    assert len(err.value.result.records) == len(rows)
 
 
 def test_an_error_inside_the_loop_closes_the_ledger(tmp_path):
@@ -172,8 +173,8 @@ def test_every_router_runs_the_closed_loop_through_a_full_dock_and_a_stock_out(t
 
     res = run(sc, on_step=checked)
     s = res.summary
-    assert s["outcome"] == "completed" and s["completed"] == 3
-    assert s["full_dock_events"] == 1 and s["stockouts"] == 1
+    assert s.outcome == "completed" and s.completed == 3
+    assert s.full_dock_events == 1 and s.stockouts == 1
     # r3 walks to A, finds it empty, and walks on from there
     assert {r.traveller: r.realised_modes for r in res.records}["r3"] == ("walk", "walk")
 
@@ -209,7 +210,7 @@ def test_a_decision_point_the_plugin_misses_ends_in_one_failed_record(tmp_path, 
     (row,) = records(sc)
     assert row["status"] == "failed" and row["reason"] == "left SUMO while walking to a pickup hub"
     assert WAIT_S <= float(row["end_s"]) <= WAIT_S + 30  # a 5 m walk, then the wait runs out
-    assert summary["pickups"] == 0 and summary["outcome"] == "completed"
+    assert summary.pickups == 0 and summary.outcome == "completed"
 
 
 def test_a_table_prefetch_that_fails_changes_nothing_in_the_ledger(tmp_path, monkeypatch):
@@ -231,7 +232,7 @@ def test_a_table_prefetch_that_fails_changes_nothing_in_the_ledger(tmp_path, mon
     monkeypatch.setattr(tables._Prefetcher, "_grow", failing)
     sc = busy(tmp_path / "failed", router=router)
     summary = run(sc).summary
-    assert len(jobs) > 9 and summary["outcome"] == "completed"
+    assert len(jobs) > 9 and summary.outcome == "completed"
     for name in ("trips.csv", "hub_series.csv"):
         assert (sc.output / name).read_bytes() == (calm.output / name).read_bytes(), name
     assert not multiprocessing.active_children()

@@ -159,7 +159,7 @@ def test_a_closed_loop_drop_off_is_refused_when_the_shared_row_is_full(tmp_path)
                   profiles=[BIKES_ONLY])
     summary = run(sc, on_step=checked).summary
     rows = ledger(sc)
-    assert summary["completed"] == 2 and summary["full_dock_events"] == 1
+    assert summary.completed == 2 and summary.full_dock_events == 1
     late = max(rows.values(), key=lambda r: float(r["end_s"]))
     assert late["realised_modes"] == "walk ebike ebike walk" and int(late["replans"]) >= 1
     ends = [[g["to_hub"] for g in json.loads(r["realised_legs"]) if g["mode"] == "ebike"][-1]
@@ -253,7 +253,7 @@ def test_a_runs_feed_imports_back_with_the_same_docks_and_stock(tmp_path, grid_n
     sc = scenario(tmp_path, hubs=hubs, trips=TWO_RIDERS[:1], profiles=[BIKES_ONLY],
                   policies={"gbfs_interval_s": 60})
     res = run(sc)
-    assert res.summary["completed"] == 1
+    assert res.summary.completed == 1
     imported = import_feed(sc.output / "gbfs" / "gbfs.json", grid_net)
     back = {h["id"]: h for h in imported.hubs}
     series = {}

@@ -43,7 +43,7 @@ def test_the_travellers_of_a_run_follow_the_table(tmp_path, monkeypatch):
     sc = scenario(tmp_path, hubs=[HUB_A, HUB_B, HUB_C], trips=TWO_RIDERS,
                   profiles=[BIKES_ONLY])
     summary = run(sc).summary
-    assert summary["completed"] == 2
+    assert summary.completed == 2
     for (phase, event), _ in moves.items():
         assert phase in TRANSITIONS[event][0]
     # both rode from A: walk there, board, ride (one on from a full B), walk home

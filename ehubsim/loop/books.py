@@ -9,8 +9,16 @@ import math
 
 import numpy as np
 
-from ..ledger import summarise
 from ..modes import VEHICLE_MODES
+from ..summary import (
+    HubCounts,
+    InvalidOD,
+    LeftOut,
+    RouterTiming,
+    RunSummary,
+    Timing,
+    summarise,
+)
 from .traveller import (
     Traveller,
 )
@@ -86,14 +94,14 @@ class Bookkeeping:
             self.bridge.label_hub(h.id, f"{h.id} {text}")
 
     def close(self, reason: str = "simulation ended before arrival", timing=None, *,
-              outcome: str = "completed") -> dict:
+              outcome: str = "completed") -> RunSummary | None:
         """Fail every open traveller with ``reason``, write the summary, return it.
 
         ``outcome`` is ``completed`` (the run reached its end), ``interrupted`` (a signal) or
         ``error``; the summary carries it and, unless completed, ``reason``. Never raises on
         the way: SUMO may be gone and the disk full, and the worker is stopped first."""
         if self.closed:
-            return {}
+            return None
         self.closed = True
         try:
             self.router.close()
@@ -123,39 +131,38 @@ class Bookkeeping:
                                                                          kv[0][1])):
             if why != "in use at the end":
                 lost.setdefault(mode.value, {})[why] = n
-        counters = {
-            "stockouts": c.total("stockouts"),
-            "walked_after_stockouts": self.gave_up,
-            "rerouted_on_the_way": self.rerouted,
-            "rerouted_from_lane_ends": self.lane_ends,
-            "got_off_in_standing_queues": self.dismounted,
-            "low_soc_replans": c.total("low_soc"),
-            "full_dock_events": c.total("full_docks"),
-            "hubs_closed_while_rentals_wait": self.exits_closed,
-            "turned_away_at_closed_hubs": c.total("closed"),
-            "pickups": c.total("pickups"),
-            "dropoffs": c.total("dropoffs"),
-            "vehicles_in_use_at_end": {m.value: self.lost[(m, "in use at the end")]
-                                       for m in VEHICLE_MODES},
-            "vehicles_lost": lost,
-            "router_ms": {"median": round(float(np.median(self.router_ms)), 4)
-                          if self.router_ms else None,
-                          "total_s": round(sum(self.router_ms) / 1e3, 3),
-                          "routings": len(self.router_ms)},
-        }
-        summary = {"outcome": outcome,
-                   "reason": reason if outcome != "completed" else
-                   (f"{reason}: {open_at_end} travellers under way" if open_at_end else ""),
-                   **summarise(self.ledger.final, counters, dict(timing or {}))}
-        summary["spawned"] = self.spawned
+        counters = HubCounts(
+            stockouts=c.total("stockouts"),
+            walked_after_stockouts=self.gave_up,
+            rerouted_on_the_way=self.rerouted,
+            rerouted_from_lane_ends=self.lane_ends,
+            got_off_in_standing_queues=self.dismounted,
+            low_soc_replans=c.total("low_soc"),
+            full_dock_events=c.total("full_docks"),
+            hubs_closed_while_rentals_wait=self.exits_closed,
+            turned_away_at_closed_hubs=c.total("closed"),
+            pickups=c.total("pickups"),
+            dropoffs=c.total("dropoffs"),
+            vehicles_in_use_at_end={m.value: self.lost[(m, "in use at the end")]
+                                    for m in VEHICLE_MODES},
+            vehicles_lost=lost,
+            router_ms=RouterTiming(round(float(np.median(self.router_ms)), 4)
+                                   if self.router_ms else None,
+                                   round(sum(self.router_ms) / 1e3, 3), len(self.router_ms)),
+        )
         notes = dict(self.notes)
-        skipped = dict(notes.pop("not_spawned", {}))
+        skipped = dict(notes.get("not_spawned", {}))
         if self.pending:
             skipped["the run ended before their departure"] = len(self.pending)
-        summary["not_spawned"] = {"travellers": sum(skipped.values()), "reasons": skipped}
-        summary.update(notes)
-        self.ledger.close(summary)
-        return summary
+        summary = RunSummary(
+            outcome=outcome,
+            reason=reason if outcome != "completed" else
+            (f"{reason}: {open_at_end} travellers under way" if open_at_end else ""),
+            trips=summarise(self.ledger.final.values()), hubs=counters, timing=timing or Timing(),
+            spawned=self.spawned, not_spawned=LeftOut(sum(skipped.values()), skipped),
+            invalid_od=InvalidOD(**notes.get("invalid_od", {})),
+            warnings=list(notes.get("warnings", [])))
+        return self.ledger.close(summary)
 
     def check_invariants(self) -> None:
         """Stock ledger per hub and mode: initial - pickups + returns = stock, within docks."""

@@ -309,30 +309,29 @@ def evaluate_closed(base: Mapping, levels: Mapping, seed: int, out: Path
     sc = closed_scenario(base["scenario"], levels, seed, out)
     result = run(sc)
     s = result.summary
-    done = s["completed"]
-    metrics = {"travellers": s["travellers"], "completed": done,
-               "completion_rate": s["completion_rate"], "failed": s["failed"],
-               "teleported": s["teleported"],
-               "planned_time_median_s": s["planned_travel_time_s"]["median"],
-               "realised_time_median_s": s["realised_travel_time_s"]["median"],
-               "planned_time_mean_s": s["planned_travel_time_s"]["mean"],
-               "realised_time_mean_s": s["realised_travel_time_s"]["mean"],
-               "replans": s["replans"], "stockouts": s["stockouts"],
-               "full_docks": s["full_dock_events"], "pickups": s["pickups"]}
+    done = s.completed
+    metrics = {"travellers": s.travellers, "completed": done,
+               "completion_rate": s.completion_rate, "failed": s.failed,
+               "teleported": s.teleported,
+               "planned_time_median_s": s.planned_travel_time_s.median,
+               "realised_time_median_s": s.realised_travel_time_s.median,
+               "planned_time_mean_s": s.planned_travel_time_s.mean,
+               "realised_time_mean_s": s.realised_travel_time_s.mean,
+               "replans": s.replans, "stockouts": s.stockouts,
+               "full_docks": s.full_dock_events, "pickups": s.pickups}
     ratio = [r.realised_travel_time_s / r.planned_travel_time_s
              for r in result.records if r.completed and r.planned_travel_time_s]
     metrics["realised_over_planned"] = _r(np.median(ratio)) if ratio else None
     for m in VEHICLE_MODES:
-        used = s["travellers_by_vehicle_mode"].get(m.value, {})
-        metrics[f"use_{m.value}"] = used.get("share")
-        metrics[f"energy_{m.value}_wh"] = s["energy_used_wh"].get(m.value)
-    combos = s["mode_combinations"]
+        used = s.travellers_by_vehicle_mode.get(m.value)
+        metrics[f"use_{m.value}"] = used.share if used else None
+        metrics[f"energy_{m.value}_wh"] = s.energy_used_wh.get(m.value)
     for c in COMBOS:
-        metrics[f"share_{_slug(c)}"] = _r(combos.get(c, {}).get("travellers", 0) / done) \
-            if done else None
+        n = s.mode_combinations[c].travellers if c in s.mode_combinations else 0
+        metrics[f"share_{_slug(c)}"] = _r(n / done) if done else None
     with (sc.output / "hub_series.csv").open(newline="") as fh:
         hub_rows = hub_stockouts(list(csv.DictReader(fh)))
     metrics["stockout_minutes"] = _r(sum(r["stockout_minutes"] for r in hub_rows), 2)
-    timings = {"wall_s": s["wall_s"], "sumo_step_s": s["sumo_step_s"],
-               "plugin_s": s["plugin_s"], "router_median_ms": s["router_ms"]["median"]}
+    timings = {"wall_s": s.wall_s, "sumo_step_s": s.sumo_step_s,
+               "plugin_s": s.plugin_s, "router_median_ms": s.router_ms.median}
     return metrics, timings, hub_rows

@@ -1,0 +1,235 @@
+"""The run summary as a type: :class:`RunSummary`, computed from the final records
+(:func:`summarise`), written as ``summary.json`` by :meth:`RunSummary.to_json`.
+
+The JSON keeps the field order of the dataclass, so the file reads as it always has: the
+outcome, the travellers, their times and modes, energy, the hub counters, the timings, then the
+notes on what was left out. ``output_error`` is written only when a write failed.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import statistics
+from collections import Counter
+from collections.abc import Iterable
+from dataclasses import dataclass, field
+
+from .ledger import FinalRecord, TripStatus, mode_combination
+from .modes import VEHICLE_MODES, Mode
+
+
+@dataclass(frozen=True)
+class TimeStats:
+    """Median and mean of a list of seconds (``None`` with no values)."""
+
+    median: float | None = None
+    mean: float | None = None
+
+    @classmethod
+    def of(cls, xs: list[float]) -> TimeStats:
+        if not xs:
+            return cls()
+        return cls(round(statistics.median(xs), 3), round(statistics.fmean(xs), 3))
+
+
+@dataclass(frozen=True)
+class Share:
+    """A count of completed travellers and its share of them."""
+
+    travellers: int
+    share: float | None
+
+
+@dataclass(frozen=True)
+class RouterTiming:
+    median: float | None = None  #: ms a routing
+    total_s: float = 0.0
+    routings: int = 0
+
+
+@dataclass(frozen=True)
+class LeftOut:
+    """Travellers of the demand who never entered the simulation, by reason."""
+
+    travellers: int = 0
+    reasons: dict[str, int] = field(default_factory=dict)
+
+
+@dataclass(frozen=True)
+class InvalidOD:
+    """O-D rows with no walking path (their count and the first few)."""
+
+    count: int = 0
+    first: list = field(default_factory=list)
+
+
+@dataclass(frozen=True)
+class HubCounts:
+    """What the hubs and the un-jamming policies counted over the run."""
+
+    stockouts: int = 0
+    walked_after_stockouts: int = 0
+    rerouted_on_the_way: int = 0
+    rerouted_from_lane_ends: int = 0
+    got_off_in_standing_queues: int = 0
+    low_soc_replans: int = 0
+    full_dock_events: int = 0
+    hubs_closed_while_rentals_wait: int = 0
+    turned_away_at_closed_hubs: int = 0
+    pickups: int = 0
+    dropoffs: int = 0
+    vehicles_in_use_at_end: dict[str, int] = field(
+        default_factory=lambda: {m.value: 0 for m in VEHICLE_MODES})
+    vehicles_lost: dict[str, dict[str, int]] = field(default_factory=dict)
+    router_ms: RouterTiming = RouterTiming()
+
+
+@dataclass(frozen=True)
+class Timing:
+    steps: int = 0
+    sumo_step_s: float = 0.0
+    plugin_s: float = 0.0
+    wall_s: float = 0.0
+
+
+@dataclass(frozen=True)
+class TripTotals:
+    """What the final records say (see :func:`summarise`)."""
+
+    travellers: int = 0
+    completed: int = 0
+    failed: int = 0
+    teleported: int = 0
+    completion_rate: float | None = None
+    failed_by_reason: dict[str, int] = field(default_factory=dict)
+    planned_travel_time_s: TimeStats = TimeStats()
+    realised_travel_time_s: TimeStats = TimeStats()
+    travellers_by_vehicle_mode: dict[str, Share] = field(default_factory=dict)
+    mode_combinations: dict[str, Share] = field(default_factory=dict)
+    replans: int = 0
+    teleported_trips: int = 0
+    energy_used_wh: dict[str, float] = field(
+        default_factory=lambda: {m.value: 0 for m in VEHICLE_MODES})
+
+
+#: the groups a summary is made of, in the order summary.json lists their fields
+_GROUPS = {"trips": TripTotals, "hubs": HubCounts, "timing": Timing}
+
+
+@dataclass(frozen=True)
+class RunSummary:
+    """A run's summary: its outcome, the trip totals, the hub counters, the timings and the
+    notes on travellers left out. Fields of the groups read as attributes of the summary
+    (``summary.completed``, ``summary.pickups``, ``summary.wall_s``)."""
+
+    outcome: str
+    reason: str = ""
+    trips: TripTotals = TripTotals()
+    hubs: HubCounts = HubCounts()
+    timing: Timing = Timing()
+    spawned: int = 0
+    not_spawned: LeftOut = LeftOut()
+    invalid_od: InvalidOD = InvalidOD()
+    warnings: list[str] = field(default_factory=list)
+    output_error: str | None = None
+
+    def __getattr__(self, name: str):
+        # only called for names that are not fields: those of the groups
+        for group in _GROUPS:
+            part = object.__getattribute__(self, group)
+            if name in part.__dataclass_fields__:
+                return getattr(part, name)
+        raise AttributeError(name)
+
+    def replace(self, **changes) -> RunSummary:
+        return dataclasses.replace(self, **changes)
+
+    def to_json(self) -> dict:
+        """The summary as ``summary.json`` holds it (groups flattened, in field order)."""
+        out: dict = {}
+        for f in dataclasses.fields(self):
+            value = getattr(self, f.name)
+            if f.name in _GROUPS:
+                out.update(dataclasses.asdict(value))
+            elif f.name != "output_error" or value is not None:
+                out[f.name] = dataclasses.asdict(value) if dataclasses.is_dataclass(value) \
+                    else value
+        return out
+
+    @classmethod
+    def from_json(cls, data: dict) -> RunSummary:
+        """The summary back from ``summary.json`` (keys it does not know are ignored)."""
+        def part(kind, values):
+            kw = {}
+            for f in dataclasses.fields(kind):
+                if f.name in values:
+                    kw[f.name] = values[f.name]
+            return kind(**kw)
+
+        trips = part(TripTotals, data)
+        trips = dataclasses.replace(
+            trips,
+            planned_travel_time_s=TimeStats(**data.get("planned_travel_time_s", {})),
+            realised_travel_time_s=TimeStats(**data.get("realised_travel_time_s", {})),
+            travellers_by_vehicle_mode={k: Share(**v) for k, v in
+                                        data.get("travellers_by_vehicle_mode", {}).items()},
+            mode_combinations={k: Share(**v) for k, v in
+                               data.get("mode_combinations", {}).items()})
+        hubs = dataclasses.replace(part(HubCounts, data),
+                                   router_ms=RouterTiming(**data.get("router_ms", {})))
+        return cls(outcome=data.get("outcome", "error"), reason=data.get("reason", ""),
+                   trips=trips, hubs=hubs, timing=part(Timing, data),
+                   spawned=data.get("spawned", 0),
+                   not_spawned=LeftOut(**data.get("not_spawned", {})),
+                   invalid_od=InvalidOD(**data.get("invalid_od", {})),
+                   warnings=list(data.get("warnings", [])),
+                   output_error=data.get("output_error"))
+
+
+def summarise(records: Iterable[FinalRecord]) -> TripTotals:
+    """The trip totals from the final records.
+
+    Travellers by vehicle mode and by mode combination count completed travellers by the modes
+    they really used; energy counts every realised ride, completed or not (each leg's energy
+    as the ledger writes it)."""
+    rows = list(records)
+    done = [r for r in rows if r.completed]
+    planned = [r.planned_travel_time_s for r in done if r.planned_travel_time_s is not None]
+    realised = [r.realised_travel_time_s for r in done]
+    by_mode: Counter = Counter()
+    combos: Counter = Counter()
+    energy: Counter = Counter()
+    for r in rows:
+        for leg in r.realised_legs:
+            if leg.mode is not Mode.WALK:
+                energy[leg.mode.value] += round(leg.energy_wh, 4)
+    for r in done:
+        used = set(r.realised_modes)
+        combos[mode_combination(used)] += 1
+        for m in VEHICLE_MODES:
+            by_mode[m.value] += m.value in used
+    reasons = Counter(r.reason for r in rows if r.status is TripStatus.FAILED)
+
+    def share(n: int) -> Share:
+        return Share(n, round(n / len(done), 4) if done else None)
+
+    return TripTotals(
+        travellers=len(rows),
+        completed=len(done),
+        failed=sum(r.status is TripStatus.FAILED for r in rows),
+        teleported=sum(r.status is TripStatus.TELEPORTED for r in rows),
+        completion_rate=round(len(done) / len(rows), 4) if rows else None,
+        failed_by_reason=dict(sorted(reasons.items())),
+        planned_travel_time_s=TimeStats.of(planned),
+        realised_travel_time_s=TimeStats.of(realised),
+        travellers_by_vehicle_mode={m: share(n) for m, n in by_mode.items()},
+        mode_combinations={c: share(n) for c, n in
+                           sorted(combos.items(), key=lambda kv: -kv[1])},
+        replans=sum(r.replans for r in rows),
+        teleported_trips=sum(int(r.teleported) for r in rows),
+        energy_used_wh={m.value: round(energy[m.value], 2) for m in VEHICLE_MODES},
+    )
+
+
+__all__ = ["HubCounts", "InvalidOD", "LeftOut", "RouterTiming", "RunSummary", "Share",
+           "TimeStats", "Timing", "TripTotals", "summarise"]

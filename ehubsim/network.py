@@ -56,8 +56,54 @@ class Snap:
     offset_m: float  #: distance from the snapped point to the point given
 
 
+class LiveSpeeds:
+    """The live half of a network: the last measured mean speed of each edge (m/s; NaN: none,
+    the edge is free-flowing), read-only, and a ``version`` that changes whenever they do, so
+    that tables built on them know when to refresh. The network's topology never changes."""
+
+    def __init__(self, edge_index: Mapping[str, int], n_edges: int):
+        self._index = edge_index
+        self.version = 0
+        self.values = _frozen(np.full(n_edges, np.nan))
+
+    def read(self, speeds: Mapping[str, float] | Sequence[float] | np.ndarray) -> np.ndarray:
+        """The speeds :meth:`set` would hold after a reading; nothing changes here.
+        ``speeds`` maps edge id -> m/s, or is an array aligned with the network's edges. Edges
+        not named keep their reading; NaN and negative values are ignored."""
+        n = len(self.values)
+        if isinstance(speeds, Mapping):
+            idx = np.fromiter((self._index.get(k, -1) for k in speeds), dtype=np.int64,
+                              count=len(speeds))
+            val = np.fromiter(speeds.values(), dtype=float, count=len(speeds))
+            keep = idx >= 0
+            idx, val = idx[keep], val[keep]
+        else:
+            val = np.asarray(speeds, dtype=float)
+            if val.shape != (n,):
+                raise ValueError(f"speeds array must have shape ({n},), got {val.shape}")
+            idx = np.arange(n)
+        ok = np.isfinite(val) & (val >= 0)
+        out = self.values.copy()
+        out[idx[ok]] = val[ok]
+        return out
+
+    def set(self, measured: np.ndarray) -> None:
+        """Hold ``measured`` (one value per edge, NaN: none) as the current speeds."""
+        self.values = _frozen(np.array(measured, dtype=float))
+        self.version += 1
+
+    def reset(self) -> None:
+        self.set(np.full(len(self.values), np.nan))
+
+
+def _frozen(a: np.ndarray) -> np.ndarray:
+    a.flags.writeable = False
+    return a
+
+
 class Network:
-    """The SUMO network as graphs per mode.
+    """The SUMO network as graphs per mode: its fixed topology (read-only arrays, built once
+    per net file and cached) and its :class:`LiveSpeeds` (:attr:`speeds`).
 
     Parameters
     ----------
@@ -97,15 +143,18 @@ class Network:
             strict=True))
         self._walk_len = self.length_m[walk_edge] if walk_edge.size else np.zeros(0)
         self.opposite = _opposites(self.from_node, self.to_node, self.length_m)
+        for a in (self.from_node, self.to_node, self.length_m, self.opposite, self._walk_u,
+                  self._walk_v, self._walk_len, *self.allows.values(),
+                  *self.lane_speed_mps.values(), *self._via_m.values(), *self._via_s.values(),
+                  *(a for pair in self._arcs.values() for a in pair)):
+            a.flags.writeable = False
 
-        # the last measured mean speed of each edge (m/s); NaN: none, the edge is free-flowing
-        self._measured = np.full(self.n_edges, np.nan)
+        self.speeds = LiveSpeeds(self.edge_index, self.n_edges)
         self._free = {m: np.minimum(self.lane_speed_mps[m], self.params[m].speed_mps)
                       for m in VEHICLE_MODES}
-        self.speed_version = 0
         self._free_time: dict[Mode, np.ndarray] = {}  # edge times at free flow, per mode
-        self._graphs = {m: self._edge_graph(m) for m in VEHICLE_MODES}
         self._length_graphs = {m: self._edge_graph(m, length=True) for m in VEHICLE_MODES}
+        self._graphs: dict[Mode, tuple[int, sp.csr_matrix]] = {}  # (speeds' version, graph)
         self.main_component = self._components()
         self._segments = None
 
@@ -123,7 +172,7 @@ class Network:
         free-flow speed (the lane limit, at most the mode's own speed), capped by the edge's
         measured mean speed (:meth:`update_speeds`; default the current ones) but never below
         :data:`MIN_LIVE_SPEED_MPS`."""
-        m = self._measured if measured is None else measured
+        m = self.speeds.values if measured is None else measured
         free = self._free[mode]
         speed = np.where(np.isnan(m), free, np.maximum(np.fmin(free, m), MIN_LIVE_SPEED_MPS))
         return np.where(self.allows[mode], speed, 0.0)
@@ -161,9 +210,22 @@ class Network:
         return sp.csr_matrix((w, dst, indptr), shape=(self.n_edges, self.n_edges))
 
     def ride_graph(self, mode: Mode) -> sp.csr_matrix:
-        """Edge graph of a vehicle mode; an arc weighs the time (s) across the junction and
-        along its target edge. Its data are in arc order (:meth:`arc_positions`)."""
-        return self._graphs[mode]
+        """Edge graph of a vehicle mode under the current speeds; an arc weighs the time (s)
+        across the junction and along its target edge. Its data are in arc order
+        (:meth:`arc_positions`). A new graph for each version of the speeds (sharing the
+        structure of the length graph), never one rewritten in place."""
+        held = self._graphs.get(mode)
+        if held is None or held[0] != self.speeds.version:
+            shape = self._length_graphs[mode]
+            graph = sp.csr_matrix((_frozen(self.arc_times(mode)), shape.indices, shape.indptr),
+                                  shape=shape.shape)
+            held = self._graphs[mode] = (self.speeds.version, graph)
+        return held[1]
+
+    @property
+    def speed_version(self) -> int:
+        """The version of :attr:`speeds` (tables built on other speeds are stale)."""
+        return self.speeds.version
 
     def ride_length_graph(self, mode: Mode) -> sp.csr_matrix:
         """The same edge graph weighted by length (m): internal lanes and the target edge."""
@@ -229,41 +291,18 @@ class Network:
     def measured_speeds(self, speeds: Mapping[str, float] | Sequence[float] | np.ndarray
                         ) -> np.ndarray:
         """The measured edge speeds (m/s per edge, NaN: not measured) that
-        :meth:`update_speeds` would set; nothing changes here. ``speeds`` maps edge id -> m/s,
-        or is an array aligned with :attr:`edge_ids`. Edges not named keep their reading; NaN
-        and negative values are ignored. A reading is an edge's mean speed over every vehicle on
-        it (SUMO gives an empty edge's limit): it caps each mode's free-flow speed there."""
-        if isinstance(speeds, Mapping):
-            idx = np.fromiter((self.edge_index.get(k, -1) for k in speeds), dtype=np.int64,
-                              count=len(speeds))
-            val = np.fromiter(speeds.values(), dtype=float, count=len(speeds))
-            keep = idx >= 0
-            idx, val = idx[keep], val[keep]
-        else:
-            val = np.asarray(speeds, dtype=float)
-            if val.shape != (self.n_edges,):
-                raise ValueError(f"speeds array must have shape ({self.n_edges},), "
-                                 f"got {val.shape}")
-            idx = np.arange(self.n_edges)
-        ok = np.isfinite(val) & (val >= 0)
-        out = self._measured.copy()
-        out[idx[ok]] = val[ok]
-        return out
+        :meth:`update_speeds` would set; nothing changes here (:meth:`LiveSpeeds.read`). A
+        reading is an edge's mean speed over every vehicle on it (SUMO gives an empty edge's
+        limit): it caps each mode's free-flow speed there."""
+        return self.speeds.read(speeds)
 
     def update_speeds(self, speeds: Mapping[str, float] | Sequence[float] | np.ndarray) -> None:
-        """Set the measured edge speeds (see :meth:`measured_speeds`) and update every ride
-        graph's travel times in place, no rebuild."""
-        self._set_measured(self.measured_speeds(speeds))
+        """Set the measured edge speeds (see :meth:`measured_speeds`); the ride graphs follow."""
+        self.speeds.set(self.speeds.read(speeds))
 
     def reset_speeds(self) -> None:
         """Forget every reading: each mode rides at its free-flow speed again."""
-        self._set_measured(np.full(self.n_edges, np.nan))
-
-    def _set_measured(self, measured: np.ndarray) -> None:
-        self._measured = measured
-        for mode in VEHICLE_MODES:
-            self._graphs[mode].data[:] = self.arc_times(mode)
-        self.speed_version += 1
+        self.speeds.reset()
 
     # -------------------------------------------------------------- components
     def _components(self) -> dict[Mode, np.ndarray]:
@@ -271,7 +310,7 @@ class Network:
         comp: dict[Mode, np.ndarray] = {}
         for mode in VEHICLE_MODES:
             allowed = self.allows[mode]
-            graph = self._graphs[mode]
+            graph = self._length_graphs[mode]
             if not allowed.any():
                 comp[mode] = allowed.copy()
                 continue

@@ -61,7 +61,7 @@ def test_live_speeds_by_mapping_and_array(grid_net):
             assert after[j] == before[mode][j] and after[f] == before[mode][f]
             graph = grid_net.ride_graph(mode)
             via_s = grid_net.via(mode)[1]  # junction crossings: not live
-            assert np.allclose(graph.data, after[graph.indices] + via_s)  # in place, no rebuild
+            assert np.allclose(graph.data, after[graph.indices] + via_s)
         grid_net.update_speeds(np.zeros(grid_net.n_edges))  # jammed: floor, not closed
         for mode in VEHICLE_MODES:
             assert np.isfinite(grid_net.edge_time_s(mode)[grid_net.allows[mode]]).all()
@@ -72,6 +72,28 @@ def test_live_speeds_by_mapping_and_array(grid_net):
         for mode in VEHICLE_MODES:
             assert np.array_equal(grid_net.edge_time_s(mode), before[mode])
             assert np.array_equal(grid_net.ride_graph(mode).data, grid_net.arc_times(mode))
+    finally:
+        grid_net.reset_speeds()
+
+
+def test_the_topology_is_read_only_and_the_live_speeds_a_versioned_object_of_their_own(
+        grid_net):
+    with pytest.raises(ValueError, match="read-only"):
+        grid_net.length_m[0] = 1.0
+    with pytest.raises(ValueError, match="read-only"):
+        grid_net.allows[Mode.EBIKE][0] = False
+    with pytest.raises(ValueError, match="read-only"):
+        grid_net.speeds.values[0] = 1.0  # the speeds change only through set()
+    old = grid_net.ride_graph(Mode.EBIKE)
+    old_data = old.data.copy()
+    try:
+        version = grid_net.speeds.version
+        grid_net.update_speeds({"x00": 1.0})
+        assert grid_net.speeds.version == grid_net.speed_version == version + 1
+        new = grid_net.ride_graph(Mode.EBIKE)
+        assert new is not old and np.array_equal(old.data, old_data)  # a table's graph stays
+        assert not np.array_equal(new.data, old_data)
+        assert grid_net.ride_graph(Mode.EBIKE) is new  # one graph a version
     finally:
         grid_net.reset_speeds()
 

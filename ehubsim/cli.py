@@ -23,7 +23,7 @@ from .journey import Journey, Status
 from .network import Network
 from .outputs import atomic
 from .preferences import MAX_TRANSITIONS, Preferences, load_profile
-from .routing import Algorithm, make_router
+from .routing import Algorithm, Solver, make_router, option_problem
 from .summary import RunSummary
 
 log = logging.getLogger("ehubsim")
@@ -59,6 +59,10 @@ def _parser() -> argparse.ArgumentParser:
     r.add_argument("--hubs", required=True, help="hub layout YAML")
     r.add_argument("--od", required=True, help="O-D CSV")
     r.add_argument("--algorithm", default="exact", choices=[a.value for a in Algorithm])
+    r.add_argument("--solver", default="highs", choices=[v.value for v in Solver],
+                   help="the MILP's solver (milp only; default highs)")
+    r.add_argument("--no-prune", dest="prune", action="store_false",
+                   help="keep every arc of the MILP, as the study solved it (milp only)")
     _profile_options(r)
     r.add_argument("--out", help="write JSON lines here instead of standard output")
     run = sub.add_parser("run", help="run a closed-loop scenario in SUMO")
@@ -206,12 +210,16 @@ def cmd_route(args) -> int:
     from .demand import read_od
 
     prefs = _preferences(args)
+    problem = option_problem(args.algorithm, args.solver, args.prune)
+    if problem:
+        raise InputError(problem, field="--algorithm", value=args.algorithm)
     _outputs([args.net, args.hubs, args.od, args.profile], [(args.out, "--out")])
     net = Network(args.net)
     hubs = load_layout(args.hubs, net)
     pairs = read_od(args.od, net)
     state = HubState(hubs, net.params)
-    router = make_router(net, state, algorithm=args.algorithm)
+    router = make_router(net, state, algorithm=args.algorithm, solver=args.solver,
+                         prune=args.prune)
     counts = {s: 0 for s in Status}
     sequences: dict[str, int] = {}
     solve_ms, travel_s = [], []

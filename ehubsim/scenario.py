@@ -19,7 +19,9 @@ Paths are relative to the scenario file. Every field (defaults in brackets)::
       # per profile also max_stockouts: [3] hubs found without a vehicle before the traveller
       #   gives up on vehicles and walks the rest of the way (null: never gives up)
     router:
-      algorithm: exact          # [exact]
+      algorithm: exact          # [exact] or milp, milp-reduced, paper, paper-reduced
+      solver: highs             # [highs] or cbc: the MILP's solver (milp only)
+      prune: true               # [true] false: every arc of the MILP, as the study (milp only)
       speed_interval_s: 60      # [60] how often live edge speeds are read from SUMO (each
                                 #   reading reaches the router policies.speed_lag_s later)
     policies:                   # every tuned behaviour of the loop: ehubsim.policies.FIELDS
@@ -50,13 +52,13 @@ from .errors import InputError, ScenarioError
 from .modes import Mode, ModeParams, mode_params
 from .policies import Policies, parse_policies
 from .preferences import Preferences, profile_from_mapping
-from .routing import Algorithm
+from .routing import Algorithm, Solver, option_problem
 
 _TOP = {"sumo", "hubs", "demand", "profiles", "router", "policies", "modes", "seed", "output",
         "strict"}
 _SUMO = {"config", "end_s", "gui", "args"}
 _DEMAND = {"od", "rates", "trips"}
-_ROUTER = {"algorithm", "speed_interval_s"}
+_ROUTER = {"algorithm", "solver", "prune", "speed_interval_s"}
 MAX_PER_HOUR = 1_000_000  #: a rate above this is a typo (a city's whole hour of trips)
 
 
@@ -94,6 +96,8 @@ class Scenario:
     trips: Path | None
     profiles: tuple[Profile, ...]
     algorithm: Algorithm
+    solver: Solver  #: the MILP's (algorithm milp only)
+    prune: bool  #: the MILP's bound-based pruning (algorithm milp only)
     speed_interval_s: float
     policies: Policies  #: every tuned behaviour of the closed loop (ehubsim.policies)
     params: Mapping[Mode, ModeParams]
@@ -243,6 +247,18 @@ def load_scenario(path: str | Path) -> Scenario:
     except ValueError:
         raise _err(f"unknown algorithm; expected one of {[a.value for a in Algorithm]}", path,
                    "router.algorithm", router.get("algorithm")) from None
+    try:
+        solver = Solver(router.get("solver", "highs"))
+    except ValueError:
+        raise _err(f"unknown solver; expected one of {[v.value for v in Solver]}", path,
+                   "router.solver", router.get("solver")) from None
+    prune = router.get("prune", True)
+    if not isinstance(prune, bool):
+        raise _err("must be true or false", path, "router.prune", prune)
+    if option_problem(algorithm, solver, prune):
+        raise _err(option_problem(algorithm, solver, prune), path,
+                   "router.solver" if solver is not Solver.HIGHS else "router.prune",
+                   solver.value if solver is not Solver.HIGHS else prune)
     speed_iv = _number(router.get("speed_interval_s", 60), path, "router.speed_interval_s",
                        positive=True)
 
@@ -266,7 +282,8 @@ def load_scenario(path: str | Path) -> Scenario:
     if trips is not None:
         _check_trips(trips, path)
     return Scenario(path, cfg, net_file, end_s, gui, tuple(args), hubs, od, tuple(rates), trips,
-                    tuple(profiles), algorithm, speed_iv, policies, params, seed, output, strict)
+                    tuple(profiles), algorithm, solver, prune, speed_iv, policies, params, seed,
+                    output, strict)
 
 
 def _read_sumocfg(cfg: Path, path: Path) -> tuple[Path, float | None]:

@@ -291,3 +291,10 @@ def test_routers_refuse_an_edge_without_walking(dublin_net):
 def test_every_error_is_an_input_error():
     for cls in (LayoutError, ODError, ProfileError, ScenarioError, NetworkError):
         assert issubclass(cls, InputError)
+
+
+def test_route_refuses_a_solver_for_a_router_without_one(capsys):
+    code = main(["route", str(NET), "--hubs", str(DATA / "grid_hubs.yaml"), "--od",
+                 str(DATA / "grid_od.csv"), "--solver", "cbc"])
+    err = capsys.readouterr().err
+    assert code == 2 and "milp algorithm only" in err and "Traceback" not in err

@@ -326,6 +326,11 @@ BAD = [
     ("reservation", lambda d: d.update(policies={"reservation": {"ebike": "maybe"}}),
      "policies.reservation.ebike"),
     ("algorithm", lambda d: d.update(router={"algorithm": "guess"}), "router.algorithm"),
+    ("solver", lambda d: d.update(router={"algorithm": "milp", "solver": "gurobi"}),
+     "router.solver"),
+    ("solver of the exact router", lambda d: d.update(router={"solver": "cbc"}),
+     "router.solver"),
+    ("prune", lambda d: d.update(router={"algorithm": "milp", "prune": "no"}), "router.prune"),
     ("negative rate", lambda d: d.update(demand={"od": "od.csv", "rates": [
         {"begin_s": 0, "end_s": 10, "per_hour": -1}]}), "demand.rates[0].per_hour"),
     ("alpha", lambda d: d.update(profiles=[{"name": "a", "share": 1, "alpha": {"walk": 0}}]),

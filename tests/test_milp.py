@@ -139,13 +139,16 @@ def test_walking_on_through_a_hub_at_an_edge_end_is_one_valid_walk(grid_net, gri
                 grid_oracle)
 
 
-@pytest.mark.parametrize("algorithm", ["milp-unpruned", "milp-cbc", "milp-unpruned-cbc"])
-def test_the_unpruned_model_and_cbc_find_the_same_optimum(grid_net, grid_oracle, algorithm):
+@pytest.mark.parametrize(("solver", "prune", "name"), [("highs", False, "milp-unpruned"),
+                                                       ("cbc", True, "milp-cbc"),
+                                                       ("cbc", False, "milp-unpruned-cbc")])
+def test_the_unpruned_model_and_cbc_find_the_same_optimum(grid_net, grid_oracle, solver, prune,
+                                                          name):
     """The study's set-up (every arc kept; CBC as its open solver) solves the same model."""
     rng = np.random.default_rng(7)
     hubs, state, exact = build(grid_net, random_layout(grid_net, rng, 4))
-    router = make_router(grid_net, state, algorithm=algorithm)
-    assert router.name == algorithm
+    router = make_router(grid_net, state, algorithm="milp", solver=solver, prune=prune)
+    assert router.name == name
     for _ in range(3):
         o, d = random_place(grid_net, rng), random_place(grid_net, rng)
         prefs = Preferences(max_transitions=2)
@@ -154,3 +157,14 @@ def test_the_unpruned_model_and_cbc_find_the_same_optimum(grid_net, grid_oracle,
         if want.ok:
             assert math.isclose(got.cost, want.cost, rel_tol=REL, abs_tol=ABS)
             grid_oracle.recompute(got, prefs, {h.id: h for h in hubs})
+
+
+def test_the_solver_and_pruning_are_options_of_the_milp_alone(grid_net):
+    state = HubState([], grid_net.params)
+    for algorithm in ("exact", "milp-reduced", "paper"):
+        with pytest.raises(ValueError, match="milp algorithm only"):
+            make_router(grid_net, state, algorithm=algorithm, solver="cbc")
+        with pytest.raises(ValueError, match="milp algorithm only"):
+            make_router(grid_net, state, algorithm=algorithm, prune=False)
+    with pytest.raises(ValueError):
+        make_router(grid_net, state, algorithm="milp", solver="gurobi")

@@ -70,7 +70,8 @@ class EhubPlugin(Bookkeeping, HubExits, Rides, Unjamming, traci.step.StepListene
         self.net = network or Network(scenario.net_file, scenario.params)
         hubs = hubs if hubs is not None else load_layout(scenario.hubs, self.net)
         self.state = HubState(hubs, self.net.params)
-        self.router = make_router(self.net, self.state, algorithm=scenario.algorithm)
+        self.router = make_router(self.net, self.state, algorithm=scenario.algorithm,
+                                  solver=scenario.solver, prune=scenario.prune)
         self.hub_index = self.state.index
         self.profiles = {p.name: p.prefs for p in scenario.profiles}
         self.patience = {p.name: p.max_stockouts for p in scenario.profiles}

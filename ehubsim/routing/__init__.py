@@ -38,9 +38,6 @@ class Algorithm(str, enum.Enum):
 
     EXACT = "exact"
     MILP = "milp"
-    MILP_UNPRUNED = "milp-unpruned"
-    MILP_CBC = "milp-cbc"
-    MILP_UNPRUNED_CBC = "milp-unpruned-cbc"
     MILP_REDUCED = "milp-reduced"
     PAPER = "paper"
     PAPER_REDUCED = "paper-reduced"
@@ -49,40 +46,62 @@ class Algorithm(str, enum.Enum):
         return self.value
 
 
-def make_router(network: Network, state: HubState, *,
-                algorithm: Algorithm | str = "exact") -> Router:
+class Solver(str, enum.Enum):
+    """The MILP's solver: HiGHS (the default), or COIN-OR CBC, the study's open solver."""
+
+    HIGHS = "highs"
+    CBC = "cbc"
+
+    def __str__(self) -> str:
+        return self.value
+
+
+def option_problem(algorithm: Algorithm | str, solver: Solver | str = Solver.HIGHS,
+                   prune: bool = True) -> str:
+    """Why these router options do not go together ('' if they do): the solver and pruning
+    choose how the full-network MILP is solved, and apply to ``milp`` only."""
+    if Algorithm(algorithm) is not Algorithm.MILP and (Solver(solver) is not Solver.HIGHS
+                                                        or not prune):
+        return f"solver and prune apply to the milp algorithm only, not {Algorithm(algorithm)}"
+    return ""
+
+
+def make_router(network: Network, state: HubState, *, algorithm: Algorithm | str = "exact",
+                solver: Solver | str = Solver.HIGHS, prune: bool = True) -> Router:
     """A router of the given algorithm over ``network`` and the live ``state``.
 
-    ``milp`` is given the study's reduced MILP as its incumbent (a feasible journey's cost,
-    used only as an upper bound; HiGHS proves the optimum); build :class:`MilpRouter` directly
-    for a MILP that uses nothing else."""
+    ``milp`` takes a ``solver`` (HiGHS or CBC) and ``prune`` (drop the arcs the bounds rule
+    out; ``False``: every arc, as the study solved it). Pruned, it is given the study's reduced
+    MILP as its incumbent (a feasible journey's cost, used only as an upper bound; the solver
+    proves the optimum); build :class:`MilpRouter` directly for a MILP that uses nothing
+    else."""
     from .dijkstra import PaperRouter
     from .exact import ExactRouter
     from .milp import MilpRouter
     from .reduction import ReducedMilpRouter, ReducedPaperRouter
 
-    algorithm = Algorithm(algorithm)
+    algorithm, solver = Algorithm(algorithm), Solver(solver)
+    problem = option_problem(algorithm, solver, prune)
+    if problem:
+        raise ValueError(problem)
     if algorithm is Algorithm.EXACT:
         return ExactRouter(network, state)
     if algorithm is Algorithm.MILP:
+        if not prune:
+            return MilpRouter(network, state, prune=False, solver=solver.value)
         reduced = ReducedMilpRouter(network, state)
 
         def incumbent(o, d, prefs) -> float:
             journey = reduced.route(o, d, prefs)
             return journey.cost if journey.ok else float("inf")
 
-        return MilpRouter(network, state, incumbent=incumbent, tables=reduced.tables)
-    if algorithm is Algorithm.MILP_UNPRUNED:  # as the study solved it: every arc, no bound
-        return MilpRouter(network, state, prune=False)
-    if algorithm in (Algorithm.MILP_CBC, Algorithm.MILP_UNPRUNED_CBC):  # the study's CBC
-        return MilpRouter(network, state, prune=algorithm is Algorithm.MILP_CBC,
-                          solver="cbc")
+        return MilpRouter(network, state, incumbent=incumbent, tables=reduced.tables,
+                          solver=solver.value)
     if algorithm is Algorithm.MILP_REDUCED:
         return ReducedMilpRouter(network, state)
     if algorithm is Algorithm.PAPER_REDUCED:
         return ReducedPaperRouter(network, state)
     return PaperRouter(network, state)
 
-
 __all__ = ["Algorithm", "ExactRouter", "MilpRouter", "PaperRouter", "ReducedMilpRouter",
-           "ReducedPaperRouter", "Router", "make_router"]
+           "ReducedPaperRouter", "Router", "Solver", "make_router", "option_problem"]

@@ -185,7 +185,8 @@ def evaluate_static(base: Mapping, levels: Mapping, seed: int) -> tuple[dict, di
     prefs = preferences(base.get("profile"), levels)
     algorithm = levels.get("algorithm", "exact")
     t0 = time.perf_counter()
-    router = make_router(net, HubState(hubs, net.params), algorithm=algorithm)
+    router = make_router(net, HubState(hubs, net.params), algorithm=algorithm,
+                         solver=levels.get("solver", "highs"), prune=levels.get("prune", True))
     precompute_s = time.perf_counter() - t0
     try:
         journeys = [router.route(p.origin, p.destination, prefs) for p in pairs]
@@ -266,6 +267,12 @@ def closed_scenario(scenario_path: Path, levels: Mapping, seed: int, out: Path):
         from ..routing import Algorithm
 
         changes["algorithm"] = Algorithm(levels["algorithm"])
+    if "solver" in levels:
+        from ..routing import Solver
+
+        changes["solver"] = Solver(levels["solver"])
+    if "prune" in levels:
+        changes["prune"] = levels["prune"]
     policy = {k: v for k, v in levels.items() if k in POLICY_FACTORS}
     if "reservation" in levels:
         r = levels["reservation"]

@@ -22,10 +22,11 @@ Factors: ``layout`` (files or globs), ``fleet_scale`` (vehicles per hub x, docks
 ``soc`` (every vehicle's charge, or ``{mode: charge}``), ``modes`` (the vehicle modes hubs
 offer: ``all`` = every mode at every hub whose street allows it, or a list), ``profile`` (a
 profile file), ``alpha`` (``{mode: factor}``), ``ban`` (a list of modes), ``max_transitions``,
-``algorithm``, ``speeds`` (``free``, or ``{sumocfg: F, at_s: T}``: SUMO's edge speeds at time T
-of that configuration's background traffic), and for closed-loop studies ``reservation``
-(``hold`` / ``none`` / per mode), ``demand_scale`` (the scenario's rates x) and every numeric
-policy of :mod:`ehubsim.policies` (``dismount_s``, ``speed_lag_s``, ...).
+``algorithm``, ``solver`` and ``prune`` (the MILP's: ``milp`` only), ``speeds`` (``free``, or
+``{sumocfg: F, at_s: T}``: SUMO's edge speeds at time T of that configuration's background
+traffic), and for closed-loop studies ``reservation`` (``hold`` / ``none`` / per mode),
+``demand_scale`` (the scenario's rates x) and every numeric policy of :mod:`ehubsim.policies`
+(``dismount_s``, ``speed_lag_s``, ...).
 """
 
 from __future__ import annotations
@@ -45,11 +46,11 @@ from ..errors import InputError, StudyError
 from ..modes import VEHICLE_MODES, Mode
 from ..policies import NUMERIC as POLICY_FACTORS
 from ..policies import check_value as check_policy
-from ..routing import Algorithm
+from ..routing import Algorithm, Solver, option_problem
 
 KINDS = ("static", "closed-loop")
 STATIC_FACTORS = ("layout", "fleet_scale", "soc", "modes", "profile", "alpha", "ban",
-                  "max_transitions", "algorithm", "speeds")
+                  "max_transitions", "algorithm", "solver", "prune", "speeds")
 CLOSED_FACTORS = (*STATIC_FACTORS[:-1], "reservation", "demand_scale", *POLICY_FACTORS)
 _TOP = {"kind", "base", "factors", "cells", "seeds", "baseline", "metrics", "plots", "output",
         "name"}
@@ -114,6 +115,8 @@ def level_text(factor: str, value) -> str:
         return ",".join(f"{k}={level_text('', v)}" for k, v in value.items())
     if isinstance(value, (list, tuple)):
         return "+".join(map(str, value)) or "none"
+    if isinstance(value, bool):
+        return "true" if value else "false"
     return f"{value:g}" if isinstance(value, float) else str(value)
 
 
@@ -168,6 +171,12 @@ def load_study(path: str | Path) -> Study:
         if name == "layout":
             factors[name] = [p for group in factors[name] for p in group]
     cells = _cells(doc.get("cells"), factors, here, path, kind)
+    for c in cells:
+        lv = c.levels
+        problem = option_problem(lv.get("algorithm", "exact"), lv.get("solver", "highs"),
+                                 lv.get("prune", True))
+        if problem:
+            raise _err(problem, path, "cells" if doc.get("cells") else "factors", c.label)
     if len(cells) > MAX_CELLS:
         raise _err(f"more than {MAX_CELLS:,} cells", path, "factors", len(cells))
     seeds = _seeds(doc.get("seeds", 1), path)
@@ -322,6 +331,16 @@ def _level(name, value, here, path, where, kind):
         except ValueError:
             raise _err(f"unknown algorithm; expected one of {[a.value for a in Algorithm]}",
                        path, where, value) from None
+    if name == "solver":
+        try:
+            return Solver(value).value
+        except ValueError:
+            raise _err(f"unknown solver; expected one of {[v.value for v in Solver]}",
+                       path, where, value) from None
+    if name == "prune":
+        if not isinstance(value, bool):
+            raise _err("must be true or false", path, where, value)
+        return value
     if name == "speeds":
         if value == "free":
             return "free"

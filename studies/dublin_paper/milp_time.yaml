@@ -2,7 +2,7 @@
 # hubs"): the MILP on the original graph as the study solved it (every arc, no bound), the same
 # MILP with ehubsim's exact bound-based pruning, and the MILP on the reduced graph, with HiGHS
 # and (unpruned) with COIN-OR CBC, the study's open solver (bundled with PuLP). A sample of
-# the O-D pairs: the unpruned model takes tens of seconds per pair, up to the 60 s limit. T_max = 2 (walk,
+# the O-D pairs: the unpruned model (prune: false) takes tens of seconds per pair, up to the 60 s limit. T_max = 2 (walk,
 # one ride, walk) keeps the unpruned model small enough to solve.
 name: milp_time
 kind: static
@@ -10,11 +10,15 @@ base:
   net: ../../sumo_scenarios/dublin_cc/dcc.net.xml.gz
   od: ../../sumo_scenarios/dublin_cc/od_pairs.csv
   sample: 10
-factors:
-  layout: [../../hub_layouts/dublin_bikes_020.yaml, ../../hub_layouts/dublin_bikes_050.yaml]
-  modes: [all]
-  max_transitions: [2]
-  algorithm: [milp-unpruned, milp-unpruned-cbc, milp, milp-reduced]
+cells:
+  - {layout: ../../hub_layouts/dublin_bikes_020.yaml, modes: all, max_transitions: 2, algorithm: milp, solver: highs, prune: false}
+  - {layout: ../../hub_layouts/dublin_bikes_020.yaml, modes: all, max_transitions: 2, algorithm: milp, solver: cbc, prune: false}
+  - {layout: ../../hub_layouts/dublin_bikes_020.yaml, modes: all, max_transitions: 2, algorithm: milp, solver: highs, prune: true}
+  - {layout: ../../hub_layouts/dublin_bikes_020.yaml, modes: all, max_transitions: 2, algorithm: milp-reduced}
+  - {layout: ../../hub_layouts/dublin_bikes_050.yaml, modes: all, max_transitions: 2, algorithm: milp, solver: highs, prune: false}
+  - {layout: ../../hub_layouts/dublin_bikes_050.yaml, modes: all, max_transitions: 2, algorithm: milp, solver: cbc, prune: false}
+  - {layout: ../../hub_layouts/dublin_bikes_050.yaml, modes: all, max_transitions: 2, algorithm: milp, solver: highs, prune: true}
+  - {layout: ../../hub_layouts/dublin_bikes_050.yaml, modes: all, max_transitions: 2, algorithm: milp-reduced}
 seeds: 1
-baseline: {layout: dublin_bikes_020, algorithm: milp}
+baseline: {layout: dublin_bikes_020, algorithm: milp, solver: highs, prune: true}
 output: ../../out/studies/milp_time

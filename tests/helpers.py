@@ -292,3 +292,16 @@ def grid_scenario(tmp: Path, **over) -> Path:
     path = tmp / "scenario.yaml"
     path.write_text(yaml.safe_dump(doc))
     return path
+
+
+def stop_car(conn, edge: str, pos: float, duration_s: float) -> None:
+    """A car that stands ``duration_s`` on the road lane (1) of a grid edge, front at ``pos``."""
+    conn.route.add("blocked", [edge])
+    conn.vehicle.add("blocker", "blocked", depart="now", departPos=str(pos - 1),
+                     departLane="1")
+    conn.vehicle.setStop("blocker", edge, pos=pos, laneIndex=1, duration=duration_s)
+
+
+def expected_ids(sc):
+    with sc.trips.open(newline="") as fh:
+        return {r["id"] for r in csv.DictReader(fh)}

@@ -19,6 +19,7 @@ from ..summary import (
     Timing,
     summarise,
 )
+from .state import LoopState
 from .traveller import (
     Traveller,
 )
@@ -27,7 +28,7 @@ log = logging.getLogger(__name__)
 
 
 
-class Bookkeeping:
+class Bookkeeping(LoopState):
     """Part of :class:`~ehubsim.loop.plugin.EhubPlugin` (a mixin: it works on the plugin's
     state)."""
 

@@ -6,6 +6,7 @@ from __future__ import annotations
 import bisect
 import logging
 
+from .state import LoopState
 from .traveller import (
     Traveller,
 )
@@ -14,7 +15,7 @@ log = logging.getLogger(__name__)
 
 
 
-class HubExits:
+class HubExits(LoopState):
     """Part of :class:`~ehubsim.loop.plugin.EhubPlugin` (a mixin: it works on the plugin's
     state)."""
 

@@ -9,6 +9,7 @@ import numpy as np
 from ..journey import Leg
 from ..ledger import RealisedLeg
 from ..sumo_bridge import WAIT_S
+from .state import LoopState
 from .traveller import (
     _RECHECK_S,
     _RIDE_RECHECK_S,
@@ -23,7 +24,7 @@ log = logging.getLogger(__name__)
 
 
 
-class Rides:
+class Rides(LoopState):
     """Part of :class:`~ehubsim.loop.plugin.EhubPlugin` (a mixin: it works on the plugin's
     state)."""
 

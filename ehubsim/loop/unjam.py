@@ -11,6 +11,7 @@ from ..journey import Place
 from ..ledger import RealisedLeg
 from ..modes import VEHICLE_MODES, Mode
 from ..routing.shortest import faster_routes, route_via_exits
+from .state import LoopState
 from .traveller import (
     PUSHED,
     Event,
@@ -21,7 +22,7 @@ log = logging.getLogger(__name__)
 
 
 
-class Unjamming:
+class Unjamming(LoopState):
     """Part of :class:`~ehubsim.loop.plugin.EhubPlugin` (a mixin: it works on the plugin's
     state)."""
 

@@ -1,0 +1,92 @@
+"""Bad scenarios fail before SUMO starts, naming file, field and value; trip rows that cannot be
+walked; SUMO options warned about."""
+
+from __future__ import annotations
+
+import shutil
+
+import pytest
+import yaml
+
+from ehubsim.errors import ScenarioError
+from ehubsim.runner import run
+from ehubsim.scenario import load_scenario
+from ehubsim.summary import InvalidOD
+
+from .conftest import ROOT
+from .helpers import (
+    SCEN,
+    scenario,
+)
+
+BAD = [
+    ("unknown key", lambda d: d.update(colour="red"), "colour"),
+    ("missing hubs", lambda d: d.pop("hubs"), "hubs"),
+    ("hubs file missing", lambda d: d.update(hubs="nope.yaml"), "hubs"),
+    ("shares", lambda d: d.update(profiles=[{"name": "a", "share": 0.5}]), "profiles"),
+    ("reservation", lambda d: d.update(policies={"reservation": {"ebike": "maybe"}}),
+     "policies.reservation.ebike"),
+    ("algorithm", lambda d: d.update(router={"algorithm": "guess"}), "router.algorithm"),
+    ("solver", lambda d: d.update(router={"algorithm": "milp", "solver": "gurobi"}),
+     "router.solver"),
+    ("solver of the exact router", lambda d: d.update(router={"solver": "cbc"}),
+     "router.solver"),
+    ("prune", lambda d: d.update(router={"algorithm": "milp", "prune": "no"}), "router.prune"),
+    ("negative rate", lambda d: d.update(demand={"od": "od.csv", "rates": [
+        {"begin_s": 0, "end_s": 10, "per_hour": -1}]}), "demand.rates[0].per_hour"),
+    ("alpha", lambda d: d.update(profiles=[{"name": "a", "share": 1, "alpha": {"walk": 0}}]),
+     "profiles[0].alpha.walk"),
+    ("seed", lambda d: d.update(seed=-3), "seed"),
+    ("patience", lambda d: d.update(profiles=[{"name": "a", "share": 1, "max_stockouts": 0}]),
+     "profiles[0].max_stockouts"),
+    ("mode override", lambda d: d.update(modes={"ebike": {"speed_mps": "fast"}}),
+     "modes.ebike.speed_mps"),
+]
+
+
+@pytest.mark.parametrize(("what", "change", "field"), BAD, ids=[b[0] for b in BAD])
+def test_bad_scenarios_fail_before_sumo_starts(tmp_path, what, change, field):
+    shutil.copy(SCEN / "grid_trips.csv", tmp_path / "trips.csv")
+    (tmp_path / "od.csv").write_text("id,from_edge,to_edge\n1,x00,x33\n")
+    doc = yaml.safe_load((SCEN / "grid.yaml").read_text())
+    doc["sumo"]["config"] = str(SCEN / "grid.sumocfg")
+    doc["hubs"] = str(ROOT / "tests" / "data" / "grid_hubs.yaml")
+    doc["demand"]["trips"] = "trips.csv"
+    change(doc)
+    path = tmp_path / "bad.yaml"
+    path.write_text(yaml.safe_dump(doc))
+    with pytest.raises(ScenarioError) as err:
+        run(load_scenario(path), conn=_NoSumo)
+    assert err.value.file == str(path.resolve()) and err.value.field == field
+
+
+def test_a_trip_row_that_cannot_be_walked_is_left_out_and_reported(tmp_path):
+    trips = [("ok", 1, "x00", "x33", 1, 1), ("bad", 2, "x00", "nowhere", 1, 1)]
+    res = run(scenario(tmp_path / "lax", trips=trips))
+    assert [r.traveller for r in res.records] == ["ok"]
+    assert res.summary.invalid_od == InvalidOD(1, [["bad", "unknown to edge 'nowhere'"]])
+
+
+def test_strict_makes_a_trip_row_that_cannot_be_walked_an_error(tmp_path):
+    trips = [("ok", 1, "x00", "x33", 1, 1), ("bad", 2, "x00", "nowhere", 1, 1)]
+    sc = scenario(tmp_path, trips=trips, strict=True)
+    with pytest.raises(ScenarioError, match="nowhere") as err:
+        run(sc, conn=_NoSumo)
+    assert err.value.field == "line 3" and err.value.value == "bad"
+
+
+class _NoSumo:
+    @staticmethod
+    def start(cmd):
+        raise AssertionError("SUMO started before the input was validated")
+
+
+def test_a_pedestrian_model_other_than_noninteracting_is_warned_about(tmp_path):
+    from ehubsim.runner import prepare
+
+    sc = scenario(tmp_path, sumo={"config": str(SCEN / "grid.sumocfg"),
+                                  "args": ["--pedestrian.model", "striping",
+                                           "--step-length", "2"]})
+    warnings = prepare(sc).notes["warnings"]
+    assert len(warnings) == 2 and "'striping'" in warnings[0] and "2 s" in warnings[1]
+    assert prepare(scenario(tmp_path / "ok")).notes["warnings"] == []

@@ -230,7 +230,7 @@ def cmd_route(args) -> int:
                 journey = Journey(Status.INVALID, algorithm=router.name, exact=router.exact,
                                   reason=pair.reason)
             else:
-                journey = router.route(pair.origin, pair.destination, prefs)
+                journey = router.route(*pair.places, prefs)
             counts[journey.status] += 1
             if journey.ok:
                 key = " > ".join(m.value for m in journey.modes)

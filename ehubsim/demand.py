@@ -33,6 +33,13 @@ class ODPair:
     def valid(self) -> bool:
         return not self.reason
 
+    @property
+    def places(self) -> tuple[Place, Place]:
+        """(origin, destination) of a valid row (an invalid one has none: a ValueError)."""
+        if self.origin is None or self.destination is None:
+            raise ValueError(f"O-D row {self.id} is not valid: {self.reason}")
+        return self.origin, self.destination
+
 
 SNAP_LIMIT_M = 50.0  #: an O-D point given by lon/lat may lie this far from a walkable edge
 
@@ -88,7 +95,7 @@ def read_od(path: str | Path, network: Network, *,
 
 
 class _BadRow(Exception):
-    snap_m = None
+    snap_m: tuple[float, float] | None = None
 
 
 def check_place(network: Network, edge: str, pos: float | None, what: str) -> Place:
@@ -238,8 +245,8 @@ def travellers(scenario, network: Network) -> Demand:
                     break
                 pair = pairs[int(rng.integers(len(pairs)))]
                 prof = names[int(rng.choice(len(names), p=shares))]
-                out.append(TravellerSpec(f"t{count:05d}", round(float(t), 3), pair.origin,
-                                         pair.destination, prof, _speed_factor(walk_rng)))
+                out.append(TravellerSpec(f"t{count:05d}", round(float(t), 3), *pair.places,
+                                         prof, _speed_factor(walk_rng)))
                 count += 1
         late = [t for t in out if t.depart_s >= scenario.end_s]
         if late:

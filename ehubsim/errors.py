@@ -6,9 +6,14 @@ so that a user can fix it without reading the code.
 
 from __future__ import annotations
 
+from typing import Any
+
 
 class EhubsimError(Exception):
-    """Base of every error ehubsim raises on purpose."""
+    """Base of every error ehubsim raises on purpose. One that ends a run carries the closed
+    ledger's RunResult as ``result`` (set by the runner; None otherwise)."""
+
+    result: Any = None
 
 
 class InputError(EhubsimError, ValueError):
@@ -70,8 +75,6 @@ class SolverError(EhubsimError, RuntimeError):
 class SimulationError(EhubsimError, RuntimeError):
     """SUMO stopped or reported an error that ends the run (its ledger was closed first)."""
 
-    result = None  # the RunResult of the closed ledger, set by the runner
-
 
 class OutputError(EhubsimError, OSError):
     """An output file could not be written (disk full, made unwritable): names the file and
@@ -90,5 +93,4 @@ class RunInterrupted(EhubsimError):
     def __init__(self, signal_name: str, exit_code: int):
         self.signal_name = signal_name
         self.exit_code = exit_code
-        self.result = None  # the RunResult of the closed ledger, set by the runner
         super().__init__(f"run interrupted by {signal_name}")

@@ -22,6 +22,7 @@ import math
 from collections import Counter, defaultdict
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Any, TypeGuard
 
 import yaml
 
@@ -223,7 +224,7 @@ def import_feed(feed: str | Path, network: Network, *,
             continue
         seen[sid] = n
         lat, lon = st.get("lat"), st.get("lon")
-        if not all(_coordinate(x) for x in (lat, lon)):
+        if not (_coordinate(lat) and _coordinate(lon)):
             out.skipped_stations.append((sid, "no lat/lon"))
             continue
         st_status, sfile = status.get(sid, ({}, None))
@@ -242,7 +243,7 @@ def import_feed(feed: str | Path, network: Network, *,
     return out
 
 
-def _coordinate(x) -> bool:
+def _coordinate(x) -> TypeGuard[float]:
     return isinstance(x, (int, float)) and not isinstance(x, bool) and math.isfinite(x)
 
 
@@ -357,7 +358,8 @@ def station_docks(offered: list[Mode], sets: list[tuple[frozenset, int]], total:
                 return shared[p[1]][1] - sum(max(0, vehicles.get(m, 0) - own[m])
                                              for m in shared[p[1]][0])
 
-            pools = [("own", m) for m in offered] + [("shared", i) for i in range(len(shared))]
+            pools: list[tuple[str, Any]] = [("own", m) for m in offered] + \
+                [("shared", i) for i in range(len(shared))]
             while excess > 0:
                 best = max(pools, key=spare)
                 cut = min(excess, spare(best))
@@ -369,8 +371,8 @@ def station_docks(offered: list[Mode], sets: list[tuple[frozenset, int]], total:
                     shared[best[1]][1] -= cut
                 excess -= cut
     for m in offered:  # the vehicles there always fit
-        g = next((g for g in shared if m in g[0]), None)
-        room = own[m] + (g[1] if g else 0)
+        pool: list | None = next((g for g in shared if m in g[0]), None)
+        room = own[m] + (pool[1] if pool else 0)
         if vehicles.get(m, 0) > room:
             own[m] += vehicles[m] - room
     for g in shared:
@@ -411,7 +413,7 @@ def _import_list(doc: list, path: Path, network: Network, limit: float, *,
             continue
         seen[sid] = n
         lat, lon = st.get("latitude", st.get("lat")), st.get("longitude", st.get("lon"))
-        if not all(_coordinate(x) for x in (lat, lon)):
+        if not (_coordinate(lat) and _coordinate(lon)):
             out.skipped_stations.append((sid, "no latitude/longitude"))
             continue
         entry = {"id": sid, "lon": float(lon), "lat": float(lat),
@@ -468,6 +470,7 @@ class FeedWriter:
         self.state, self.net = state, network
         self.start = start if isinstance(start, dt.datetime) else dt.datetime.fromisoformat(
             str(start).replace("Z", "+00:00"))
+        self.interval_s = ttl_s  #: how often the feed is written
         self.ttl = round(ttl_s)
         self.modes = sorted({m for h in state.hubs for m in h.modes}, key=lambda m: m.value)
         stamp = self._stamp(0.0)

@@ -486,7 +486,7 @@ class HubState:
         ids = self.docked(hub, mode)
         return float(np.mean([self.soc[v] for v in ids])) if ids else math.nan
 
-    def slots(self):
+    def slots(self) -> list[tuple[int, Mode]]:
         """(hub index, mode) of every hub mode."""
         return list(self._slots)
 

@@ -52,6 +52,13 @@ class Leg:
         return self.edges[0]
 
     @property
+    def hubs(self) -> tuple[str, str]:
+        """(pickup hub, drop-off hub) of a ride leg (a walk has none: a ValueError)."""
+        if self.from_hub is None or self.to_hub is None:
+            raise ValueError(f"this {self.mode.value} leg has no hubs")
+        return self.from_hub, self.to_hub
+
+    @property
     def to_edge(self) -> str:
         return self.edges[-1]
 
@@ -96,7 +103,7 @@ class Journey:
         return self.status is Status.OK
 
     def as_dict(self, query_id: str | None = None) -> dict:
-        out = {"id": query_id, "status": self.status.value}
+        out: dict[str, object] = {"id": query_id, "status": self.status.value}
         if self.ok:
             out.update(cost=round(self.cost, 4), travel_time_s=round(self.travel_time_s, 3),
                        transitions=self.transitions, modes=[m.value for m in self.modes],

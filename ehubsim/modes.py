@@ -15,6 +15,7 @@ import enum
 import math
 from collections.abc import Mapping
 from dataclasses import dataclass
+from typing import Any
 
 from .errors import InputError
 
@@ -114,7 +115,7 @@ def mode_params(overrides: Mapping | None = None, *, file=None) -> dict[Mode, Mo
         if not isinstance(fields, Mapping):
             raise InputError("mode overrides must be a mapping", file=file,
                              field=f"modes.{mode}", value=fields)
-        changes = {}
+        changes: dict[str, Any] = {}
         for key, value in fields.items():
             where = f"modes.{mode}.{key}"
             if key not in _FIELDS:

@@ -30,6 +30,7 @@ import os
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 import scipy.sparse as sp
@@ -127,7 +128,7 @@ class Network:
         self.to_node = topo["to_node"]
         self.length_m = topo["length_m"]
         self.has_geo = bool(topo["has_geo"])
-        self._proj = None
+        self._proj: Any = None  # a pyproj.Proj, made on first use
         self.allows = {m: topo[f"allows/{m.value}"] for m in Mode}
         self.lane_speed_mps = {m: topo[f"lane_speed/{m.value}"] for m in Mode}
         self._arcs = {m: (topo[f"arc_src/{m.value}"], topo[f"arc_dst/{m.value}"])
@@ -156,7 +157,7 @@ class Network:
         self._length_graphs = {m: self._edge_graph(m, length=True) for m in VEHICLE_MODES}
         self._graphs: dict[Mode, tuple[int, sp.csr_matrix]] = {}  # (speeds' version, graph)
         self.main_component = self._components()
-        self._segments = None
+        self._segments: np.ndarray | None = None
 
     # ----------------------------------------------------------------- graphs
     @property
@@ -376,7 +377,7 @@ class Network:
         if total <= 0:
             return float(shape[0, 0]), float(shape[0, 1])
         d = min(max(pos_m, 0.0), float(self.length_m[edge])) * total / float(self.length_m[edge])
-        k = int(min(np.searchsorted(np.cumsum(seg), d), len(seg) - 1))
+        k = min(int(np.searchsorted(np.cumsum(seg), d)), len(seg) - 1)
         before = float(seg[:k].sum())
         t = (d - before) / seg[k] if seg[k] > 0 else 0.0
         x, y = shape[k] + t * (shape[k + 1] - shape[k])
@@ -589,11 +590,11 @@ def _parse(path: Path, params: Mapping[Mode, ModeParams]) -> dict:
     length = topo["length_m"]
     from_node, to_node = topo["from_node"], topo["to_node"]
     best: dict[tuple[int, int], int] = {}
-    for i in np.flatnonzero(topo["allows/walk"]):
-        u, v = int(from_node[i]), int(to_node[i])
-        if u == v:
+    for i in np.flatnonzero(topo["allows/walk"]).tolist():
+        ju, jv = int(from_node[i]), int(to_node[i])
+        if ju == jv:
             continue
-        key = (min(u, v), max(u, v))
+        key = (min(ju, jv), max(ju, jv))
         if key not in best or length[i] < length[best[key]]:
             best[key] = i
     keys = sorted(best)

@@ -41,6 +41,11 @@ NETCONVERT_OPTIONS = ["--proj.utm", "--geometry.remove", "false", "--no-warnings
                       "--offset.disable-normalization", "false"]
 
 
+def _point(text: str) -> tuple[float, float]:
+    x, y = text.split()[:2]
+    return float(x), float(y)
+
+
 def _first(value: str) -> str:
     value = value.strip()
     if value.startswith("["):
@@ -77,8 +82,7 @@ def plain_xml(rows: list[dict]) -> tuple[str, str]:
     for r in rows:
         if r["u"] == r["v"]:
             continue
-        coords = [tuple(map(float, p.split())) for p in
-                  r["geometry"].strip()[len("LINESTRING ("):-1].split(", ")]
+        coords = [_point(p) for p in r["geometry"].strip()[len("LINESTRING ("):-1].split(", ")]
         nodes.setdefault(r["u"], coords[0])
         nodes.setdefault(r["v"], coords[-1])
         kind = _highway(r["highway"])

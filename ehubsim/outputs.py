@@ -118,8 +118,9 @@ def atomic(path, mode: str = "w", *, newline: str | None = None):
     path.parent.mkdir(parents=True, exist_ok=True)
     fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
     try:
-        kwargs = {} if "b" in mode else {"encoding": "utf-8", "newline": newline}
-        with os.fdopen(fd, mode, **kwargs) as fh:
+        text = "b" not in mode
+        with os.fdopen(fd, mode, encoding="utf-8" if text else None,
+                       newline=newline if text else None) as fh:
             yield fh
             fh.flush()
             os.fsync(fh.fileno())
@@ -137,7 +138,7 @@ def write_text(path, text: str) -> Path:
     return Path(path)
 
 
-def write_together(writers: Mapping[Path, Callable[[Path], None]]) -> list[Path]:
+def write_together(writers: Mapping[Path, Callable[[Path], object]]) -> list[Path]:
     """Files that belong together: each ``writer(tmp_path)`` writes one to a temporary path;
     only once all are written are they renamed over the old ones (which stay whole if any
     writer fails or the process is killed before then)."""
@@ -217,6 +218,5 @@ class FolderLock:
     def __enter__(self) -> FolderLock:
         return self.acquire()
 
-    def __exit__(self, *exc) -> bool:
+    def __exit__(self, *exc) -> None:
         self.release()
-        return False

@@ -110,8 +110,8 @@ def write_report(folder: str | Path) -> tuple[list[Path], str]:
     by_slot: dict[tuple[str, str], list[dict]] = defaultdict(list)
     for r in series:
         by_slot[(r["hub"], r["mode"])].append(r)
-    pickups = Counter()
-    stockout_min = Counter()
+    pickups: Counter = Counter()
+    stockout_min: Counter = Counter()
     for r in hub_stockouts(series):
         pickups[r["hub"]] += r["pickups"]
         stockout_min[r["hub"]] += r["stockout_minutes"]
@@ -153,8 +153,8 @@ def write_report(folder: str | Path) -> tuple[list[Path], str]:
     fig.colorbar(im, ax=axes[0, -1], fraction=0.05)
     save(fig, "stock_heatmap.png")
 
-    so = Counter()
-    fd = Counter()
+    so: Counter = Counter()
+    fd: Counter = Counter()
     for (hub, _), rs in by_slot.items():
         so[hub] += int(rs[-1]["stockouts"])
         fd[hub] += int(rs[-1]["full_docks"])
@@ -192,7 +192,7 @@ def write_report(folder: str | Path) -> tuple[list[Path], str]:
     save(fig, "travel_time_cdf.png")
 
     ratios: dict[str, list[float]] = defaultdict(list)
-    flows = Counter()
+    flows: Counter = Counter()
     for t in done:
         plan = json.loads(t["planned_legs"])
         real = json.loads(t["realised_legs"])

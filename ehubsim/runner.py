@@ -216,7 +216,8 @@ def _run_locked(scenario: Scenario, prepared: Prepared, gui: bool, progress: boo
     cmd = bridge.sumo_command(scenario.sumo_config, end_s=scenario.end_s, seed=scenario.seed,
                               args=scenario.sumo_args, gui=gui)
     plugin = None
-    outcome, reason, error = "completed", "simulation ended before arrival", None
+    outcome, reason = "completed", "simulation ended before arrival"
+    error: BaseException | None = None
     steps, sumo_s, wall = 0, 0.0, time.perf_counter()
     bar = None
     with _Signals() as signals:
@@ -283,8 +284,11 @@ def _run_locked(scenario: Scenario, prepared: Prepared, gui: bool, progress: boo
     if error is not None:
         if isinstance(error, OutputError) or ledger.failure is not None:
             error = ledger.failure or error
-        with contextlib.suppress(AttributeError, TypeError):
+        if isinstance(error, EhubsimError):
             error.result = result
+        else:  # any other exception that ended the run takes it too, if it will
+            with contextlib.suppress(AttributeError, TypeError):
+                error.__dict__["result"] = result
         raise error
     return result
 

@@ -124,8 +124,8 @@ def sumocfg_inputs(cfg: Path) -> list[Path]:
     for el in root.iter():
         if el.tag.endswith(("-file", "-files")) and el.get("value") and \
                 not el.tag.endswith("output-file"):
-            out += [(Path(cfg).parent / v.strip()).resolve() for v in el.get("value").split(",")
-                    if v.strip()]
+            out += [(Path(cfg).parent / v.strip()).resolve()
+                    for v in str(el.get("value")).split(",") if v.strip()]
     return out
 
 
@@ -295,7 +295,7 @@ def _read_sumocfg(cfg: Path, path: Path) -> tuple[Path, float | None]:
     net = root.find(".//net-file")
     if net is None or not net.get("value"):
         raise _err("SUMO config names no net-file", path, "sumo.config", str(cfg))
-    net_file = (cfg.parent / net.get("value").split(",")[0]).resolve()
+    net_file = (cfg.parent / str(net.get("value")).split(",")[0]).resolve()
     if not net_file.is_file():
         raise _err("the SUMO config's net-file does not exist", path, "sumo.config",
                    str(net_file))

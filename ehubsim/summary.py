@@ -152,7 +152,7 @@ class RunSummary:
             if f.name in _GROUPS:
                 out.update(dataclasses.asdict(value))
             elif f.name != "output_error" or value is not None:
-                out[f.name] = dataclasses.asdict(value) if dataclasses.is_dataclass(value) \
+                out[f.name] = dataclasses.asdict(value) if isinstance(value, (LeftOut, InvalidOD)) \
                     else value
         return out
 
@@ -195,14 +195,14 @@ def summarise(records: Iterable[FinalRecord]) -> TripTotals:
     rows = list(records)
     done = [r for r in rows if r.completed]
     planned = [r.planned_travel_time_s for r in done if r.planned_travel_time_s is not None]
-    realised = [r.realised_travel_time_s for r in done]
+    realised = [r.realised_travel_time_s for r in done if r.realised_travel_time_s is not None]
     by_mode: Counter = Counter()
     combos: Counter = Counter()
-    energy: Counter = Counter()
+    energy: dict[str, float] = {}
     for r in rows:
         for leg in r.realised_legs:
             if leg.mode is not Mode.WALK:
-                energy[leg.mode.value] += round(leg.energy_wh, 4)
+                energy[leg.mode.value] = energy.get(leg.mode.value, 0) + round(leg.energy_wh, 4)
     for r in done:
         used = set(r.realised_modes)
         combos[mode_combination(used)] += 1
@@ -227,7 +227,7 @@ def summarise(records: Iterable[FinalRecord]) -> TripTotals:
                            sorted(combos.items(), key=lambda kv: -kv[1])},
         replans=sum(r.replans for r in rows),
         teleported_trips=sum(int(r.teleported) for r in rows),
-        energy_used_wh={m.value: round(energy[m.value], 2) for m in VEHICLE_MODES},
+        energy_used_wh={m.value: round(energy.get(m.value, 0), 2) for m in VEHICLE_MODES},
     )
 
 

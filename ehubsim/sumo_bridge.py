@@ -23,6 +23,7 @@ import tempfile
 import xml.etree.ElementTree as ET
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Any, Protocol
 
 import traci.constants as tc
 
@@ -102,6 +103,24 @@ def connection(gui: bool):
     return libsumo
 
 
+class SumoConnection(Protocol):
+    """What ehubsim uses of a SUMO connection: ``libsumo``, the ``traci`` module or a
+    ``traci.Connection`` (their domains are untyped modules and objects, hence Any)."""
+
+    simulation: Any
+    person: Any
+    vehicle: Any
+    vehicletype: Any
+    edge: Any
+    lane: Any
+    route: Any
+    poi: Any
+
+    def simulationStep(self, step: float = ...) -> Any: ...
+
+    def close(self) -> Any: ...
+
+
 def start(conn, cmd: list) -> None:
     """Start SUMO; a refusal becomes a :class:`SimulationError` in one line."""
     try:
@@ -110,7 +129,7 @@ def start(conn, cmd: list) -> None:
         raise SimulationError(f"SUMO did not start: {exc or 'see its message above'}") from None
 
 
-def close(conn) -> None:
+def close(conn: SumoConnection) -> None:
     """Close the connection; a SUMO that died cannot be closed again, which is fine."""
     with contextlib.suppress(Exception):  # any failure here means SUMO is already gone
         conn.close()
@@ -149,12 +168,14 @@ class StepEvents:
 class SumoBridge:
     """Reads and writes of one SUMO run through ``conn``."""
 
-    def __init__(self, conn, params: dict[Mode, ModeParams], *, prefix: str = "ehub"):
+    def __init__(self, conn: SumoConnection, params: dict[Mode, ModeParams], *,
+                 prefix: str = "ehub"):
         self.conn = conn
         self.prefix = prefix
         self.vtype = {m: f"{prefix}_{m.value}" for m in VEHICLE_MODES}
         self._traci = not _is_libsumo(conn)
-        self._error = conn.exceptions.TraCIException if self._traci else conn.TraCIException
+        raw: Any = conn  # traci keeps its errors in a module of their own, libsumo does not
+        self._error = raw.exceptions.TraCIException if self._traci else raw.TraCIException
         self._speed_edges: list[str] = []
         self._lane_length: dict[str, float] = {}  #: lanes looked at: a net's lengths are fixed
         self._serial = 0  #: stages added

@@ -70,10 +70,10 @@ def sample_od(net: Network, n: int, rng, bands: Sequence[tuple[float, float]] = 
                              value=f"{band[0]:g}-{band[1]:g}")
         o, d = (int(x) for x in rng.choice(idx, 2, replace=False))
         dist = math.dist(mid[o], mid[d])
-        band = next((i for i, (lo, hi) in enumerate(bands) if lo <= dist < hi), None)
-        if band is None or not need[band]:
+        hit = next((i for i, (lo, hi) in enumerate(bands) if lo <= dist < hi), None)
+        if hit is None or not need[hit]:
             continue
-        need[band] -= 1
+        need[hit] -= 1
         out.append((net.edge_ids[o], net.edge_ids[d], round(net.length_m[o] / 2, 2),
                     round(net.length_m[d] / 2, 2)))
     return [(f"od{i:03d}", *row) for i, row in enumerate(out)]
@@ -118,10 +118,9 @@ def write_sites(net: Network, edges: list[int], csv_path=None, geojson=None) -> 
     w.writerow(["edge", "length_m", "x", "y", "lon", "lat"])
     for e in edges:
         x, y = (a[e] + b[e]) / 2
-        lon, lat = net.xy_to_lonlat(x, y) if net.has_geo else ("", "")
+        lonlat = [round(v, 7) for v in net.xy_to_lonlat(x, y)] if net.has_geo else ["", ""]
         w.writerow([net.edge_ids[e], round(float(net.length_m[e]), 2), round(x, 2),
-                    round(y, 2), lon if lon == "" else round(lon, 7),
-                    lat if lat == "" else round(lat, 7)])
+                    round(y, 2), *lonlat])
     if csv_path is not None:
         with atomic(csv_path, newline="") as fh:
             fh.write(buf.getvalue())

@@ -36,11 +36,12 @@ class Bookkeeping(LoopState):
         rows = []
         for h in self.state.hubs:
             x, y = self.net.point_xy(self.net.edge_index[h.edge], h.pos_m)
-            lon, lat = self.net.xy_to_lonlat(x, y) if self.net.has_geo else ("", "")
+            lon: float | str = ""
+            lat: float | str = ""
+            if self.net.has_geo:
+                lon, lat = (round(v, 7) for v in self.net.xy_to_lonlat(x, y))
             rows.append({"hub": h.id, "name": h.name, "edge": h.edge, "pos_m": round(h.pos_m, 2),
-                         "x": round(x, 2), "y": round(y, 2),
-                         "lon": lon if lon == "" else round(lon, 7),
-                         "lat": lat if lat == "" else round(lat, 7)})
+                         "x": round(x, 2), "y": round(y, 2), "lon": lon, "lat": lat})
         return rows
 
     def _close_leg(self, tr: Traveller, now: float, distance_m: float, energy_wh=0.0) -> None:
@@ -60,13 +61,13 @@ class Bookkeeping(LoopState):
         self.active.pop(pid, None)
         self._release(tr)
         if tr.rental is not None:
-            self.rentals.pop(tr.rental.sumo_id, None)
-            if self._inserting.get(tr.rental.exit) == tr.rental.sumo_id:
-                del self._inserting[tr.rental.exit]
-            if tr.rental.dock_held:
-                self.state.release_dock(tr.rental.to_hub, tr.rental.mode)
+            self.rentals.pop(tr.ride.sumo_id, None)
+            if self._inserting.get(tr.ride.exit) == tr.ride.sumo_id:
+                del self._inserting[tr.ride.exit]
+            if tr.ride.dock_held:
+                self.state.release_dock(tr.ride.to_hub, tr.ride.mode)
             if status != "completed":
-                self.lost[(tr.rental.mode, "in use at the end" if ending else reason)] += 1
+                self.lost[(tr.ride.mode, "in use at the end" if ending else reason)] += 1
             tr.rental = None
         if tr.current is not None and status != "completed":
             tr.current.end_s = now

@@ -35,7 +35,7 @@ class HubExits(LoopState):
         exit_wait_s after their unlocking, and open again those it has inserted since."""
         stuck = set()
         for sid, tr in self.rentals.items():
-            rental = tr.rental
+            rental = tr.ride
             if rental.arrived or sid in on_net or tr.current is None:
                 continue
             unlocked = tr.current.start_s + self.net.params[rental.mode].pickup_s

@@ -95,12 +95,11 @@ class EhubPlugin(Bookkeeping, HubExits, Rides, Unjamming, traci.step.StepListene
         self.ledger = ledger if ledger is not None else Ledger(scenario.output)
         self.ledger.hubs(self._hub_places())
         self.gbfs = None
-        if scenario.policies.gbfs_interval_s:
+        if (every := scenario.policies.gbfs_interval_s):
             from ..gbfs import FeedWriter
 
             self.gbfs = FeedWriter(scenario.output / "gbfs", self.state, self.net,
-                                   start=self.policy.gbfs_start,
-                                   ttl_s=self.policy.gbfs_interval_s)
+                                   start=self.policy.gbfs_start, ttl_s=every)
         self.notes = dict(notes or {})
         self.active: dict[str, Traveller] = {}
         self.rentals: dict[str, Traveller] = {}  # SUMO vehicle id -> rider
@@ -170,7 +169,7 @@ class EhubPlugin(Bookkeeping, HubExits, Rides, Unjamming, traci.step.StepListene
                 self._next_series = now + self.policy.series_interval_s
             if self.gbfs is not None and now >= self._next_gbfs:
                 self.gbfs.snapshot(now)
-                self._next_gbfs = now + self.policy.gbfs_interval_s
+                self._next_gbfs = now + self.gbfs.interval_s
         finally:
             self.plugin_s += time.perf_counter() - start
         return True
@@ -179,8 +178,8 @@ class EhubPlugin(Bookkeeping, HubExits, Rides, Unjamming, traci.step.StepListene
     def _vehicles(self, ev) -> None:
         for vid in ev.departed:
             rider = self.rentals.get(vid)
-            if rider is not None and self._inserting.get(rider.rental.exit) == vid:
-                del self._inserting[rider.rental.exit]
+            if rider is not None and self._inserting.get(rider.ride.exit) == vid:
+                del self._inserting[rider.ride.exit]
         for vid in ev.teleporting:
             rider = self.rentals.get(vid)
             if rider is not None:
@@ -188,7 +187,7 @@ class EhubPlugin(Bookkeeping, HubExits, Rides, Unjamming, traci.step.StepListene
         for vid in ev.arrived_vehicles:
             rider = self.rentals.get(vid)
             if rider is not None:
-                rider.rental.arrived = True
+                rider.ride.arrived = True
                 self._later(rider, ev.time_s)  # the rider now waits at the drop-off hub
 
     def _persons(self, ev, now: float) -> None:
@@ -215,16 +214,17 @@ class EhubPlugin(Bookkeeping, HubExits, Rides, Unjamming, traci.step.StepListene
             self._next_presence = now + _PRESENCE_CHECK_S
         while self._due and self._due[0][0] <= now:
             _, pid, token = heapq.heappop(self._due)
-            tr = self.active.get(pid)
-            if tr is None or token != tr.token:
+            due = self.active.get(pid)
+            if due is None or token != due.token:
                 continue  # finished, or its stage changed since this entry was made
+            tr = due
             if tr.phase is Phase.UNLOCKING:
                 self._board(tr, now)
                 continue
             at_hub = tr.phase is not Phase.FINAL_WALK and \
                 self.bridge.is_current(pid, tr.stages.get("hub")) is True
             if not at_hub:  # the stage goes on: look again soon
-                riding = tr.phase is Phase.RIDING and not tr.rental.arrived
+                riding = tr.phase is Phase.RIDING and not tr.ride.arrived
                 self._later(tr, now + (_RIDE_RECHECK_S if riding else _RECHECK_S))
                 continue
             tr.inserted = True
@@ -275,18 +275,19 @@ class EhubPlugin(Bookkeeping, HubExits, Rides, Unjamming, traci.step.StepListene
         tr.plan = [PlannedLeg(leg) for leg in legs]
         for p in tr.plan:
             if p.leg.mode.is_vehicle and self.policy.holds(p.leg.mode):
-                p.vehicle = self.state.hold_vehicle(self.hub_index[p.leg.from_hub], p.leg.mode)
-                p.dock = self.state.hold_dock(self.hub_index[p.leg.to_hub], p.leg.mode)
+                a, b = (self.hub_index[h] for h in p.leg.hubs)
+                p.vehicle = self.state.hold_vehicle(a, p.leg.mode)
+                p.dock = self.state.hold_dock(b, p.leg.mode)
 
     def _release(self, tr: Traveller) -> None:
         """Give back every hold of the traveller's plan."""
         for p in tr.plan:
             if p.vehicle is not None:
-                self.state.release_vehicle(self.hub_index[p.leg.from_hub], p.leg.mode,
+                self.state.release_vehicle(self.hub_index[p.leg.hubs[0]], p.leg.mode,
                                            p.vehicle)
                 p.vehicle = None
             if p.dock:
-                self.state.release_dock(self.hub_index[p.leg.to_hub], p.leg.mode)
+                self.state.release_dock(self.hub_index[p.leg.hubs[1]], p.leg.mode)
                 p.dock = False
 
     def _next_leg(self, tr: Traveller, now: float, *, initial: bool = False,

@@ -31,7 +31,7 @@ class Rides(LoopState):
     def _pickup(self, tr: Traveller, now: float, wait_s: float = 0.0) -> None:
         planned = tr.plan[0]
         leg = planned.leg
-        a, b, mode = self.hub_index[leg.from_hub], self.hub_index[leg.to_hub], leg.mode
+        a, b, mode = (*(self.hub_index[h] for h in leg.hubs), leg.mode)
         params = self.net.params[mode]
         if planned.vehicle is None:
             if self.state.available(a, mode) == 0:
@@ -50,6 +50,8 @@ class Rides(LoopState):
                 self._replan(tr, a, now, "charge too low")
                 return
         vid = self.state.take(a, mode, planned.vehicle)
+        if vid is None:  # a held vehicle is there; a free one was just counted
+            raise RuntimeError(f"no {mode.value} to take at hub {leg.from_hub}")
         self.counts.add(a, mode, "pickups")
         dock_held = planned.dock
         planned.vehicle, planned.dock = None, False  # the rental carries them on
@@ -65,14 +67,14 @@ class Rides(LoopState):
         sumo_id = f"{pid}_r{tr.rides}"
         tr.rental = Rental(vid, sumo_id, leg.mode, a, b, soc, dock_held,
                            np.fromiter((self.net.edge_index[e] for e in leg.edges), np.int64))
-        tr.rental.exit = (a, leg.edges[0])
+        tr.ride.exit = (a, leg.edges[0])
         self.rentals[sumo_id] = tr
         self.bridge.add_vehicle(sumo_id, leg.mode, leg.edges, leg.from_pos_m, leg.to_pos_m)
         tr.stages.pop("unlock", None)
         ready = now + wait_s + self._cross(tr, pid, leg.edges[0], leg.from_pos_m)
         unlock = 0.0 if tr.replan_at_dock else self.net.params[leg.mode].pickup_s
         board = self._leave_at(a, now, ready + unlock)
-        hold = board > ready or tr.rental.exit in self._inserting
+        hold = board > ready or tr.ride.exit in self._inserting
         if hold:  # a decision point: the plugin ends it at ``board``, or once the exit is free
             tr.stages["unlock"] = self.bridge.append_wait(
                 pid, f"unlocking at hub {leg.from_hub}", board - ready + WAIT_S)
@@ -99,7 +101,7 @@ class Rides(LoopState):
             self._finish(tr, "failed", f"left SUMO while {tr.phase.value}", now)
         elif current == "ride":  # SUMO boarded it itself, and may have inserted the vehicle
             self._boarded(tr, now, watch=False)  # since
-        elif current == "unlock" and tr.rental.exit not in self._inserting:
+        elif current == "unlock" and tr.ride.exit not in self._inserting:
             self.bridge.end_stage(pid)
             self._boarded(tr, now)
         else:  # still docking its last vehicle, crossing, or its exit is busy
@@ -108,7 +110,7 @@ class Rides(LoopState):
     def _boarded(self, tr: Traveller, now: float, *, watch: bool = True) -> None:
         """The rider is on its vehicle; ``watch``: its exit is busy until SUMO inserts it."""
         if watch:
-            self._inserting[tr.rental.exit] = tr.rental.sumo_id
+            self._inserting[tr.ride.exit] = tr.ride.sumo_id
         tr.move(Event.BOARD)
         tr.token += 1
         # the vehicle type's top speed is the mode's planning cap: no ride is faster than this;
@@ -121,7 +123,7 @@ class Rides(LoopState):
     def _end_ride(self, tr: Traveller, now: float) -> None:
         """The ride is over where SUMO left the rider: its leg closes with the metres SUMO
         drove, and the rental's charge drops by their energy."""
-        rental = tr.rental
+        rental = tr.ride
         del self.rentals[rental.sumo_id]
         params = self.net.params[rental.mode]
         driven_m, _ = self.bridge.last_stage(self._pid(tr.spec.id))
@@ -130,7 +132,7 @@ class Rides(LoopState):
         self._close_leg(tr, now, driven_m, energy)
 
     def _dropoff(self, tr: Traveller, now: float) -> None:
-        rental = tr.rental
+        rental = tr.ride
         mode, b = rental.mode, rental.to_hub
         params = self.net.params[mode]
         pid = self._pid(tr.spec.id)
@@ -170,4 +172,4 @@ class Rides(LoopState):
         tr.record.replans += 1
         tr.replan_at_dock = True
         tr.plan[0] = PlannedLeg(nxt)
-        self._ride(tr, nxt, rental.vehicle, soc, b, self.hub_index[nxt.to_hub], False, now)
+        self._ride(tr, nxt, rental.vehicle, soc, b, self.hub_index[nxt.hubs[1]], False, now)

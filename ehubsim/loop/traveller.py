@@ -103,6 +103,14 @@ class Traveller:
     replans_now: int = 0
     stockouts: int = 0
 
+    @property
+    def ride(self) -> Rental:
+        """The rental of a rider (from unlocking to docking); asking a traveller without one
+        is a state error."""
+        if self.rental is None:
+            raise RuntimeError(f"traveller {self.spec.id} has no rental ({self.phase.value})")
+        return self.rental
+
     def move(self, event: Event) -> None:
         """Take ``event``: the phase it leads to, if the traveller's phase allows it."""
         allowed, after = TRANSITIONS[event]

@@ -34,7 +34,7 @@ class Unjamming(LoopState):
         delay = {m: self.net.delay_s(m) for m in VEHICLE_MODES}
         rides: dict[Mode, dict[str, tuple]] = {}
         for sumo_id, tr in self._under_way():
-            rental = tr.rental
+            rental = tr.ride
             if delay[rental.mode][rental.route].sum() < self.policy.reroute_gain_s:
                 continue  # the whole route's delay bounds the rest's: not worth a look
             rest = self.bridge.rest_of_route(sumo_id)
@@ -49,7 +49,7 @@ class Unjamming(LoopState):
                                                min_gain_s=self.policy.reroute_gain_s,
                                                min_share=self.policy.reroute_share).items():
                 self.bridge.set_route(sumo_id, [self.net.edge_ids[e] for e in path])
-                self.rentals[sumo_id].rental.route = np.array(path, dtype=np.int64)
+                self.rentals[sumo_id].ride.route = np.array(path, dtype=np.int64)
                 self.rerouted += 1
 
     def _under_way(self, on_net: set[str] | None = None) -> list[tuple[str, Traveller]]:
@@ -57,7 +57,7 @@ class Unjamming(LoopState):
         list now) and not yet arrived."""
         on_net = self.bridge.vehicles() if on_net is None else on_net
         return [(sid, tr) for sid, tr in self.rentals.items()
-                if sid in on_net and not tr.rental.arrived]
+                if sid in on_net and not tr.ride.arrived]
 
     def _standing(self, on_net: set[str]) -> None:
         """Rentals standing at the end of a lane that does not lead on along their route, or
@@ -72,7 +72,7 @@ class Unjamming(LoopState):
         index = self.net.edge_index
         held = self.policy.lane_held_s
         for sid, (rest, exits) in self.bridge.at_lane_ends(waits, held).items():
-            rental = self.rentals[sid].rental
+            rental = self.rentals[sid].ride
             path = route_via_exits(self.net, rental.mode, [index[e] for e in rest],
                                    [index[e] for e in exits if e in index])
             if path is not None:
@@ -80,7 +80,7 @@ class Unjamming(LoopState):
                 rental.route = np.array(path, dtype=np.int64)
                 self.lane_ends += 1
         for sid, wait in waits.items():
-            if wait >= self.policy.dismount_s and self.rentals[sid].rental.mode in PUSHED:
+            if wait >= self.policy.dismount_s and self.rentals[sid].ride.mode in PUSHED:
                 self._dismount(sid)
 
     def _dismount(self, sid: str) -> None:
@@ -92,7 +92,7 @@ class Unjamming(LoopState):
         if place is None:
             return  # on a cycle path: looked at again in lane_end_check_s
         tr = self.rentals[sid]
-        rental, now = tr.rental, self.now
+        rental, now = tr.ride, self.now
         hub = self.state.hubs[rental.to_hub]
         walk = self._route(tr.record, Place(*place), Place(hub.edge, hub.pos_m),
                            self.walk_only[tr.spec.profile])

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import html
 import logging
+from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -43,7 +44,7 @@ class Chosen:
 
 
 def candidates_of(net: Network, spec: str, *, seed: int = 0, site_fleet: str | None = None,
-                  fixed: list[Hub] = ()) -> list[Hub]:
+                  fixed: Sequence[Hub] = ()) -> list[Hub]:
     """A layout file's hubs, or ``sites:N`` drawn on the net (see :func:`site_candidates`)."""
     if spec.startswith("sites:"):
         try:
@@ -57,7 +58,7 @@ def candidates_of(net: Network, spec: str, *, seed: int = 0, site_fleet: str | N
 
 
 def problem_for(net: Network, candidates: list[Hub], od: str | Path, prefs: Preferences, *,
-                weights: str | None = None, fixed: list[Hub] = (),
+                weights: str | None = None, fixed: Sequence[Hub] = (),
                 objective: str = "cost") -> PlacementProblem:
     pairs = read_od(od, net)
     w = read_weights(od, pairs, weights) if weights else None
@@ -90,7 +91,7 @@ def choose(problem: PlacementProblem, k: int, out: str | Path, *, method: str = 
         placement = Placement(problem, chosen, [], problem.evaluate(bound.open), bound.seconds,
                               "the one-rental MILP's sites")
         labels = problem.labels(bound.open)
-        for i in np.flatnonzero(problem.fixed):
+        for i in np.flatnonzero(problem.fixed).tolist():
             record_step(problem, placement.steps, "fixed", problem.hubs[i].id, "", labels, 0.0)
         for i in chosen:
             record_step(problem, placement.steps, "milp", problem.hubs[i].id, "", labels, 0.0)

@@ -158,7 +158,8 @@ def _size_fleet(scenario, out, budget, rounds, move_share, seeds, scheduler, wor
     if budget:
         hubs = spread(hubs, budget)
     seed_list = [scenario.seed] if seeds == 1 else list(range(seeds))
-    rows, best = [], None
+    rows: list[dict] = []
+    best: tuple[tuple[float, float], int, list[Hub]] | None = None
     for n in range(rounds):
         folder = out / f"round_{n}"
         layout = write_layout(folder / "layout.yaml", hubs, net,
@@ -205,8 +206,11 @@ def _size_fleet(scenario, out, budget, rounds, move_share, seeds, scheduler, wor
                      f"(mean of {len(done.records)} runs); {moved} vehicles moved")
         if moved == 0:
             break
-    header = (f"ehubsim fleet: round {best[1]} of {scenario.path.name}, the fewest stock-outs "
-              f"({best[0][0]:g}, {best[0][1]:.1f} minutes)")
+    if best is None:
+        raise ValueError(f"rounds must be at least 1, not {rounds}")
+    (fewest, minutes), round_n, sized = best
+    header = (f"ehubsim fleet: round {round_n} of {scenario.path.name}, the fewest stock-outs "
+              f"({fewest:g}, {minutes:.1f} minutes)")
     write_together({out / "fleet.csv": lambda tmp: write_csv(tmp, rows),
-                    out / "sized.yaml": lambda tmp: write_layout(tmp, best[2], net, header)})
+                    out / "sized.yaml": lambda tmp: write_layout(tmp, sized, net, header)})
     return rows

@@ -216,7 +216,7 @@ class PlacementProblem:
                 if s is not Mode.WALK:
                     c[:, ~self.drop[s]] = INF
                 fwd[(leg, s)] = (c, t)
-        back = {}  # at most r more legs: (r, m) -> (cost, time)
+        back: dict = {}  # at most r more legs: (r, m) -> (cost, time)
         exact = {}
         for s in self.modes:  # r = 0: leave the vehicle, walk to the destination
             ch = self.change[(s, Mode.WALK)]
@@ -245,6 +245,8 @@ class PlacementProblem:
                     back[(r, m)] = back[(r - 1, m)]
         via = _best_of([(c + back[(L - leg, m)][0], t + back[(L - leg, m)][1])
                         for (leg, m), (c, t) in fwd.items()])
+        if via is None:  # fwd holds the walk from the origin at least
+            raise RuntimeError("no journey kind to label")
         at_open = np.where(open_[None, :], via[0], INF)
         h = np.argmin(at_open, axis=1) if self.k else np.zeros(len(self.pairs), dtype=int)
         rows = np.arange(len(self.pairs))
@@ -307,7 +309,7 @@ class PlacementProblem:
         return out
 
 
-def _best_of(items):
+def _best_of(items) -> tuple[np.ndarray, np.ndarray] | None:
     """Elementwise cheapest of (cost, time) pairs of equal shape (ties: the first); None if
     there are none."""
     best = None

@@ -129,7 +129,7 @@ def improve(placement: Placement, progress: Callable[[str], None] | None = None)
     labels = problem.labels(open_)
     while True:
         base = problem.score(labels)
-        best = (_TOL * max(1.0, abs(base)), None, None)
+        best: tuple[float, int | None, int | None] = (_TOL * max(1.0, abs(base)), None, None)
         for i in chosen:
             without = open_.copy()
             without[i] = False
@@ -141,10 +141,11 @@ def improve(placement: Placement, progress: Callable[[str], None] | None = None)
             delta = problem.score(lab) + gains[j] - base
             if delta > best[0]:
                 best = (delta, i, j)
-        if best[1] is None:
+        _, out, into = best
+        if out is None or into is None:
             placement.objective = problem.score(labels)
             return placement
-        _, i, j = best
+        i, j = out, into
         open_[i], open_[j] = False, True
         chosen[chosen.index(i)] = j
         labels = problem.labels(open_)

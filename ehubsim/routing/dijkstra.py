@@ -195,7 +195,7 @@ class PaperRouter(TablesOnDemand):
             steps.append((gi, arc))
         steps.reverse()
         legs: list[tuple[LayerGraph, list[int]]] = []
-        current = None
+        current: tuple[int, list[int]] | None = None
         for gi, arc in steps:
             if arc < 0:
                 current = None

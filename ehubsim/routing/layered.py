@@ -13,7 +13,7 @@ import itertools
 import logging
 import math
 import os
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import highspy
 import numpy as np
@@ -41,6 +41,9 @@ _STATUS = {
 }
 
 
+_NONE = np.zeros(0, dtype=np.int64)  # a node array of a kind of graph that has none
+
+
 @dataclass
 class LayerGraph:
     """One leg's graph: arcs with times and lengths, and where hubs, O and D sit in it.
@@ -57,12 +60,12 @@ class LayerGraph:
     time_s: np.ndarray
     length_m: np.ndarray
     edge: np.ndarray
-    hub: np.ndarray | None = None
+    hub: np.ndarray = field(default_factory=lambda: _NONE)
     origin: int = -1
     dest: int = -1
-    dep: np.ndarray | None = None
-    arr: np.ndarray | None = None
-    budget_m: np.ndarray | None = None
+    dep: np.ndarray = field(default_factory=lambda: _NONE)
+    arr: np.ndarray = field(default_factory=lambda: _NONE)
+    budget_m: np.ndarray = field(default_factory=lambda: np.zeros(0))
 
     def csr(self, weight, reverse=False) -> sp.csr_matrix:
         a, b = (self.dst, self.src) if reverse else (self.src, self.dst)
@@ -81,7 +84,7 @@ def _fits(pred, sink, src, dst, cost, n_arc, arc_copy, arc_local, live, walk, t_
     nodes.reverse()
     on_path = np.isin(src, nodes) & np.isin(dst, nodes)
     best: dict[tuple[int, int], int] = {}
-    for c in np.flatnonzero(on_path):
+    for c in np.flatnonzero(on_path).tolist():
         key = (int(src[c]), int(dst[c]))
         if key not in best or cost[c] < cost[best[key]]:
             best[key] = c
@@ -108,7 +111,8 @@ def _flow_path(used, src, dst, origin: int, sink: int) -> list[int]:
     out: dict[int, list[int]] = {}
     for c in used:
         out.setdefault(int(src[c]), []).append(int(c))
-    node, path, seen = origin, [], {origin: 0}
+    node, seen = origin, {origin: 0}
+    path: list[int] = []
     while node != sink:
         if not out.get(node):
             raise SolverError("HiGHS returned a flow that does not reach the destination")
@@ -152,16 +156,23 @@ def solve_layered(walk: LayerGraph, rides: dict[Mode, LayerGraph], net: Network,
         n_nodes += graph.n
     sink = n_nodes
     n_nodes += 1
-    src, dst, cost, copy_of, arc_of = [], [], [], [], []
+    src_l: list[np.ndarray] = []
+    dst_l: list[np.ndarray] = []
+    cost_l: list[np.ndarray] = []
+    copy_of: list[np.ndarray] = []
+    arc_of: list[np.ndarray] = []
     for copy_idx, (layer, graph) in enumerate(live):
         off = offsets[(layer, id(graph))]
-        src.append(graph.src + off)
-        dst.append(graph.dst + off)
-        cost.append(prefs.factor(graph.mode) * graph.time_s)
+        src_l.append(graph.src + off)
+        dst_l.append(graph.dst + off)
+        cost_l.append(prefs.factor(graph.mode) * graph.time_s)
         copy_of.append(np.full(graph.src.size, copy_idx))
         arc_of.append(np.arange(graph.src.size))
-    n_arc = sum(x.size for x in src)
-    t_src, t_dst, t_cost, t_kind = [], [], [], []  # kind: (entered copy, hub) / (left copy, hub)
+    n_arc = sum(x.size for x in src_l)
+    t_src: list[int] = []
+    t_dst: list[int] = []
+    t_cost: list[float] = []
+    t_kind: list[tuple] = []  # (entered copy, hub) / (left copy, hub)
     keys = {(layer, id(g)): i for i, (layer, g) in enumerate(live)}
 
     def add(a, b, c, enters=None, leaves=None):
@@ -178,12 +189,12 @@ def solve_layered(walk: LayerGraph, rides: dict[Mode, LayerGraph], net: Network,
                 nxt = keys.get((layer + 1, id(rides[m])))
                 if nxt is None:
                     continue
-                for h in np.flatnonzero(rides[m].dep >= 0):
+                for h in np.flatnonzero(rides[m].dep >= 0).tolist():
                     add(off + walk.hub[h], offsets[(layer + 1, id(rides[m]))] + rides[m].dep[h],
                         change_time_s(net, Mode.WALK, m), enters=(nxt, h))
             continue
         nxt_walk = (layer + 1, id(walk))
-        for h in np.flatnonzero(graph.arr >= 0):
+        for h in np.flatnonzero(graph.arr >= 0).tolist():
             a = off + graph.arr[h]
             if nxt_walk in offsets:
                 add(a, offsets[nxt_walk] + walk.hub[h],
@@ -194,9 +205,9 @@ def solve_layered(walk: LayerGraph, rides: dict[Mode, LayerGraph], net: Network,
                     continue
                 add(a, offsets[(layer + 1, id(rides[m]))] + rides[m].dep[h],
                     change_time_s(net, graph.mode, m), enters=(nxt, h), leaves=(ci, h))
-    src = np.concatenate([*src, np.array(t_src, dtype=np.int64)])
-    dst = np.concatenate([*dst, np.array(t_dst, dtype=np.int64)])
-    cost = np.concatenate([*cost, np.array(t_cost, dtype=float)])
+    src = np.concatenate([*src_l, np.array(t_src, dtype=np.int64)])
+    dst = np.concatenate([*dst_l, np.array(t_dst, dtype=np.int64)])
+    cost = np.concatenate([*cost_l, np.array(t_cost, dtype=float)])
     origin_row = offsets[(0, id(walk))] + walk.origin
 
     # ------------------------------------- exact preprocessing by bounds (see module doc)
@@ -228,12 +239,13 @@ def solve_layered(walk: LayerGraph, rides: dict[Mode, LayerGraph], net: Network,
     upper = np.zeros(n_nodes)
     lower[origin_row] = upper[origin_row] = -1.0
     lower[sink] = upper[sink] = 1.0
-    extra_lo, extra_hi = [], []
+    extra_lo: list[float] = []
+    extra_hi: list[float] = []
     r = n_nodes
     enter: dict[int, dict[int, list[int]]] = {}
     leave: dict[int, dict[int, list[int]]] = {}
     for t, (enters, leaves) in enumerate(t_kind):
-        col = new_index[n_arc + t]
+        col = int(new_index[n_arc + t])
         if col < 0:
             continue
         if enters is not None:
@@ -246,12 +258,12 @@ def solve_layered(walk: LayerGraph, rides: dict[Mode, LayerGraph], net: Network,
             continue
         mine = kept_arcs[arc_copy[kept_arcs] == ci]
         ent = enter.get(ci, {})
-        idx = [new_index[mine]]
+        idx_l = [new_index[mine]]
         val = [graph.length_m[arc_local[mine]]]
         for h, cs in ent.items():
-            idx.append(np.array(cs))
+            idx_l.append(np.array(cs))
             val.append(np.full(len(cs), -graph.budget_m[h]))
-        idx = np.concatenate(idx)
+        idx = np.concatenate(idx_l)
         if idx.size:
             rows_i.append(np.full(idx.size, r))
             rows_j.append(idx)
@@ -283,27 +295,29 @@ def solve_layered(walk: LayerGraph, rides: dict[Mode, LayerGraph], net: Network,
     lp.a_matrix_.index_ = A.indices
     lp.a_matrix_.value_ = A.data
     lp.integrality_ = [highspy.HighsVarType.kInteger] * n_cols
-    h = new_highs(time_limit_s, 1e-9)
-    if h.passModel(lp) != highspy.HighsStatus.kOk:
+    hs = new_highs(time_limit_s, 1e-9)
+    if hs.passModel(lp) != highspy.HighsStatus.kOk:
         raise SolverError("HiGHS rejected the model")
     info = {"columns": n_cols, "columns_before_bounds": int(keep.size), "rows": r,
             "upper_bound": ub, "relaxed_lower_bound": float(d_from[sink]), "solver": solver}
     if solver == "cbc":
-        status, objective, x = _solve_cbc(h, n_cols, time_limit_s)
+        status, objective, x = _solve_cbc(hs, n_cols, time_limit_s)
         if status is not Status.OK:
             return status, INF, [], info
     else:
-        h.run()
-        model_status = h.getModelStatus()
-        status = _STATUS.get(model_status)
-        if status is None:
-            raise SolverError(f"HiGHS: {h.modelStatusToString(model_status)}")
+        hs.run()
+        model_status = hs.getModelStatus()
+        found = _STATUS.get(model_status)
+        if found is None:
+            raise SolverError(f"HiGHS: {hs.modelStatusToString(model_status)}")
+        status = found
         if status is not Status.OK:
             return status, INF, [], info
-        x = np.asarray(h.getSolution().col_value) > 0.5
-        objective = float(h.getInfo().objective_function_value)
+        x = np.asarray(hs.getSolution().col_value) > 0.5
+        objective = float(hs.getInfo().objective_function_value)
     path = _flow_path(np.flatnonzero(x), src, dst, origin_row, sink)
-    legs, current = [], None
+    legs: list[tuple[int, LayerGraph, list[int]]] = []
+    current: tuple[int, LayerGraph, list[int]] | None = None
     for c in path:
         orig = cols[c]
         if orig >= n_arc:

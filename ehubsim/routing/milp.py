@@ -110,4 +110,4 @@ class MilpRouter(TablesOnDemand):
 
     def _incumbent(self, origin: Place, destination: Place, prefs: Preferences) -> float:
         self.incumbent_calls += 1
-        return self.incumbent(origin, destination, prefs)
+        return self.incumbent(origin, destination, prefs) if self.incumbent else INF

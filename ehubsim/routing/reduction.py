@@ -25,6 +25,7 @@ import heapq
 import itertools
 import math
 import time
+from typing import Any
 
 import numpy as np
 
@@ -81,11 +82,10 @@ class ReducedGraph:
         k = self.r.k
         orig, dest = k, k + 1
         hub = np.arange(k)
-        src = [np.full(k, orig), hub, np.repeat(hub, k), [orig]]
-        dst = [hub, np.full(k, dest), np.tile(hub, k), [dest]]
-        length = [self.wo, self.wd, self.r.W.ravel(), [self.direct_m]]
-        src, dst = np.concatenate(src).astype(np.int64), np.concatenate(dst).astype(np.int64)
-        length = np.concatenate(length).astype(float)
+        src = np.concatenate([np.full(k, orig), hub, np.repeat(hub, k), [orig]]).astype(np.int64)
+        dst = np.concatenate([hub, np.full(k, dest), np.tile(hub, k), [dest]]).astype(np.int64)
+        length = np.concatenate([self.wo, self.wd, self.r.W.ravel(), [self.direct_m]]
+                                ).astype(float)
         keep = (src != dst) & np.isfinite(length)
         length = length[keep]
         return LayerGraph(Mode.WALK, k + 2, src[keep], dst[keep],
@@ -131,9 +131,10 @@ class ReducedGraph:
         net = r.net
         ids = net.edge_ids
         out: list[Leg] = []
-        for mode, group in itertools.groupby(pieces, key=lambda p: p[2]):
-            group = list(group)
-            edges, metres, secs = [], 0.0, 0.0
+        for mode, grouped in itertools.groupby(pieces, key=lambda p: p[2]):
+            group = list(grouped)
+            edges: list[int] = []
+            metres, secs = 0.0, 0.0
             if mode is Mode.WALK and len(group) > 1:
                 # walking on through a hub is one walk: its own shortest path, because joining
                 # the pieces would list a hub's edge that the walk only touches at its end
@@ -238,8 +239,10 @@ class ReducedPaperRouter(_OnTables):
         aw = prefs.factor(Mode.WALK)
         modes = [m for m in VEHICLE_MODES if m in r.ride and prefs.allows(m)]
         counter = itertools.count()
-        heap = [(0.0, next(counter), "O", Mode.WALK, 0, (), ())]
-        visited = set()
+        # (cost, tie, node: a hub index or "O" / "D", mode, mode changes, energy left, path)
+        heap: list[tuple[float, int, Any, Mode, int, tuple, tuple]] = [
+            (0.0, next(counter), "O", Mode.WALK, 0, (), ())]
+        visited: set = set()
         while heap:
             cost, _, node, mode, trans, energy, path = heapq.heappop(heap)
             if node == "D":
@@ -247,7 +250,8 @@ class ReducedPaperRouter(_OnTables):
             if node in visited:
                 continue
             visited.add(node)
-            left = dict(energy)
+            left: dict[Mode, float] = dict(energy)
+            nxt: Any
             for nxt in [*range(k), "D"]:
                 if nxt == node:
                     continue

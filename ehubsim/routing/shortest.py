@@ -107,7 +107,7 @@ def faster_routes(net, mode, rides, delay=None, *, min_gain_s: float, min_share:
         rest = float(graph.data[arcs].sum())
         slow.setdefault(int(edges[-1]), []).append(
             (key, edges, rest, float(length.data[arcs].sum()) + slack))
-    out = {}
+    out: dict = {}
     if not slow:
         return out
     back = graph.T.tocsr()  # e -> its predecessors, same weights: a tree toward a destination

@@ -9,7 +9,7 @@ fastest hub x hub times T_s. The range of a pickup hub a
 fastest path fits keeps T_s; one whose shortest path (by length) does not fit is cut; the few in
 between get an exact resource-constrained shortest path (A* labelling with Pareto dominance on
 (time, distance), pruned by reverse lower bounds). Rows are recomputed when the hub's stock or
-charge changes; a mode's whole table when live speeds change (grown ahead in a second process:
+charge changes; a mode's whole table when live speeds change (grown ahead in a second thread:
 :meth:`HubTables.prefetch_speeds`). Legs are rebuilt from the trees.
 """
 
@@ -19,6 +19,7 @@ import heapq
 import itertools
 import logging
 import math
+from concurrent.futures import Future
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -110,11 +111,11 @@ class HubTables:
         self._special: dict[tuple[Mode, int, int], tuple[float, float, tuple[int, ...]]] = {}
         self._ride_legs: dict[Mode, dict[int, dict[int, Leg]]] = {}  # mode -> a -> b -> leg
         self._min_len_rows: dict[tuple[Mode, int], np.ndarray] = {}
-        self._pool = None
+        self._pool: _Prefetcher | None = None
         self._asked: dict[Mode, tuple[np.ndarray, np.ndarray]] = {}  # sent to the worker
         self._awaiting = False  # its answer not yet read
         self._grown: dict | None = None  # its answer: mode -> what _grow gives
-        self._walk_buf = None  # direct_walk's search arrays, made on first use
+        self._walk_buf: tuple | None = None  # direct_walk's search arrays, made on first use
         self._direct = _Recent(_KEEP)
         self._walk_legs = _Recent(_KEEP)
         self._place_walk = _Recent(_KEEP * 100 // max(self.k, 100))  # <= 40 MB of vectors
@@ -301,7 +302,7 @@ class HubTables:
         seeds, costs = self._starts(mode, rows, cost_e)
         T = np.full((self.k, self.k), INF)
         side = np.zeros((self.k, self.k), dtype=np.int8)
-        loops = {}
+        loops: dict[int, dict] = {}
         trees = np.empty((rows.size, g.shape[0]), dtype=np.int32)
         for lo in range(0, rows.size, _CHUNK):
             hi = min(lo + _CHUNK, rows.size)
@@ -462,7 +463,7 @@ class HubTables:
             cols = np.arange(self.k)
             vals = self._pair_values(mode, np.array([a]), cols, dist, net.length_m,
                                      graph.data)[0][0]
-            vals[~np.array([self.state.offers(i, mode) for i in cols])] = INF
+            vals[~np.array([self.state.offers(i, mode) for i in range(self.k)])] = INF
             self._min_len_rows[key] = vals
         return self._min_len_rows[key]
 
@@ -486,7 +487,7 @@ class HubTables:
             h_l = np.minimum(h_l, dijkstra(rev_l, indices=eb) - (lb - pb))
         counter = itertools.count()
         labels: dict[int, list[tuple[float, float]]] = {}
-        heap = []
+        heap: list[tuple] = []
         for t in (0, 1):
             ea, pa = int(edges[a, t]), float(pos[a, t])
             if ea >= 0 and math.isfinite(h_t[ea]):
@@ -689,7 +690,7 @@ class _Prefetcher:
         self.tables = tables
         self.timeout_s = timeout_s
         self._pool = ThreadPoolExecutor(1, thread_name_prefix="ehubsim-tables")
-        self._job = None
+        self._job: Future | None = None
 
     def submit(self, jobs) -> bool:
         self._job = self._pool.submit(self._grow, jobs)

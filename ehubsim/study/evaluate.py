@@ -326,8 +326,8 @@ def evaluate_closed(base: Mapping, levels: Mapping, seed: int, out: Path
                "realised_time_mean_s": s.realised_travel_time_s.mean,
                "replans": s.replans, "stockouts": s.stockouts,
                "full_docks": s.full_dock_events, "pickups": s.pickups}
-    ratio = [r.realised_travel_time_s / r.planned_travel_time_s
-             for r in result.records if r.completed and r.planned_travel_time_s]
+    ratio = [r.realised_travel_time_s / r.planned_travel_time_s for r in result.records
+             if r.completed and r.planned_travel_time_s and r.realised_travel_time_s is not None]
     metrics["realised_over_planned"] = _r(np.median(ratio)) if ratio else None
     for m in VEHICLE_MODES:
         used = s.travellers_by_vehicle_mode.get(m.value)

@@ -14,10 +14,14 @@ import time
 import traceback
 from dataclasses import dataclass
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from ..errors import EhubsimError, StudyError
 from .evaluate import evaluate_closed, evaluate_static
 from .spec import Study, cell_key, check_scheduler
+
+if TYPE_CHECKING:
+    from ..scenario import Scenario
 
 MARKER = "study.json"  #: in a study's output folder: which study it belongs to
 #: what a study writes in its output folder (besides its plots, *.png)
@@ -77,7 +81,7 @@ def validate(study: Study) -> None:
     from ..scenario import load_scenario
     from .evaluate import network
 
-    scenario = None
+    scenario: Scenario | None = None
     if study.kind == "static":
         from ..demand import read_od
 
@@ -101,7 +105,8 @@ def validate(study: Study) -> None:
             from ..scenario import _read_sumocfg
 
             _read_sumocfg(Path(speeds["sumocfg"]), study.path)
-        if "demand_scale" in cell.levels and scenario.trips is not None:
+        if "demand_scale" in cell.levels and scenario is not None \
+                and scenario.trips is not None:
             raise StudyError("demand_scale needs a scenario with rates, not a trips file",
                              file=study.path, field=f"cells[{n}].demand_scale"
                              if cell.label else "factors.demand_scale",
@@ -240,7 +245,7 @@ def _run_study(study, scheduler, workers, serial, progress) -> StudyRun:
     finally:
         if bar is not None:
             bar.close()
-    records = [done[key] for _, _, _, key in tasks if done[key] is not None]
+    records = [r for _, _, _, key in tasks if (r := done[key]) is not None]
     files = write_report(study, records)
     return StudyRun(study, records, len(todo), len(tasks) - len(todo), files)
 

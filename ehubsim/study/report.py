@@ -182,8 +182,7 @@ def _plots(study: Study, summ: list[dict], records: list[dict]) -> list[Path]:
         fig, ax = _subplots(Figure, figsize=(6.4, 4.0), dpi=110)
         for g, pts in groups.items():
             pts.sort()
-            xv = [p[0] for p in pts]
-            ax.plot(xv, [p[1] for p in pts], marker="o", label=g)
+            ax.plot([p[0] for p in pts], [p[1] for p in pts], marker="o", label=g)
             if all(p[2] is not None for p in pts):
                 ax.fill_between(xv, [p[2] for p in pts], [p[3] for p in pts], alpha=0.2)
         ax.set_xlabel(x if x != "layout" else "hubs (layout)")

@@ -40,6 +40,7 @@ import math
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Any
 
 from .._files import input_file, read_yaml
 from ..errors import InputError, StudyError
@@ -80,7 +81,7 @@ class Cell:
     """One combination of factor levels. ``levels`` holds the values as given (layout
     resolved to an absolute path); ``label`` is what tables and plots show."""
 
-    levels: Mapping[str, object]
+    levels: Mapping[str, Any]
     label: str
 
     def level_text(self, factor: str) -> str:
@@ -92,7 +93,7 @@ class Study:
     path: Path
     name: str
     kind: str
-    base: Mapping[str, Path | int | None]
+    base: Mapping[str, Any]  #: net, od, profile, sample (static) or scenario (closed-loop)
     factors: tuple[str, ...]            # in the file's order
     cells: tuple[Cell, ...]
     seeds: tuple[int, ...]
@@ -266,7 +267,7 @@ def _base(doc, kind, here, path) -> dict:
     for req in ("net", "od"):
         if req not in doc:
             raise _err("missing", path, f"base.{req}")
-    out = {"net": _file(doc["net"], here, path, "base.net"),
+    out: dict[str, Any] = {"net": _file(doc["net"], here, path, "base.net"),
            "od": _file(doc["od"], here, path, "base.od"),
            "profile": _file(doc["profile"], here, path, "base.profile")
            if doc.get("profile") is not None else None}
@@ -466,7 +467,7 @@ def cell_key(study: Study, cell: Cell, seed: int) -> str:
     """The identity of one result: the base's and the layout's contents, the levels, the
     seed and the code that computes it (:func:`code_digest`), hashed. A re-run skips what it
     finds under this key."""
-    levels = {}
+    levels: dict[str, Any] = {}
     for k, v in sorted(cell.levels.items()):
         if k in ("layout", "profile"):
             levels[k] = file_digest(Path(v))

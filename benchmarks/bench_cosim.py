@@ -142,6 +142,10 @@ def one(scenario, conn, label: str, no_teleport: bool = False) -> dict:
           f"{s.rerouted_from_lane_ends} from lane ends, {s.got_off_in_standing_queues} "
           f"riders got off in a queue that stood and walked on, "
           f"{s.hubs_closed_while_rentals_wait} hub modes closed while a rental waited")
+    f = s.fidelity
+    print(f"[{label}] realised / planned time, median (p90, legs) of travellers who kept their "
+          "plan: " + ", ".join(f"{m} {r.median:.3f} ({r.p90:.3f}, {r.legs})" for m, r in
+                                [*f.by_mode().items(), ("journeys", f.journey)] if r.legs))
     combos = ", ".join(f"{c} {v.share:.1%}" for c, v in s.mode_combinations.items())
     print(f"[{label}] journeys: {combos}")
     rides, turns = turning_round(scenario, result.records)

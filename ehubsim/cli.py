@@ -448,6 +448,11 @@ def _print_summary(scenario, s: RunSummary) -> None:
     p, r = s.planned_travel_time_s.median, s.realised_travel_time_s.median
     if p and r:
         print(f"  median travel time planned {p / 60:.1f} min, realised {r / 60:.1f} min")
+    f = s.fidelity
+    parts = [f"{m} x{r.median:.2f} (p90 x{r.p90:.2f}, {r.legs})"
+             for m, r in [*f.by_mode().items(), ("journeys", f.journey)] if r.legs]
+    if parts:
+        print("  realised / planned time, median: " + ", ".join(parts))
     if s.mode_combinations:
         print("  journeys (completed): " + ", ".join(
             f"{c} {v.share:.0%}" for c, v in s.mode_combinations.items()))

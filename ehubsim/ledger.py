@@ -141,6 +141,24 @@ class FinalRecord:
             "realised_legs": json.dumps([leg.as_dict() for leg in self.realised_legs]),
         }
 
+    @classmethod
+    def from_row(cls, row: dict) -> FinalRecord:
+        """The record back from a row of ``trips.csv`` (as :meth:`row` wrote it)."""
+        def num(key: str) -> float | None:
+            return float(row[key]) if row[key] not in ("", None) else None
+
+        planned = tuple(Leg(Mode(d["mode"]), tuple(d["edges"]), d["from_pos_m"], d["to_pos_m"],
+                            d["distance_m"], d["time_s"], d["energy_wh"], d["from_hub"],
+                            d["to_hub"]) for d in json.loads(row["planned_legs"]))
+        realised = tuple(RealisedLeg(Mode(d["mode"]), d["start_s"], d["end_s"], d["from_hub"],
+                                     d["to_hub"], d["distance_m"], d["energy_wh"], d["vehicle"])
+                         for d in json.loads(row["realised_legs"]))
+        return cls(row["traveller"], row["profile"], float(row["spawn_s"]), row["origin_edge"],
+                   row["destination_edge"], TripStatus(row["status"]), row["reason"],
+                   float(row["end_s"]), num("planned_cost"), num("planned_travel_time_s"),
+                   planned, num("realised_travel_time_s"), realised, int(row["replans"]),
+                   bool(int(row["teleported"])))
+
 
 @functools.lru_cache(maxsize=1 << 16)
 def _leg_json(leg: Leg) -> str:

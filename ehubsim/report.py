@@ -5,7 +5,10 @@
 Reads ``trips.csv``, ``hub_series.csv``, ``hubs.csv`` and ``summary.json`` and writes PNGs
 (matplotlib, headless): stock per mode over time at the busiest hubs, stock as a hub x time heat
 map, stock-outs and full docks by hub, journeys by mode combination, planned against realised
-travel time (CDFs), and realised / planned time per mode of leg; and ``map.html``: the hubs on a
+travel time (CDFs), realised against planned time per leg and mode (the legs that kept their
+plan, waits at hubs included as :func:`ehubsim.summary.leg_times` pairs them) with its table
+``fidelity.csv`` (per mode and per journey: legs, median and p90 realised / planned); and
+``map.html``: the hubs on a
 Leaflet map (Leaflet 1.9.4, BSD-2, inlined so the page works offline; OpenStreetMap tiles load
 when online), sized by pickups and coloured by stock-out minutes, with rides between hubs as
 lines weighted by their number and a popup per hub with its stock per mode. A net without a
@@ -14,6 +17,7 @@ projection gets the plots and no map.
 
 from __future__ import annotations
 
+import csv
 import html
 import json
 from collections import Counter, defaultdict
@@ -23,7 +27,9 @@ import numpy as np
 
 from ._files import read_csv
 from .errors import InputError
-from .ledger import hub_stockouts, mode_combination
+from .ledger import FinalRecord, hub_stockouts, mode_combination
+from .modes import Mode, ModeParams, mode_params
+from .summary import Ratio, leg_times
 
 LEAFLET = Path(__file__).parent / "data" / "leaflet"
 INPUTS = ("trips.csv", "hub_series.csv", "hubs.csv")
@@ -191,27 +197,33 @@ def write_report(folder: str | Path) -> tuple[list[Path], str]:
     ax.set_title("planned and realised travel time", fontsize=9)
     save(fig, "travel_time_cdf.png")
 
-    ratios: dict[str, list[float]] = defaultdict(list)
     flows: Counter = Counter()
     for t in done:
-        plan = json.loads(t["planned_legs"])
-        real = json.loads(t["realised_legs"])
-        for r in real:
+        for r in json.loads(t["realised_legs"]):
             if r["mode"] != "walk" and r.get("from_hub") and r.get("to_hub"):
                 flows[(r["from_hub"], r["to_hub"])] += 1
-        if int(t["replans"]) == 0 and len(plan) == len(real):
-            for p, r in zip(plan, real, strict=True):
-                if p["time_s"] > 0 and r["end_s"] == r["end_s"]:
-                    ratios[p["mode"]].append((r["end_s"] - r["start_s"]) / p["time_s"])
-    fig, ax = subplots(Figure, figsize=(6, 3.6), dpi=100)
-    labels = [m for m in ("walk", "ebike", "escooter", "ecar") if ratios.get(m)]
-    if labels:
-        ax.boxplot([ratios[m] for m in labels], showfliers=False)
-        ax.set_xticks(range(1, len(labels) + 1), labels)
-    ax.axhline(1.0, color="grey", lw=0.8)
-    ax.set_ylabel("realised / planned time")
-    ax.set_title("realised against planned, per leg (trips that kept their plan)", fontsize=9)
-    save(fig, "realised_over_planned.png")
+    per, journeys = leg_times((FinalRecord.from_row(t) for t in trips), _planned_with(folder))
+    labels = [m for m in Mode if per[m]]
+    fig, axes = subplots(Figure, 1, max(len(labels), 1), figsize=(3.2 * max(len(labels), 1), 3.4),
+                         dpi=100, squeeze=False)
+    for ax, m in zip(axes[0], labels, strict=False):
+        pl, re_ = (np.array([p[k] for p in per[m]]) / 60 for k in (0, 1))
+        ax.scatter(pl, re_, s=4, alpha=0.4)
+        top = float(max(pl.max(), re_.max()))
+        ax.plot([0, top], [0, top], color="grey", lw=0.8)
+        ax.set_title(f"{m.value}: {len(pl)} legs", fontsize=9)
+        ax.set_xlabel("planned (min)")
+        ax.grid(alpha=0.3)
+    axes[0, 0].set_ylabel("realised (min)")
+    save(fig, "realised_against_planned.png")
+    rows = [{"what": m.value, "legs": len(per[m]), **_ratio(per[m])} for m in Mode] + \
+        [{"what": "journey", "legs": len(journeys), **_ratio(journeys)}]
+    path = out / "fidelity.csv"
+    with atomic(path, newline="") as fh:
+        w = csv.DictWriter(fh, fieldnames=list(rows[0]))
+        w.writeheader()
+        w.writerows(rows)
+    files.append(path)
 
     note = ""
     if hubs and all(h["lon"] not in ("", None) for h in hubs):
@@ -219,6 +231,21 @@ def write_report(folder: str | Path) -> tuple[list[Path], str]:
     else:
         note = "the network has no geo projection: plots only, no map"
     return files, note
+
+
+def _planned_with(folder: Path) -> dict[Mode, ModeParams]:
+    """The mode parameters the run planned with, from its ``summary.json`` (the defaults for a
+    ledger that has none)."""
+    try:
+        doc = json.loads((folder / "summary.json").read_text(encoding="utf-8"))
+        return mode_params(doc.get("mode_params") or {})
+    except (OSError, ValueError, AttributeError):
+        return mode_params()
+
+
+def _ratio(pairs: list[tuple[float, float]]) -> dict:
+    r = Ratio.of([b / a for a, b in pairs])
+    return {"median_realised_over_planned": r.median, "p90_realised_over_planned": r.p90}
 
 
 def write_map(path: Path, hubs, series, pickups, stockout_min, flows) -> Path:

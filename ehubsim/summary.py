@@ -11,11 +11,13 @@ from __future__ import annotations
 import dataclasses
 import statistics
 from collections import Counter
-from collections.abc import Iterable
+from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field
 
+import numpy as np
+
 from .ledger import FinalRecord, TripStatus, mode_combination
-from .modes import VEHICLE_MODES, Mode
+from .modes import VEHICLE_MODES, Mode, ModeParams
 
 
 @dataclass(frozen=True)
@@ -93,6 +95,41 @@ class Timing:
 
 
 @dataclass(frozen=True)
+class Ratio:
+    """Realised over planned time of a set of legs or journeys: how many, median, 90th
+    percentile (None with none)."""
+
+    legs: int = 0
+    median: float | None = None
+    p90: float | None = None
+
+    @classmethod
+    def of(cls, ratios: list[float]) -> Ratio:
+        if not ratios:
+            return cls()
+        return cls(len(ratios), round(float(np.median(ratios)), 4),
+                   round(float(np.percentile(ratios, 90)), 4))
+
+
+@dataclass(frozen=True)
+class Fidelity:
+    """How well the plan predicted the ride: realised over planned time, per mode and for
+    whole journeys, of the completed travellers never replanned (whose legs are the planned
+    ones). A ride's realised leg runs from arriving at its pickup hub to arriving at the drop-off
+    hub, so it is set against its planned time plus unlocking; the leg after a ride carries the
+    docking (see :func:`fidelity`)."""
+
+    walk: Ratio = Ratio()
+    ebike: Ratio = Ratio()
+    escooter: Ratio = Ratio()
+    ecar: Ratio = Ratio()
+    journey: Ratio = Ratio()
+
+    def by_mode(self) -> dict[str, Ratio]:
+        return {m.value: getattr(self, m.value) for m in Mode}
+
+
+@dataclass(frozen=True)
 class TripTotals:
     """What the final records say (see :func:`summarise`)."""
 
@@ -104,6 +141,7 @@ class TripTotals:
     failed_by_reason: dict[str, int] = field(default_factory=dict)
     planned_travel_time_s: TimeStats = TimeStats()
     realised_travel_time_s: TimeStats = TimeStats()
+    fidelity: Fidelity = Fidelity()
     travellers_by_vehicle_mode: dict[str, Share] = field(default_factory=dict)
     mode_combinations: dict[str, Share] = field(default_factory=dict)
     replans: int = 0
@@ -127,6 +165,8 @@ class RunSummary:
     trips: TripTotals = TripTotals()
     hubs: HubCounts = HubCounts()
     timing: Timing = Timing()
+    #: the parameters of every mode the run planned with (``modes:`` overrides form)
+    mode_params: dict[str, dict] = field(default_factory=dict)
     spawned: int = 0
     not_spawned: LeftOut = LeftOut()
     invalid_od: InvalidOD = InvalidOD()
@@ -171,6 +211,7 @@ class RunSummary:
             trips,
             planned_travel_time_s=TimeStats(**data.get("planned_travel_time_s", {})),
             realised_travel_time_s=TimeStats(**data.get("realised_travel_time_s", {})),
+            fidelity=Fidelity(**{k: Ratio(**v) for k, v in data.get("fidelity", {}).items()}),
             travellers_by_vehicle_mode={k: Share(**v) for k, v in
                                         data.get("travellers_by_vehicle_mode", {}).items()},
             mode_combinations={k: Share(**v) for k, v in
@@ -179,6 +220,7 @@ class RunSummary:
                                    router_ms=RouterTiming(**data.get("router_ms", {})))
         return cls(outcome=data.get("outcome", "error"), reason=data.get("reason", ""),
                    trips=trips, hubs=hubs, timing=part(Timing, data),
+                   mode_params=dict(data.get("mode_params", {})),
                    spawned=data.get("spawned", 0),
                    not_spawned=LeftOut(**data.get("not_spawned", {})),
                    invalid_od=InvalidOD(**data.get("invalid_od", {})),
@@ -186,8 +228,51 @@ class RunSummary:
                    output_error=data.get("output_error"))
 
 
-def summarise(records: Iterable[FinalRecord]) -> TripTotals:
-    """The trip totals from the final records.
+def leg_times(records: Iterable[FinalRecord], params: Mapping[Mode, ModeParams]
+              ) -> tuple[dict[Mode, list[tuple[float, float]]], list[tuple[float, float]]]:
+    """(planned, realised) seconds per leg, by mode, and per journey, of the completed
+    travellers never replanned.
+
+    The planned legs are laid against the realised ones as the closed loop carries them out:
+    a zero-length walk between two rentals at one hub is no leg in SUMO; a ride's planned time
+    gains its unlocking (``pickup_s``), and the leg after a ride its docking (``dropoff_s``), as
+    their realised legs hold those waits. Legs planned under one second are left out (their
+    ratio says nothing)."""
+    per: dict[Mode, list[tuple[float, float]]] = {m: [] for m in Mode}
+    journeys = []
+    for r in records:
+        if not r.completed or r.replans or r.planned_travel_time_s is None \
+                or r.realised_travel_time_s is None:
+            continue
+        last = len(r.planned_legs) - 1  # the loop's _next_leg skips these walks
+        planned = [leg for n, leg in enumerate(r.planned_legs)
+                   if leg.mode.is_vehicle or leg.distance_m > 1e-9 or n in (0, last)]
+        if [leg.mode for leg in planned] != [leg.mode for leg in r.realised_legs]:
+            continue
+        before = None
+        for plan, done in zip(planned, r.realised_legs, strict=True):
+            want = plan.time_s + (params[plan.mode].pickup_s if plan.mode.is_vehicle else 0.0) \
+                + (params[before].dropoff_s if before is not None and before.is_vehicle else 0.0)
+            before = plan.mode
+            if want >= 1.0:
+                per[plan.mode].append((want, done.end_s - done.start_s))
+        if r.planned_travel_time_s > 0:
+            journeys.append((r.planned_travel_time_s, r.realised_travel_time_s))
+    return per, journeys
+
+
+def fidelity(records: Iterable[FinalRecord], params: Mapping[Mode, ModeParams]) -> Fidelity:
+    """Realised over planned time per leg mode and per journey (:class:`Fidelity`; the legs
+    as :func:`leg_times` pairs them)."""
+    per, journeys = leg_times(records, params)
+    return Fidelity(**{m.value: Ratio.of([b / a for a, b in v]) for m, v in per.items()},
+                    journey=Ratio.of([b / a for a, b in journeys]))
+
+
+def summarise(records: Iterable[FinalRecord],
+              params: Mapping[Mode, ModeParams] | None = None) -> TripTotals:
+    """The trip totals from the final records (with ``params``, the modes' parameters the run
+    planned with, also their :func:`fidelity`).
 
     Travellers by vehicle mode and by mode combination count completed travellers by the modes
     they really used; energy counts every realised ride, completed or not (each leg's energy
@@ -222,6 +307,7 @@ def summarise(records: Iterable[FinalRecord]) -> TripTotals:
         failed_by_reason=dict(sorted(reasons.items())),
         planned_travel_time_s=TimeStats.of(planned),
         realised_travel_time_s=TimeStats.of(realised),
+        fidelity=fidelity(rows, params) if params is not None else Fidelity(),
         travellers_by_vehicle_mode={m: share(n) for m, n in by_mode.items()},
         mode_combinations={c: share(n) for c, n in
                            sorted(combos.items(), key=lambda kv: -kv[1])},
@@ -231,5 +317,6 @@ def summarise(records: Iterable[FinalRecord]) -> TripTotals:
     )
 
 
-__all__ = ["HubCounts", "InvalidOD", "LeftOut", "RouterTiming", "RunSummary", "Share",
-           "TimeStats", "Timing", "TripTotals", "summarise"]
+__all__ = ["Fidelity", "HubCounts", "InvalidOD", "LeftOut", "Ratio", "RouterTiming",
+           "RunSummary", "Share", "TimeStats", "Timing", "TripTotals", "fidelity", "leg_times",
+           "summarise"]

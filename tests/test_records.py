@@ -27,6 +27,8 @@ def test_records_are_typed_and_are_what_trips_csv_holds(tmp_path):
         assert all(isinstance(leg, Leg) for leg in rec.planned_legs)
         written = rows[rec.traveller]
         assert {k: str(v) for k, v in rec.row().items()} == written
+        again = FinalRecord.from_row(written)  # and read back, as the report and calibrate do
+        assert {k: str(v) for k, v in again.row().items()} == written
         assert " ".join(rec.realised_modes) == written["realised_modes"]
     done = [r for r in rows.values() if r["status"] == "completed"]
     s = res.summary  # the same figures, by hand from the file

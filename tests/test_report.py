@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import csv
+import json
 import re
 
 import pytest
@@ -14,7 +15,7 @@ from ehubsim.runner import run
 from .helpers import CHROMIUM, dublin_scenario, render, scenario
 
 PLOTS = {"stock_busiest_hubs.png", "stock_heatmap.png", "stockouts_full_docks.png",
-         "mode_combinations.png", "travel_time_cdf.png", "realised_over_planned.png"}
+         "mode_combinations.png", "travel_time_cdf.png", "realised_against_planned.png"}
 
 
 def test_run_report_writes_the_plots_and_a_map(tmp_path):
@@ -25,6 +26,14 @@ def test_run_report_writes_the_plots_and_a_map(tmp_path):
     assert all((out / p).stat().st_size > 5000 for p in PLOTS)
     page = (out / "map.html").read_text()
     assert "L.circleMarker" in page and '"id": "west"' in page  # Leaflet inlined, hubs in
+    summary = json.loads((sc.output / "summary.json").read_text())
+    with (out / "fidelity.csv").open(newline="") as fh:  # the run's own fidelity, from its files
+        table = {r["what"]: r for r in csv.DictReader(fh)}
+    for what, ratio in summary["fidelity"].items():
+        assert int(table[what]["legs"]) == ratio["legs"]
+        if ratio["legs"]:
+            assert float(table[what]["median_realised_over_planned"]) == ratio["median"]
+    assert summary["fidelity"]["walk"]["legs"] > 0 and summary["fidelity"]["journey"]["legs"] > 0
 
 
 def test_a_net_without_a_projection_gets_the_plots_and_no_map(tmp_path):
@@ -38,7 +47,7 @@ def test_a_net_without_a_projection_gets_the_plots_and_no_map(tmp_path):
         w.writeheader()
         w.writerows([{**r, "lon": "", "lat": ""} for r in rows])
     files, note = write_report(sc.output)
-    assert {f.name for f in files} == PLOTS and "no geo projection" in note
+    assert {f.name for f in files} == PLOTS | {"fidelity.csv"} and "no geo projection" in note
 
 
 def test_report_of_a_folder_that_is_no_run_is_a_typed_error(tmp_path, capsys):

@@ -4,6 +4,7 @@ the ledger invariants."""
 from __future__ import annotations
 
 import contextlib
+import dataclasses
 import logging
 import math
 
@@ -160,7 +161,9 @@ class Bookkeeping(LoopState):
             outcome=outcome,
             reason=reason if outcome != "completed" else
             (f"{reason}: {open_at_end} travellers under way" if open_at_end else ""),
-            trips=summarise(self.ledger.final.values()), hubs=counters, timing=timing or Timing(),
+            trips=summarise(self.ledger.final.values(), self.net.params), hubs=counters,
+            timing=timing or Timing(),
+            mode_params={m.value: dataclasses.asdict(p) for m, p in self.net.params.items()},
             spawned=self.spawned, not_spawned=LeftOut(sum(skipped.values()), skipped),
             invalid_od=InvalidOD(**notes.get("invalid_od", {})),
             warnings=list(notes.get("warnings", [])))

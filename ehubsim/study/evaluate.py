@@ -329,6 +329,9 @@ def evaluate_closed(base: Mapping, levels: Mapping, seed: int, out: Path
     ratio = [r.realised_travel_time_s / r.planned_travel_time_s for r in result.records
              if r.completed and r.planned_travel_time_s and r.realised_travel_time_s is not None]
     metrics["realised_over_planned"] = _r(np.median(ratio)) if ratio else None
+    for name, r in [*s.fidelity.by_mode().items(), ("journey", s.fidelity.journey)]:
+        metrics[f"fidelity_{name}_median"] = r.median
+        metrics[f"fidelity_{name}_p90"] = r.p90
     for m in VEHICLE_MODES:
         used = s.travellers_by_vehicle_mode.get(m.value)
         metrics[f"use_{m.value}"] = used.share if used else None

@@ -61,6 +61,9 @@ COMBOS = ["walk only", *(" + ".join(["walk", *c]) for n in range(1, 4)
                          for c in itertools.combinations([m.value for m in VEHICLE_MODES], n))]
 _SHARES = [f"share_{c.replace(' + ', '_').replace(' ', '_')}" for c in COMBOS]
 _USES = [f"use_{m.value}" for m in VEHICLE_MODES]
+#: realised / planned time of the legs of each mode and of journeys (ehubsim.summary.Fidelity)
+_FIDELITY = [f"fidelity_{w}_{s}" for w in (*(m.value for m in Mode), "journey")
+             for s in ("median", "p90")]
 #: every metric a cell's result has, by kind
 METRICS = {
     "static": ("pairs", "journeys", "no_journey_share", "cost_mean", "cost_median",
@@ -69,7 +72,7 @@ METRICS = {
     "closed-loop": ("travellers", "completed", "completion_rate", "failed", "teleported",
                     "planned_time_median_s", "realised_time_median_s", "planned_time_mean_s",
                     "realised_time_mean_s", "replans", "stockouts", "full_docks", "pickups",
-                    "realised_over_planned", *_USES,
+                    "realised_over_planned", *_FIDELITY, *_USES,
                     *(f"energy_{m.value}_wh" for m in VEHICLE_MODES), *_SHARES,
                     "stockout_minutes"),
 }

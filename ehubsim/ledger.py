@@ -143,21 +143,42 @@ class FinalRecord:
 
     @classmethod
     def from_row(cls, row: dict) -> FinalRecord:
-        """The record back from a row of ``trips.csv`` (as :meth:`row` wrote it)."""
+        """The record back from a row of ``trips.csv`` (as :meth:`row` wrote it; a column or
+        leg field a reader does not need may be missing). A ValueError says what is wrong."""
         def num(key: str) -> float | None:
-            return float(row[key]) if row[key] not in ("", None) else None
+            value = row.get(key)
+            return float(value) if value not in ("", None) else None
 
-        planned = tuple(Leg(Mode(d["mode"]), tuple(d["edges"]), d["from_pos_m"], d["to_pos_m"],
-                            d["distance_m"], d["time_s"], d["energy_wh"], d["from_hub"],
-                            d["to_hub"]) for d in json.loads(row["planned_legs"]))
-        realised = tuple(RealisedLeg(Mode(d["mode"]), d["start_s"], d["end_s"], d["from_hub"],
-                                     d["to_hub"], d["distance_m"], d["energy_wh"], d["vehicle"])
-                         for d in json.loads(row["realised_legs"]))
-        return cls(row["traveller"], row["profile"], float(row["spawn_s"]), row["origin_edge"],
-                   row["destination_edge"], TripStatus(row["status"]), row["reason"],
-                   float(row["end_s"]), num("planned_cost"), num("planned_travel_time_s"),
-                   planned, num("realised_travel_time_s"), realised, int(row["replans"]),
-                   bool(int(row["teleported"])))
+        def given(key: str, default: float) -> float:
+            value = num(key)
+            return default if value is None else value
+
+        def legs(key: str, make) -> tuple:
+            out = []
+            for n, d in enumerate(json.loads(row.get(key) or "[]")):
+                try:
+                    out.append(make(d))
+                except (KeyError, TypeError, ValueError) as exc:
+                    raise ValueError(f"{key}[{n}] is not a leg ({type(exc).__name__}: "
+                                     f"{exc})") from None
+            return tuple(out)
+
+        planned = legs("planned_legs", lambda d: Leg(
+            Mode(d["mode"]), tuple(d.get("edges", ())), float(d.get("from_pos_m", 0.0)),
+            float(d.get("to_pos_m", 0.0)), float(d.get("distance_m", 0.0)),
+            float(d["time_s"]), float(d.get("energy_wh", 0.0)), d.get("from_hub"),
+            d.get("to_hub")))
+        realised = legs("realised_legs", lambda d: RealisedLeg(
+            Mode(d["mode"]), float(d["start_s"]), float(d["end_s"]), d.get("from_hub"),
+            d.get("to_hub"), float(d.get("distance_m", 0.0)), float(d.get("energy_wh", 0.0)),
+            d.get("vehicle")))
+        return cls(row.get("traveller", ""), row.get("profile", ""), given("spawn_s", 0.0),
+                   row.get("origin_edge", ""), row.get("destination_edge", ""),
+                   TripStatus(row["status"]), row.get("reason", ""),
+                   given("end_s", float("nan")), num("planned_cost"),
+                   num("planned_travel_time_s"), planned, num("realised_travel_time_s"),
+                   realised, int(row.get("replans") or 0),
+                   bool(int(row.get("teleported") or 0)))
 
 
 @functools.lru_cache(maxsize=1 << 16)

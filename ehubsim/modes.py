@@ -64,6 +64,19 @@ class ModeParams:
         time D(h, s -> s') is dropoff_s of s plus pickup_s of s'.
     reserve_soc : charge a rider must not use; a leg needs rho * d <= (soc - reserve_soc) * battery.
     charge_power_w : power with which a docked vehicle recharges.
+    edge_s : seconds each edge walked costs beyond its length over the speed (walking only;
+        SUMO's pedestrian model moves a walker on to the next edge at a simulation step, so
+        each edge ends up to a step late). ``None``: what the simulator the plan is for gives
+        (:func:`planning_params`; 0 where there is none, as for ``ehubsim route``).
+    accel_mps2, sigma : the acceleration and the driver imperfection of the SUMO vehicle type
+        the closed loop rides the mode in (vehicle modes; SUMO's bicycle and passenger
+        defaults).
+    speed_loss_mps : how much slower than its top speed (or the lane's limit) a rider goes on
+        average: SUMO's Krauss driver dawdles, each step taking up to ``sigma x accel x step``
+        off its speed, half that on average. ``None``: that, for the simulator's step
+        (:func:`planning_params`; 0 without a simulator).
+    start_s : seconds a ride loses getting up to speed from a standstill at its hub (v / 2a).
+        ``None``: that, with a simulator (0 without).
     """
 
     speed_mps: float
@@ -74,6 +87,15 @@ class ModeParams:
     dropoff_s: float
     reserve_soc: float
     charge_power_w: float
+    edge_s: float | None = None
+    accel_mps2: float = 0.0
+    sigma: float = 0.0
+    speed_loss_mps: float | None = None
+    start_s: float | None = None
+
+    @property
+    def cruise_loss_mps(self) -> float:
+        return self.speed_loss_mps or 0.0
 
     def range_m(self, soc: float) -> float:
         """Distance in metres a vehicle at ``soc`` may ride before reaching its reserve."""
@@ -88,12 +110,39 @@ class ModeParams:
 
 DEFAULT_PARAMS: Mapping[Mode, ModeParams] = {
     Mode.WALK: ModeParams(1.39, 0.0, 0.0, "pedestrian", 0.0, 0.0, 0.0, 0.0),
-    Mode.EBIKE: ModeParams(4.36, 9.29, 450.0, "bicycle", 30.0, 30.0, 0.05, 100.0),
-    Mode.ESCOOTER: ModeParams(3.975, 19.87, 446.0, "scooter", 20.0, 20.0, 0.05, 100.0),
-    Mode.ECAR: ModeParams(13.89, 150.0, 40000.0, "passenger", 60.0, 60.0, 0.05, 7400.0),
+    Mode.EBIKE: ModeParams(4.36, 9.29, 450.0, "bicycle", 30.0, 30.0, 0.05, 100.0,
+                           accel_mps2=1.2, sigma=0.5),
+    Mode.ESCOOTER: ModeParams(3.975, 19.87, 446.0, "scooter", 20.0, 20.0, 0.05, 100.0,
+                              accel_mps2=1.2, sigma=0.5),
+    Mode.ECAR: ModeParams(13.89, 150.0, 40000.0, "passenger", 60.0, 60.0, 0.05, 7400.0,
+                          accel_mps2=2.6, sigma=0.5),
 }
 
 _FIELDS = {f.name: f.type for f in dataclasses.fields(ModeParams)}
+
+
+def planning_params(params: Mapping[Mode, ModeParams], pedestrian_model: str | None = None,
+                    step_s: float = 1.0) -> dict[Mode, ModeParams]:
+    """``params`` with what was left to the simulator filled in: the walking ``edge_s`` of SUMO's
+    pedestrian model (``nonInteracting``: one ``step_s`` an edge, as SUMO ends each edge's
+    walk at a step and starts the next one a step on, measured in
+    tests/test_plan_is_the_ride.py; another model or none: 0, the plain walk), and each vehicle
+    mode's ``speed_loss_mps`` and ``start_s`` of its Krauss driver at that step. Left as they
+    are (``None`` read as 0) when there is no simulator."""
+    out = dict(params)
+    walk = out[Mode.WALK]
+    if walk.edge_s is None:
+        step = step_s if pedestrian_model == "nonInteracting" else 0.0
+        out[Mode.WALK] = dataclasses.replace(walk, edge_s=step)
+    for mode in VEHICLE_MODES:
+        p = out[mode]
+        loss = p.sigma * p.accel_mps2 * step_s / 2 if p.speed_loss_mps is None \
+            else p.speed_loss_mps
+        start = p.start_s
+        if start is None:
+            start = (p.speed_mps - loss) / (2 * p.accel_mps2) if p.accel_mps2 > 0 else 0.0
+        out[mode] = dataclasses.replace(p, speed_loss_mps=loss, start_s=start)
+    return out
 #: SUMO's vehicle classes (sumo.dlr.de/docs/Definition_of_Vehicles,_Vehicle_Types,_and_Routes)
 SUMO_VCLASSES = frozenset([
     "private", "emergency", "authority", "army", "vip", "pedestrian", "passenger", "hov", "taxi",
@@ -127,6 +176,16 @@ def mode_params(overrides: Mapping | None = None, *, file=None) -> dict[Mode, Mo
                                      "scooter, passenger", file=file, field=where, value=value)
                 changes[key] = value
                 continue
+            if key == "edge_s" and mode is not Mode.WALK and value is not None:
+                raise InputError("edge_s applies to walking only", file=file, field=where,
+                                 value=value)
+            if key in ("speed_loss_mps", "start_s", "accel_mps2", "sigma") \
+                    and not mode.is_vehicle and value not in (None, 0, 0.0):
+                raise InputError(f"{key} applies to vehicle modes only", file=file,
+                                 field=where, value=value)
+            if key in ("edge_s", "speed_loss_mps", "start_s") and value is None:
+                changes[key] = None  # from the simulator
+                continue
             try:
                 if isinstance(value, bool):
                     raise TypeError
@@ -141,6 +200,11 @@ def mode_params(overrides: Mapping | None = None, *, file=None) -> dict[Mode, Mo
             if mode.is_vehicle and key in ("battery_wh", "energy_wh_per_km") and number <= 0:
                 raise InputError(f"{key} of a vehicle mode must be > 0", file=file,
                                  field=where, value=value)
+            if key == "sigma" and number > 1:
+                raise InputError("sigma (SUMO's driver imperfection) must be in [0, 1]",
+                                 file=file, field=where, value=value)
+            if key == "accel_mps2" and number <= 0 and mode.is_vehicle:
+                raise InputError("accel_mps2 must be > 0", file=file, field=where, value=value)
             if key == "reserve_soc" and number >= 1:
                 raise InputError("reserve_soc must be in [0, 1)", file=file, field=where,
                                  value=value)

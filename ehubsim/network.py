@@ -150,8 +150,15 @@ class Network:
                   *(a for pair in self._arcs.values() for a in pair)):
             a.flags.writeable = False
 
+        walk = self.params[Mode.WALK]
+        #: metres of walking each edge walked costs on top of its length (``edge_s`` at the
+        #: walking speed): every piece of the walking graph is one edge, so a walk's planned
+        #: time is (metres + walk_edge_m x edges) / speed (:meth:`walked_m`)
+        self.walk_edge_m = float(walk.edge_s or 0.0) * walk.speed_mps
         self.speeds = LiveSpeeds(self.edge_index, self.n_edges)
-        self._free = {m: np.minimum(self.lane_speed_mps[m], self.params[m].speed_mps)
+        # free flow: the lane limit, at most the mode's top speed, less what its driver loses
+        self._free = {m: np.maximum(np.minimum(self.lane_speed_mps[m], self.params[m].speed_mps)
+                                    - self.params[m].cruise_loss_mps, MIN_LIVE_SPEED_MPS)
                       for m in VEHICLE_MODES}
         self._free_time: dict[Mode, np.ndarray] = {}  # edge times at free flow, per mode
         self._length_graphs = {m: self._edge_graph(m, length=True) for m in VEHICLE_MODES}
@@ -283,6 +290,11 @@ class Network:
     def walk_arcs(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Undirected junction arcs (u, v, length_m) of the walking graph."""
         return self._walk_u, self._walk_v, self._walk_len
+
+    def walked_m(self, edges: int, cost_m: float) -> float:
+        """The metres really walked of a walk over ``edges`` edges whose planning length
+        (each edge's metres plus :attr:`walk_edge_m`) is ``cost_m``."""
+        return max(float(cost_m) - self.walk_edge_m * edges, 0.0)
 
     def walk_edge_between(self, u: int, v: int) -> int:
         """Index of the shortest pedestrian edge joining junctions u and v."""
@@ -455,9 +467,53 @@ def _turn_penalty_s(direction: str, state: str, signalised: bool) -> float:
     return 0.0 if signalised or state.isupper() else MINOR_LINK_PENALTY_S
 
 
-def _via(net, conn, vclass: str, cap_mps: float) -> tuple[float, float] | None:
+#: link states at which an arriving vehicle stops: red, yellow (it stops if it can), red-yellow
+_STOP_STATES = frozenset("ryu")
+
+
+def signal_wait_s(phases: Sequence[tuple[float, str]], link: int) -> float:
+    """The expected wait (s) at a traffic light's link for a vehicle arriving at a uniformly
+    random moment of its cycle: each uninterrupted stretch of ``r`` seconds in which the link
+    stops traffic (cyclically: the last phase runs on into the first) makes an arrival in it
+    wait ``r / 2`` on average, so the cycle's mean wait is the sum of r^2 / 2 over the cycle C.
+    ``phases`` are the programme's (duration, state); a link that never lets traffic go waits
+    half a cycle (SUMO would teleport it; no plan should count on it)."""
+    cycle = sum(d for d, _ in phases)
+    stop = [(d, len(s) > link and s[link] in _STOP_STATES) for d, s in phases]
+    if cycle <= 0 or not any(stop_ for _, stop_ in stop):
+        return 0.0
+    if all(stop_ for _, stop_ in stop):
+        return cycle / 2
+    first_go = next(n for n, (_, stop_) in enumerate(stop) if not stop_)
+    stop = stop[first_go:] + stop[:first_go]  # start on a green: no stretch is cut in two
+    total, run = 0.0, 0.0
+    for d, stop_ in [*stop, (0.0, False)]:
+        if stop_:
+            run += d
+        else:
+            total, run = total + run * run / 2, 0.0
+    return total / cycle
+
+
+def _signal_wait(net, conn, waits: dict) -> float:
+    """:func:`signal_wait_s` of the connection's link in its traffic light's first programme
+    (0 for a link no traffic light controls); ``waits`` keeps them per (light, link)."""
+    tls = conn.getTLSID()
+    if not tls:
+        return 0.0
+    key = (tls, conn.getTLLinkIndex())
+    if key not in waits:
+        programs = net.getTLS(tls).getPrograms()
+        program = programs.get("0") or next(iter(programs.values()), None)
+        phases = [(float(p.duration), p.state) for p in program.getPhases()] if program else []
+        waits[key] = signal_wait_s(phases, key[1]) if key[1] >= 0 else 0.0
+    return waits[key]
+
+
+def _via(net, conn, vclass: str, cap_mps: float, waits: dict) -> tuple[float, float] | None:
     """(metres, seconds) along a connection's internal lanes, each driven at its speed limit
-    or the mode's top speed (an internal junction splits them into a chain), plus SUMO's own
+    or the mode's top speed (an internal junction splits them into a chain), plus the
+    expected wait at its traffic light (:func:`signal_wait_s`) and SUMO's own
     routing penalties: 5 s for a turnaround, 1.5 s for a minor link without a traffic light
     (sumo's --weights.turnaround-penalty and --weights.minor-penalty defaults). None where
     ``vclass`` may not take it: SUMO checks the from- and to-lane, the connection's own
@@ -467,7 +523,8 @@ def _via(net, conn, vclass: str, cap_mps: float) -> tuple[float, float] | None:
             and conn.getToLane().allows(vclass)):
         return None
     metres = 0.0
-    secs = _turn_penalty_s(conn.getDirection(), conn.getState(), bool(conn.getTLSID()))
+    secs = _turn_penalty_s(conn.getDirection(), conn.getState(), bool(conn.getTLSID())) \
+        + _signal_wait(net, conn, waits)
     via = conn.getViaLaneID()
     while via:
         lane = net.getLane(via)
@@ -482,7 +539,7 @@ def _via(net, conn, vclass: str, cap_mps: float) -> tuple[float, float] | None:
 
 
 # ------------------------------------------------------------------ topology and its cache
-CACHE_VERSION = 2  #: bump when the topology's arrays change meaning
+CACHE_VERSION = 3  #: bump when the topology's arrays change meaning (3: signal waits)
 
 
 def load_topology(path: Path, params: Mapping[Mode, ModeParams], *, cache: bool = True) -> dict:
@@ -526,7 +583,7 @@ def _parse(path: Path, params: Mapping[Mode, ModeParams]) -> dict:
     """The topology arrays of a SUMO net, read with sumolib."""
     try:
         net = sumolib.net.readNet(str(path), withConnections=True, withInternal=True,
-                                  withPedestrianConnections=False)
+                                  withPedestrianConnections=False, withPrograms=True)
     except Exception as exc:  # sumolib raises bare Exceptions and SAX errors
         raise NetworkError("cannot read SUMO network", file=path, field="(contents)",
                            value=str(exc)[:200]) from None
@@ -570,6 +627,7 @@ def _parse(path: Path, params: Mapping[Mode, ModeParams]) -> dict:
         vclass, cap = vclasses[mode], params[mode].speed_mps
         allow = topo[f"allows/{mode.value}"]
         pairs: dict[tuple[int, int], tuple[float, float]] = {}
+        waits: dict[tuple[str, int], float] = {}
         for i, e in enumerate(edges):
             if not allow[i]:
                 continue
@@ -577,7 +635,7 @@ def _parse(path: Path, params: Mapping[Mode, ModeParams]) -> dict:
                 j = edge_index.get(to_edge.getID())
                 if j is None or not allow[j]:
                     continue
-                vias = [v for c in conns if (v := _via(net, c, vclass, cap)) is not None]
+                vias = [v for c in conns if (v := _via(net, c, vclass, cap, waits)) is not None]
                 if vias:
                     pairs[(i, j)] = min(vias)
         keys = sorted(pairs)

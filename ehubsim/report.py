@@ -202,7 +202,14 @@ def write_report(folder: str | Path) -> tuple[list[Path], str]:
         for r in json.loads(t["realised_legs"]):
             if r["mode"] != "walk" and r.get("from_hub") and r.get("to_hub"):
                 flows[(r["from_hub"], r["to_hub"])] += 1
-    per, journeys = leg_times((FinalRecord.from_row(t) for t in trips), _planned_with(folder))
+    records = []
+    for n, t in enumerate(trips, start=2):
+        try:
+            records.append(FinalRecord.from_row(t))
+        except ValueError as exc:
+            raise InputError(f"is not a run's trips.csv: {exc}", file=folder / "trips.csv",
+                             field=f"line {n}") from None
+    per, journeys = leg_times(records, _planned_with(folder))
     labels = [m for m in Mode if per[m]]
     fig, axes = subplots(Figure, 1, max(len(labels), 1), figsize=(3.2 * max(len(labels), 1), 3.4),
                          dpi=100, squeeze=False)
@@ -238,9 +245,11 @@ def _planned_with(folder: Path) -> dict[Mode, ModeParams]:
     ledger that has none)."""
     try:
         doc = json.loads((folder / "summary.json").read_text(encoding="utf-8"))
-        return mode_params(doc.get("mode_params") or {})
-    except (OSError, ValueError, AttributeError):
+    except (OSError, ValueError):
         return mode_params()
+    if not isinstance(doc, dict):
+        return mode_params()
+    return mode_params(doc.get("mode_params") or {}, file=folder / "summary.json")
 
 
 def _ratio(pairs: list[tuple[float, float]]) -> dict:

@@ -36,6 +36,7 @@ from .errors import (
 from .hubs import load_layout
 from .ledger import FinalRecord, Ledger
 from .loop import EhubPlugin
+from .modes import planning_params
 from .network import Network
 from .scenario import Scenario, time_value
 from .summary import InvalidOD, LeftOut, RunSummary, Timing
@@ -90,7 +91,12 @@ def prepare(scenario: Scenario, *, gui: bool = False) -> Prepared:
     warnings = _option_warnings(options)
     for w in warnings:
         log.warning("%s", w)
-    net = Network(scenario.net_file, scenario.params)
+    try:
+        step = float(options.get("step-length", "1"))
+    except ValueError:
+        step = 1.0
+    params = planning_params(scenario.params, options.get("pedestrian.model", "striping"), step)
+    net = Network(scenario.net_file, params)
     if scenario.policies.gbfs_interval_s and not net.has_geo:
         raise ScenarioError("a GBFS feed gives stations in lon/lat, and the network has no geo "
                             "projection", file=scenario.path, field="policies.gbfs_interval_s",

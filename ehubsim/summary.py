@@ -251,7 +251,9 @@ def leg_times(records: Iterable[FinalRecord], params: Mapping[Mode, ModeParams]
             continue
         before = None
         for plan, done in zip(planned, r.realised_legs, strict=True):
-            want = plan.time_s + (params[plan.mode].pickup_s if plan.mode.is_vehicle else 0.0) \
+            p = params[plan.mode]
+            want = plan.time_s + (p.pickup_s + (p.start_s or 0.0) if plan.mode.is_vehicle
+                                  else 0.0) \
                 + (params[before].dropoff_s if before is not None and before.is_vehicle else 0.0)
             before = plan.mode
             if want >= 1.0:

@@ -189,6 +189,9 @@ class SumoBridge:
             conn.vehicletype.setMaxSpeed(self.vtype[mode], p.speed_mps)
             conn.vehicletype.setSpeedFactor(self.vtype[mode], 1.0)
             conn.vehicletype.setSpeedDeviation(self.vtype[mode], 0.0)
+            # the type the plan models (ModeParams.accel_mps2, sigma: SUMO's defaults)
+            conn.vehicletype.setAccel(self.vtype[mode], p.accel_mps2)
+            conn.vehicletype.setImperfection(self.vtype[mode], p.sigma)
 
     def step(self) -> None:
         self.conn.simulationStep()

@@ -5,7 +5,7 @@ from pathlib import Path
 import pytest
 
 from ehubsim.hubs import HubState, parse_hubs
-from ehubsim.modes import mode_params
+from ehubsim.modes import mode_params, planning_params
 from ehubsim.network import Network
 from ehubsim.routing import make_router
 
@@ -40,6 +40,21 @@ def range_oracle():
 @pytest.fixture(scope="session")
 def grid_oracle():
     return Oracle(NETS / "grid.net.xml", mode_params())
+
+
+#: a walk plan for a simulator that ends each edge's walk late (SUMO's nonInteracting model at
+#: a 2 s step): every router and the oracle price each edge walked 2 s more
+STEPPED = planning_params(mode_params(), "nonInteracting", 2.0)
+
+
+@pytest.fixture(scope="session")
+def stepped_net():
+    return Network(NETS / "grid.net.xml", STEPPED)
+
+
+@pytest.fixture(scope="session")
+def stepped_oracle():
+    return Oracle(NETS / "grid.net.xml", STEPPED)
 
 
 def build(net, entries, algorithm="exact"):

@@ -20,7 +20,10 @@ TOL = 1e-6
 class Oracle:
     def __init__(self, net_file, params):
         self.params = params
-        self.net = sumolib.net.readNet(str(net_file), withConnections=True, withInternal=True)
+        walk = params[Mode.WALK]
+        self.o = (walk.edge_s or 0.0) * walk.speed_mps  # metres more per edge walked
+        self.net = sumolib.net.readNet(str(net_file), withConnections=True, withInternal=True,
+                                       withPrograms=True)
         self.edges = {e.getID(): e for e in self.net.getEdges() if e.getFunction() == ""}
         self.walk = nx.Graph()
         for e in self.edges.values():
@@ -28,8 +31,9 @@ class Oracle:
                 u, v = e.getFromNode().getID(), e.getToNode().getID()
                 w = e.getLength()
                 if not self.walk.has_edge(u, v) or self.walk[u][v]["weight"] > w:
-                    self.walk.add_edge(u, v, weight=w)
+                    self.walk.add_edge(u, v, weight=w, cost=w + self.o)
         self._walk_cache = {}
+        self._signal: dict = {}
 
     # ---------------------------------------------------------------- pieces
     def length(self, e):
@@ -38,7 +42,8 @@ class Oracle:
     def speed(self, mode: Mode, e: str, live=None) -> float:
         vc = self.params[mode].vclass
         lane = max(ln.getSpeed() for ln in self.edges[e].getLanes() if ln.allows(vc))
-        free = min(lane, self.params[mode].speed_mps)
+        p = self.params[mode]
+        free = max(min(lane, p.speed_mps) - (p.speed_loss_mps or 0.0), 0.5)
         if live is not None and e in live:  # a measured edge speed caps it, floor 0.5 m/s
             return max(min(free, live[e]), 0.5)
         return free
@@ -87,6 +92,7 @@ class Oracle:
                 secs = 0.0
             else:
                 secs = 1.5
+            secs += self.signal_wait(c)
             lane_id = c.getViaLaneID()
             while lane_id:  # an internal junction splits the internal lane in two
                 lane = self.net.getLane(lane_id)
@@ -97,21 +103,46 @@ class Oracle:
             best = min(best, (metres, secs))
         return best
 
+    def signal_wait(self, c) -> float:
+        """The mean wait at the connection's traffic light of arrivals spread evenly over its
+        cycle, each waiting until its link next shows green ('G', 'g', 'o', 'O'): counted on
+        a 0.01 s grid from the programme's phases (no formula)."""
+        if not c.getTLSID():
+            return 0.0
+        key = (c.getTLSID(), c.getTLLinkIndex())
+        if key not in self._signal:
+            programs = self.net.getTLS(c.getTLSID()).getPrograms()
+            phases = (programs.get("0") or next(iter(programs.values()))).getPhases()
+            ticks = []  # 0.01 s ticks of one cycle: True where the link lets traffic go
+            for p in phases:
+                ticks += [p.state[key[1]] in "GgoO"] * round(float(p.duration) * 100)
+            waits, until = [0.0] * len(ticks), None
+            for n in range(2 * len(ticks) - 1, -1, -1):  # backwards over two cycles
+                if ticks[n % len(ticks)]:
+                    until = n
+                elif n < len(ticks):
+                    # an arrival in the middle of tick n waits to the start of tick ``until``
+                    waits[n] = (until - n - 0.5) / 100 if until is not None else math.inf
+            self._signal[key] = sum(waits) / len(waits)
+        return self._signal[key]
+
     def walk_dist(self, a: tuple[str, float], b: tuple[str, float]) -> float:
         key = (a, b)
         if key in self._walk_cache:
             return self._walk_cache[key]
         (ea, pa), (eb, pb) = a, b
-        best = abs(pa - pb) if ea == eb else math.inf
+        o = self.o  # each edge walked, whole or in part, costs o metres more
+        best = abs(pa - pb) + o if ea == eb else math.inf
         A, B = self.edges[ea], self.edges[eb]
         for na, ca in ((A.getFromNode().getID(), pa), (A.getToNode().getID(), A.getLength() - pa)):
             for nb, cb in ((B.getFromNode().getID(), pb),
                            (B.getToNode().getID(), B.getLength() - pb)):
                 try:
-                    d = nx.shortest_path_length(self.walk, na, nb, weight="weight")
+                    path = nx.shortest_path(self.walk, na, nb, weight="cost")
                 except (nx.NetworkXNoPath, nx.NodeNotFound):
                     continue
-                best = min(best, ca + d + cb)
+                d = sum(self.walk[u][v]["cost"] for u, v in itertools.pairwise(path))
+                best = min(best, ca + o + d + cb + o)
         self._walk_cache[key] = best
         return best
 
@@ -164,7 +195,7 @@ class Oracle:
         place = {h.id: (h.edge, h.pos_m) for h in hubs}
         by_id = {h.id: h for h in hubs}
         best = aw * self.walk_dist(o, d) / ws
-        D = lambda a, b: P[a].dropoff_s + P[b].pickup_s  # noqa: E731
+        D = lambda a, b: P[a].dropoff_s + P[b].pickup_s + (P[b].start_s or 0.0)  # noqa: E731
         modes = [m for m in VEHICLE_MODES if prefs.allows(m)]
         rides = {}
 
@@ -228,7 +259,7 @@ class Oracle:
             assert leg.mode is Mode.WALK or prefs.allows(leg.mode)
             if leg.mode is Mode.WALK:
                 dist = self.walk_edges_dist(leg.edges, leg.from_pos_m, leg.to_pos_m)
-                t = dist / P[Mode.WALK].speed_mps
+                t = (dist + self.o * len(leg.edges)) / P[Mode.WALK].speed_mps
                 assert leg.energy_wh == 0
             else:
                 hub_a, hub_b = hubs_by_id[leg.from_hub], hubs_by_id[leg.to_hub]
@@ -248,7 +279,7 @@ class Oracle:
             if n:
                 prev = legs[n - 1]
                 assert prev.mode is not leg.mode
-                ch = P[prev.mode].dropoff_s + P[leg.mode].pickup_s
+                ch = P[prev.mode].dropoff_s + P[leg.mode].pickup_s + (P[leg.mode].start_s or 0.0)
                 cost += ch
                 time += ch
                 hub = prev.to_hub or leg.from_hub

@@ -114,6 +114,16 @@ def test_property_exact_equals_milp(grid_net, grid_oracle, data):
     cross_check(grid_net, hubs, state, exact, o, d, prefs, grid_oracle)
 
 
+@settings(max_examples=25, deadline=None, derandomize=True, database=None,
+          suppress_health_check=[HealthCheck.too_slow])
+@given(data=st.data())
+def test_property_exact_equals_milp_where_each_edge_walked_costs_a_step(stepped_net,
+                                                                         stepped_oracle, data):
+    layout, o, d, prefs = data.draw(instances(stepped_net))
+    hubs, state, exact = build(stepped_net, layout)
+    cross_check(stepped_net, hubs, state, exact, o, d, prefs, stepped_oracle)
+
+
 def test_statuses_map_to_the_projects_own(range_net, dublin):
     _, state, _ = build(range_net, range_layout(0.9))
     j = MilpRouter(range_net, state).route(Place("e0", 10), Place("z", 50), Preferences())

@@ -11,6 +11,7 @@ import pytest
 
 from ehubsim.journey import Leg
 from ehubsim.ledger import FinalRecord, TripStatus
+from ehubsim.modes import Mode, mode_params
 from ehubsim.runner import run
 from ehubsim.summary import RunSummary
 
@@ -51,6 +52,8 @@ def test_the_summary_is_a_type_that_writes_and_reads_summary_json(tmp_path):
     assert RunSummary.from_json(on_disk) == res.summary
     assert list(on_disk)[:4] == ["outcome", "reason", "travellers", "completed"]
     assert "output_error" not in on_disk  # written only when a write failed
+    planned_with = mode_params(on_disk["mode_params"])  # what the run planned with, re-read
+    assert planned_with[Mode.WALK].edge_s == 1.0 and planned_with[Mode.EBIKE].start_s > 0
     assert res.summary.pickups == res.summary.hubs.pickups > 0  # a group's field, read flat
     with pytest.raises(AttributeError):
         res.summary.no_such_field  # noqa: B018

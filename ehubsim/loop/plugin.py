@@ -28,7 +28,7 @@ from ..demand import TravellerSpec, travellers
 from ..hubs import HubCounters, HubState, load_layout
 from ..journey import Leg, Place
 from ..ledger import Ledger, RealisedLeg, TripRecord
-from ..modes import VEHICLE_MODES, Mode
+from ..modes import VEHICLE_MODES, Mode, planning_params
 from ..network import Network
 from ..routing import make_router
 from ..scenario import Scenario, load_scenario
@@ -67,7 +67,9 @@ class EhubPlugin(Bookkeeping, HubExits, Rides, Unjamming, traci.step.StepListene
                  ledger: Ledger | None = None, notes: dict | None = None):
         self.sc = scenario
         self.policy = scenario.policies
-        self.net = network or Network(scenario.net_file, scenario.params)
+        self.net = network or Network(scenario.net_file, planning_params(
+            scenario.params, str(conn.simulation.getOption("pedestrian.model")),
+            float(conn.simulation.getDeltaT())))
         hubs = hubs if hubs is not None else load_layout(scenario.hubs, self.net)
         self.state = HubState(hubs, self.net.params)
         self.router = make_router(self.net, self.state, algorithm=scenario.algorithm,

@@ -9,8 +9,10 @@ from ..network import Network
 
 
 def change_time_s(net: Network, before: Mode, after: Mode) -> float:
-    """D(h, before -> after): dock the first mode's vehicle, unlock the second's."""
-    return net.params[before].dropoff_s + net.params[after].pickup_s
+    """D(h, before -> after): dock the first mode's vehicle, unlock the second's and get it up
+    to speed (``start_s``)."""
+    p = net.params[after]
+    return net.params[before].dropoff_s + p.pickup_s + (p.start_s or 0.0)
 
 
 def hub_sides(net: Network, h_edge: np.ndarray, h_pos: np.ndarray, mode: Mode

@@ -113,7 +113,7 @@ class ExactRouter(HoldsTables):
         if walk_only is not None:
             metres, path = float(walk_only[0]), walk_only[1]
             leg = Leg(Mode.WALK, tuple(net.edge_ids[e] for e in path), origin.pos_m,
-                      destination.pos_m, metres, metres / ws)
+                      destination.pos_m, net.walked_m(len(path), metres), metres / ws)
             return found(net, (leg,), aw * leg.time_s, self.name, True, t_start)
         if final is None:
             return Journey(Status.NO_JOURNEY, algorithm=self.name, solve_ms=solve_ms,

@@ -442,9 +442,11 @@ class FullGraphs:
         lens.append(ex[:, 2])
         edges.append(ex[:, 3].astype(np.int64))
         length_all = np.concatenate(lens)
+        # each arc is (part of) one edge, which costs walk_edge_m more to walk
         return LayerGraph(Mode.WALK, J + k + 2, np.concatenate(src).astype(np.int64),
                           np.concatenate(dst).astype(np.int64),
-                          length_all / net.params[Mode.WALK].speed_mps, length_all,
+                          (length_all + net.walk_edge_m) / net.params[Mode.WALK].speed_mps,
+                          length_all,
                           np.concatenate(edges).astype(np.int64), hub=hub, origin=origin,
                           dest=dest)
 

@@ -158,6 +158,8 @@ class ReducedGraph:
             fh = None if first == "O" else r.hub_ids[first]
             th = None if last == "D" else r.hub_ids[last]
             energy = 0.0 if mode is Mode.WALK else net.params[mode].energy_wh(metres)
+            if mode is Mode.WALK:  # planning metres: each edge walked costs a little more
+                metres = net.walked_m(len(edges), metres)
             out.append(Leg(mode, tuple(ids[e] for e in edges), fp, tp, metres, secs, energy,
                            fh, th))
         return out

@@ -105,6 +105,7 @@ class HubTables:
         self.h_edge = np.array([network.edge_index[h.edge] for h in state.hubs], dtype=np.int64)
         self.h_pos = np.array([h.pos_m for h in state.hubs], dtype=float)
         self.walk_speed = network.params[Mode.WALK].speed_mps
+        self._edge_m = network.walk_edge_m
         self.sides = {m: hub_sides(network, self.h_edge, self.h_pos, m) for m in VEHICLE_MODES}
         self._setup_walk()
         self.ride: dict[Mode, _RideTable] = {}
@@ -131,13 +132,14 @@ class HubTables:
         net, k = self.net, self.k
         J = net.n_nodes
         u, v, length = net.walk_arcs()
+        o = self._edge_m  # every piece of a walk is (part of) one edge: each costs o more
         self._walk_graph = _csr_min(np.concatenate([u, v]), np.concatenate([v, u]),
-                                    np.concatenate([length, length]), J)
+                                    np.concatenate([length, length]) + o, J)
         hub_nodes = J + np.arange(k)
         hl = net.length_m[self.h_edge]
         src = np.concatenate([u, v, hub_nodes, hub_nodes])
         dst = np.concatenate([v, u, net.from_node[self.h_edge], net.to_node[self.h_edge]])
-        w = np.concatenate([length, length, self.h_pos, hl - self.h_pos])
+        w = np.concatenate([length, length, self.h_pos, hl - self.h_pos]) + o
         graph = _csr_min(src, dst, w, J + k)
         if k:
             dist, pred = shortest_rows(graph, hub_nodes)
@@ -151,15 +153,17 @@ class HubTables:
         self._W_s = self.W / self.walk_speed
 
     def walk_to_places(self, edges: np.ndarray, pos: np.ndarray) -> np.ndarray:
-        """(n_places, k) walking metres between each place and each hub."""
+        """(n_places, k) walking metres between each place and each hub (planning metres:
+        each edge walked costs :attr:`Network.walk_edge_m` more)."""
         net = self.net
         at = self._walk_at
-        a = pos[:, None] + at[net.from_node[edges]]
-        b = (net.length_m[edges] - pos)[:, None] + at[net.to_node[edges]]
+        o = self._edge_m
+        a = (pos + o)[:, None] + at[net.from_node[edges]]
+        b = (net.length_m[edges] - pos + o)[:, None] + at[net.to_node[edges]]
         out = np.minimum(a, b)
         same = edges[:, None] == self.h_edge[None, :]
         if same.any():
-            direct = np.abs(pos[:, None] - self.h_pos[None, :])
+            direct = np.abs(pos[:, None] - self.h_pos[None, :]) + o
             out = np.where(same, np.minimum(out, direct), out)
         return out
 
@@ -246,8 +250,9 @@ class HubTables:
         (eo, po), (ed, pd) = o, d
         best = INF
         path = None
+        e_m = self._edge_m
         if eo == ed:
-            best, path = abs(pd - po), [eo]
+            best, path = abs(pd - po) + e_m, [eo]
         g = self._walk_graph
         if self._walk_buf is None:
             n, m = g.shape[0], g.indices.size + 3
@@ -258,8 +263,8 @@ class HubTables:
         starts = np.array([net.from_node[eo], net.to_node[eo]], dtype=np.int32)
         ends = np.array([net.from_node[ed], net.to_node[ed]], dtype=np.int32)
         cost, end = search_between(indptr, indices, data, starts,
-                                   np.array([po, net.length_m[eo] - po]), ends,
-                                   np.array([pd, net.length_m[ed] - pd]), best,
+                                   np.array([po, net.length_m[eo] - po]) + e_m, ends,
+                                   np.array([pd, net.length_m[ed] - pd]) + e_m, best,
                                    float(limit_m) if math.isfinite(limit_m) else INF,
                                    dist, pred, heap_d, heap_v)
         if end >= 0:
@@ -611,8 +616,10 @@ class HubTables:
 
     # ------------------------------------------------------------ reconstruction
     def walk_leg(self, path, from_pos, to_pos, metres, from_hub, to_hub) -> Leg:
+        """A walk over ``path`` whose planning length is ``metres``."""
         return Leg(Mode.WALK, tuple(self.net.edge_ids[e] for e in path), float(from_pos),
-                   float(to_pos), metres, metres / self.walk_speed, 0.0, from_hub, to_hub)
+                   float(to_pos), self.net.walked_m(len(path), metres),
+                   metres / self.walk_speed, 0.0, from_hub, to_hub)
 
     def ride_leg(self, mode: Mode, a: int, b: int) -> Leg:
         """The ride from hub a to hub b as the tables have it now (kept until row a or the

@@ -11,6 +11,12 @@ range : a corridor n0 - n1 = n2 - n3 where n1 -> n2 is either a slow direct stre
 grid  : 5 x 5 junctions, 200 m apart, geo-referenced near Dublin (lon/lat, UTM). Two-way roads
         with sidewalks for cars, bikes and scooters; a one-way street; a cycleway (bikes,
         scooters, pedestrians); a footway (pedestrians only); a 10 km/h shared street.
+signal: a crossroads C under a traffic light (netconvert's own programme: 90 s, each road
+        42 s green, 3 s yellow), 300 m arms W, E, N, S of two-way 50 km/h roads with
+        sidewalks; and beyond E a priority junction P where a minor road from Q joins the
+        main road on to F. Plain x/y metres.
+
+    python tests/nets/build_nets.py [range grid signal]   # default: all
 """
 
 from __future__ import annotations
@@ -85,6 +91,24 @@ def build_grid() -> Path:
     return write("grid", nodes, edges, "--proj.utm")
 
 
+def build_signal() -> Path:
+    nodes = ['  <node id="C" x="0" y="0" type="traffic_light"/>',
+             '  <node id="W" x="-300" y="0"/>', '  <node id="E" x="300" y="0" type="priority"/>',
+             '  <node id="N" x="0" y="300"/>', '  <node id="S" x="0" y="-300"/>',
+             '  <node id="F" x="600" y="0"/>', '  <node id="Q" x="300" y="-300"/>']
+    edges = (two_way("wc", "W", "C", 13.89) + two_way("ce", "C", "E", 13.89)
+             + two_way("nc", "N", "C", 13.89) + two_way("sc", "S", "C", 13.89)
+             + two_way("ef", "E", "F", 13.89, ) + two_way("qe", "Q", "E", 8.33))
+    # the main road W - C - E - F outranks the minor road Q - E
+    edges = [e.replace('speed="8.33"', 'speed="8.33" priority="1"') if "qe" in e else
+             e.replace("numLanes=", 'priority="3" numLanes=') for e in edges]
+    return write("signal", nodes, edges)
+
+
+BUILDERS = {"range": build_range, "grid": build_grid, "signal": build_signal}
+
 if __name__ == "__main__":
-    for built in (build_range(), build_grid()):
-        print("built", built.relative_to(HERE.parent.parent))
+    import sys
+
+    for name in sys.argv[1:] or BUILDERS:
+        print("built", BUILDERS[name]().relative_to(HERE.parent.parent))

@@ -1,0 +1,152 @@
+"""The plan is the ride: each modelled delay pinned against SUMO on a small net.
+
+Walks on tests/nets/grid.net.xml (built by tests/nets/build_nets.py) are planned by the exact
+router and walked by SUMO's nonInteracting pedestrians; the realised time (departure to
+arrival, as SUMO reports them) must be the planned one to within a simulation step, where the
+plain model (metres over speed) falls behind by about a step for every edge walked.
+"""
+
+from __future__ import annotations
+
+import libsumo
+import pytest
+
+from ehubsim.hubs import HubState
+from ehubsim.journey import Place
+from ehubsim.modes import Mode, mode_params, planning_params
+from ehubsim.network import Network
+from ehubsim.preferences import Preferences
+from ehubsim.routing import make_router
+
+from .conftest import NETS
+
+WALKS = [  # (origin, destination): one to seven edges on the grid
+    (("x00", 3.3), ("x00", 50.7)), (("x00", 3.3), ("x10", 77.7)),
+    (("x00", 12.1), ("x20", 33.3)), (("x00", 40.0), ("x21", 1.0)),
+    (("x00", 0.5), ("y30", 150.2)), (("-x00", 20.0), ("x23", 90.0)),
+    (("y00", 5.0), ("x32", 120.0)),
+]
+
+
+def walked_in_sumo(net: Network, legs, step_s: float) -> list[float]:
+    """Seconds from departure to arrival of each walk in SUMO (nonInteracting, ``step_s``)."""
+    libsumo.start(["sumo", "-n", str(net.path), "--pedestrian.model", "nonInteracting",
+                   "--step-length", str(step_s), "--no-step-log", "--no-warnings"])
+    try:
+        speed = net.params[Mode.WALK].speed_mps
+        for n, leg in enumerate(legs):
+            libsumo.person.add(f"p{n}", leg.edges[0], leg.from_pos_m, depart=0)
+            libsumo.person.appendWalkingStage(f"p{n}", list(leg.edges), leg.to_pos_m,
+                                              speed=speed)
+        departed, arrived = {}, {}
+        while len(arrived) < len(legs):
+            libsumo.simulationStep()
+            now = libsumo.simulation.getTime()
+            for p in libsumo.simulation.getDepartedPersonIDList():
+                departed[p] = now
+            for p in libsumo.simulation.getArrivedPersonIDList():
+                arrived[p] = now
+            assert now < 3600
+    finally:
+        libsumo.close()
+    return [arrived[f"p{n}"] - departed[f"p{n}"] for n in range(len(legs))]
+
+
+def planned_walks(params) -> tuple[Network, list]:
+    net = Network(NETS / "grid.net.xml", params)
+    router = make_router(net, HubState([], net.params))
+    legs = []
+    for (oe, op), (de, dp) in WALKS:
+        j = router.route(Place(oe, op), Place(de, dp), Preferences())
+        assert j.ok and len(j.legs) == 1
+        legs.append(j.legs[0])
+    return net, legs
+
+
+@pytest.mark.parametrize("step_s", [1.0, 0.5])
+def test_a_walk_is_realised_in_the_time_planned_for_the_pedestrian_model(step_s):
+    net, legs = planned_walks(planning_params(mode_params(), "nonInteracting", step_s))
+    assert net.params[Mode.WALK].edge_s == step_s
+    realised = walked_in_sumo(net, legs, step_s)
+    _, plain = planned_walks(planning_params(mode_params(), "striping", step_s))  # edge_s 0
+    assert max(len(leg.edges) for leg in legs) >= 5
+    for leg, flat, took in zip(legs, plain, realised, strict=True):
+        assert leg.edges == flat.edges and leg.distance_m == pytest.approx(flat.distance_m)
+        assert abs(took - leg.time_s) <= step_s + 1e-6, (leg.edges, took, leg.time_s)
+    # the plain model falls a step behind for about every edge: at least a step on the longest
+    worst = max(took - flat.time_s for flat, took in zip(plain, realised, strict=True))
+    assert worst > 2 * step_s
+
+
+def ridden_in_sumo(net: Network, mode: Mode, edges, p0: float, p1: float, every_s: float,
+                   count: int) -> list[float]:
+    """Seconds from departure to arrival of ``count`` rides over ``edges`` (from ``p0`` on the
+    first to ``p1`` on the last), one every ``every_s``, in vehicles of the closed loop's own
+    type for the mode (the bridge's)."""
+    from ehubsim.sumo_bridge import SumoBridge
+
+    libsumo.start(["sumo", "-n", str(net.path), "--no-step-log", "--no-warnings",
+                   "--seed", "1"])
+    try:
+        bridge = SumoBridge(libsumo, net.params)
+        libsumo.route.add("r", list(edges))
+        for n in range(count):
+            libsumo.vehicle.add(f"v{n}", "r", typeID=bridge.vtype[mode], depart=n * every_s,
+                                departPos=str(p0), arrivalPos=str(p1), departSpeed="0")
+        departed, arrived = {}, {}
+        while len(arrived) < count:
+            libsumo.simulationStep()
+            now = libsumo.simulation.getTime()
+            departed.update(dict.fromkeys(libsumo.simulation.getDepartedIDList(), now))
+            arrived.update(dict.fromkeys(libsumo.simulation.getArrivedIDList(), now))
+            assert now < 7200
+    finally:
+        libsumo.close()
+    return [arrived[f"v{n}"] - departed[f"v{n}"] for n in range(count)]
+
+
+def planned_ride_s(net: Network, mode: Mode, edges, p0: float, p1: float) -> float:
+    """The ride's planned time from the network's weights: getting up to speed, the rest of
+    the first edge, then per arc its junction crossing (internal lanes, the expected signal
+    wait) and next edge, less what is left of the last."""
+    idx = [net.edge_index[e] for e in edges]
+    t = net.edge_time_s(mode)
+    arcs = net.arc_times(mode)[net.arc_positions(mode, idx)]
+    first, last = idx[0], idx[-1]
+    return float((net.params[mode].start_s or 0.0) + t[first] * (1 - p0 / net.length_m[first])
+                 + arcs.sum() - t[last] * (1 - p1 / net.length_m[last]))
+
+
+SIMULATED = planning_params(mode_params(), "nonInteracting", 1.0)  # SUMO at its 1 s default
+
+
+@pytest.mark.parametrize("mode", [Mode.EBIKE, Mode.ECAR])
+def test_a_ride_at_its_own_pace_takes_the_planned_time(mode):
+    """Out of the light's way (W to C on green, alone): the ride takes the planned time to a
+    step, its driver's dawdling and its start from a standstill counted; the plain plan (top
+    speed all the way) is seconds short."""
+    net = Network(NETS / "signal.net.xml", SIMULATED)
+    plain = Network(NETS / "signal.net.xml")  # no simulator: top speed, no start
+    edges, p0, p1 = ("wc",), 10.0, 250.0
+    took = ridden_in_sumo(net, mode, edges, p0, p1, every_s=60.0, count=5)
+    for t in took:
+        assert abs(t - planned_ride_s(net, mode, edges, p0, p1)) <= 1.5, (t, took)
+    assert min(took) - planned_ride_s(plain, mode, edges, p0, p1) > 2.5
+
+
+@pytest.mark.parametrize("mode", [Mode.EBIKE, Mode.ECAR])
+def test_a_ride_through_a_traffic_light_pays_its_expected_wait(mode):
+    """Rides across C (90 s cycle, 48 s of it red or yellow for the W-E road: an expected
+    wait of 48^2 / 2 / 90 = 12.8 s), one every 93 s so that none queues behind another and the
+    arrivals sweep the cycle 3 s apart: the mean realised time is the planned one to within
+    the speeding up again after a stop, where a plan without the wait is short by its 12.8 s."""
+    net = Network(NETS / "signal.net.xml", SIMULATED)
+    edges, p0, p1 = ("wc", "ce"), 10.0, 250.0
+    planned = planned_ride_s(net, mode, edges, p0, p1)
+    arc = net.arc_positions(mode, [net.edge_index[e] for e in edges])
+    via_s = float(net.via(mode)[1][arc][0])
+    assert 12.8 < via_s < 12.8 + 5.0  # the wait, and the crossing's internal lane
+    took = ridden_in_sumo(net, mode, edges, p0, p1, every_s=93.0, count=30)
+    mean = sum(took) / len(took)
+    assert abs(mean - planned) < 3.0, (mean, planned)
+    assert mean - (planned - 12.8) > 10.0  # without the wait the plan would be far short

@@ -71,6 +71,10 @@ def _parser() -> argparse.ArgumentParser:
     run.add_argument("--gui", action="store_true", help="run sumo-gui, hubs shown with stock")
     run.add_argument("--no-progress", action="store_true", help="no progress bar")
     run.add_argument("--report", action="store_true", help="write the report (plots, map)")
+    cal = sub.add_parser("calibrate", help="fit the plan's free parameters to realised "
+                         "trips (ehubsim.calibrate)")
+    cal.add_argument("outputs", nargs="+", metavar="OUTPUT", help="run output folders")
+    cal.add_argument("-o", "--out", required=True, help="the calibration file to write (YAML)")
     st = sub.add_parser("study", help="run a study: cells x seeds, on Dask, with a report")
     st.add_argument("study", help="study YAML (see ehubsim.study.spec)")
     st.add_argument("--scheduler", metavar="ADDRESS",
@@ -355,6 +359,26 @@ def cmd_gbfs_import(args) -> int:
     return 0
 
 
+def cmd_calibrate(args) -> int:
+    from . import calibrate
+
+    folders = [Path(f) for f in args.outputs]
+    _outputs([p for f in folders for p in (f / "trips.csv", f / "summary.json")],
+             [(args.out, "--out")])
+    fits = calibrate.fit(calibrate.load_runs(folders))
+    print("mode      legs  realised / planned: median (p90) before -> after; fitted")
+    for f in fits:
+        if f.legs:
+            kept = "" if f.legs >= calibrate.MIN_LEGS else \
+                f" (fewer than {calibrate.MIN_LEGS} legs: kept)"
+            print(f"{f.mode.value:9s} {f.legs:5d}  x{f.before.median:.3f} (x{f.before.p90:.3f})"
+                  f" -> x{f.after.median:.3f} (x{f.after.p90:.3f}); "
+                  + ", ".join(f"{k} {v:g}" for k, v in f.fields.items()) + kept)
+    calibrate.write(Path(args.out), fits, args.outputs)
+    print(f"  -> {args.out} (a scenario loads it with router: {{calibration: FILE}})")
+    return 0
+
+
 def cmd_place(args) -> int:
     from .placement import PlacementError
     from .placement.api import candidates_of, choose, chosen_csv, problem_for, value_layout
@@ -478,6 +502,8 @@ def main(argv: list[str] | None = None) -> int:
             return cmd_run(args)
         if args.command == "study":
             return cmd_study(args)
+        if args.command == "calibrate":
+            return cmd_calibrate(args)
         if args.command == "place":
             return cmd_place(args)
         if args.command == "fleet":

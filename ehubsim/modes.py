@@ -77,6 +77,12 @@ class ModeParams:
         (:func:`planning_params`; 0 without a simulator).
     start_s : seconds a ride loses getting up to speed from a standstill at its hub (v / 2a).
         ``None``: that, with a simulator (0 without).
+    junction_s : seconds a ride loses at each junction it crosses beyond the crossing itself
+        and its traffic light (yielding, slowing in traffic); 0 unless calibrated
+        (:mod:`ehubsim.calibrate`).
+    speed_factor : the planning speeds times this (the lane limit or top speed, less the
+        dawdling; walking: the walking speed); 1 unless calibrated. SUMO's own vehicles and
+        walkers keep ``speed_mps``.
     """
 
     speed_mps: float
@@ -92,6 +98,13 @@ class ModeParams:
     sigma: float = 0.0
     speed_loss_mps: float | None = None
     start_s: float | None = None
+    junction_s: float = 0.0
+    speed_factor: float = 1.0
+
+    @property
+    def plan_speed_mps(self) -> float:
+        """The walking speed the plan assumes (``speed_mps`` x ``speed_factor``)."""
+        return self.speed_mps * self.speed_factor
 
     @property
     def cruise_loss_mps(self) -> float:
@@ -179,7 +192,7 @@ def mode_params(overrides: Mapping | None = None, *, file=None) -> dict[Mode, Mo
             if key == "edge_s" and mode is not Mode.WALK and value is not None:
                 raise InputError("edge_s applies to walking only", file=file, field=where,
                                  value=value)
-            if key in ("speed_loss_mps", "start_s", "accel_mps2", "sigma") \
+            if key in ("speed_loss_mps", "start_s", "accel_mps2", "sigma", "junction_s") \
                     and not mode.is_vehicle and value not in (None, 0, 0.0):
                 raise InputError(f"{key} applies to vehicle modes only", file=file,
                                  field=where, value=value)
@@ -200,6 +213,9 @@ def mode_params(overrides: Mapping | None = None, *, file=None) -> dict[Mode, Mo
             if mode.is_vehicle and key in ("battery_wh", "energy_wh_per_km") and number <= 0:
                 raise InputError(f"{key} of a vehicle mode must be > 0", file=file,
                                  field=where, value=value)
+            if key == "speed_factor" and not 0.1 <= number <= 10:
+                raise InputError("speed_factor must be in [0.1, 10]", file=file, field=where,
+                                 value=value)
             if key == "sigma" and number > 1:
                 raise InputError("sigma (SUMO's driver imperfection) must be in [0, 1]",
                                  file=file, field=where, value=value)

@@ -154,11 +154,13 @@ class Network:
         #: metres of walking each edge walked costs on top of its length (``edge_s`` at the
         #: walking speed): every piece of the walking graph is one edge, so a walk's planned
         #: time is (metres + walk_edge_m x edges) / speed (:meth:`walked_m`)
-        self.walk_edge_m = float(walk.edge_s or 0.0) * walk.speed_mps
+        self.walk_edge_m = float(walk.edge_s or 0.0) * walk.plan_speed_mps
         self.speeds = LiveSpeeds(self.edge_index, self.n_edges)
-        # free flow: the lane limit, at most the mode's top speed, less what its driver loses
-        self._free = {m: np.maximum(np.minimum(self.lane_speed_mps[m], self.params[m].speed_mps)
-                                    - self.params[m].cruise_loss_mps, MIN_LIVE_SPEED_MPS)
+        # free flow: the lane limit, at most the mode's top speed, less what its driver loses,
+        # times the calibrated factor
+        self._free = {m: np.maximum((np.minimum(self.lane_speed_mps[m], self.params[m].speed_mps)
+                                     - self.params[m].cruise_loss_mps)
+                                    * self.params[m].speed_factor, MIN_LIVE_SPEED_MPS)
                       for m in VEHICLE_MODES}
         self._free_time: dict[Mode, np.ndarray] = {}  # edge times at free flow, per mode
         self._length_graphs = {m: self._edge_graph(m, length=True) for m in VEHICLE_MODES}
@@ -189,7 +191,8 @@ class Network:
         """Time to traverse each edge by ``mode`` (inf where not allowed), under ``measured``
         speeds (:meth:`measured_speeds`; default the current ones)."""
         if mode is Mode.WALK:
-            return np.where(self.allows[Mode.WALK], self.length_m / self.params[mode].speed_mps,
+            return np.where(self.allows[Mode.WALK],
+                            self.length_m / self.params[mode].plan_speed_mps,
                             np.inf)
         speed = self.ride_speed_mps(mode, measured)
         with np.errstate(divide="ignore"):
@@ -207,7 +210,8 @@ class Network:
     def arc_times(self, mode: Mode, measured: np.ndarray | None = None) -> np.ndarray:
         """A ride graph's arc times (s, in its data order) under ``measured`` speeds
         (:meth:`measured_speeds`; default the current ones)."""
-        return self.edge_time_s(mode, measured)[self._arcs[mode][1]] + self._via_s[mode]
+        return self.edge_time_s(mode, measured)[self._arcs[mode][1]] + self._via_s[mode] \
+            + self.params[mode].junction_s
 
     def _edge_graph(self, mode: Mode, *, length: bool = False) -> sp.csr_matrix:
         src, dst = self._arcs[mode]
@@ -229,6 +233,10 @@ class Network:
                                   shape=shape.shape)
             held = self._graphs[mode] = (self.speeds.version, graph)
         return held[1]
+
+    def top_speed_mps(self, mode: Mode) -> float:
+        """No ride of ``mode`` is planned faster than this (m/s), on an edge or a junction."""
+        return float(max(self.params[mode].speed_mps, self._free[mode].max(initial=0.0)))
 
     @property
     def speed_version(self) -> int:

@@ -25,6 +25,7 @@ import gzip
 import re
 import subprocess
 import tempfile
+from collections.abc import Sequence
 from pathlib import Path
 from xml.sax.saxutils import quoteattr
 
@@ -116,8 +117,9 @@ def plain_xml(rows: list[dict]) -> tuple[str, str]:
     return node_xml, "<edges>\n" + "\n".join(edges) + "\n</edges>\n"
 
 
-def build_net(csv_path: str | Path, out: str | Path) -> Path:
-    """Write the SUMO network of the edge list ``csv_path`` to ``out`` (``.net.xml[.gz]``)."""
+def build_net(csv_path: str | Path, out: str | Path, options: Sequence[str] = ()) -> Path:
+    """Write the SUMO network of the edge list ``csv_path`` to ``out`` (``.net.xml[.gz]``);
+    ``options`` go to netconvert after ehubsim's own (e.g. ``--tls.guess``)."""
     csv_path, out = Path(csv_path), Path(out)
     with csv_path.open(newline="") as fh:
         rows = list(csv.DictReader(fh))
@@ -131,7 +133,8 @@ def build_net(csv_path: str | Path, out: str | Path) -> Path:
 
         subprocess.run([sumolib.checkBinary("netconvert"), "-n", str(nod), "-e", str(edg),
                         "-o", str(plain_out),
-                        *NETCONVERT_OPTIONS], check=True, capture_output=True, text=True)
+                        *NETCONVERT_OPTIONS, *options], check=True, capture_output=True,
+                       text=True)
         text = strip_header(plain_out.read_text())
     from .outputs import atomic
 

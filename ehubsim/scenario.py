@@ -22,6 +22,8 @@ Paths are relative to the scenario file. Every field (defaults in brackets)::
       algorithm: exact          # [exact] or milp, milp-reduced, paper, paper-reduced
       solver: highs             # [highs] or cbc: the MILP's solver (milp only)
       prune: true               # [true] false: every arc of the MILP, as the study (milp only)
+      calibration: fit.yaml     # [none] planning parameters fitted by ehubsim calibrate, laid
+                                #   over modes: (start_s, junction_s, edge_s, speed_factor)
       speed_interval_s: 60      # [60] how often live edge speeds are read from SUMO (each
                                 #   reading reaches the router policies.speed_lag_s later)
     policies:                   # every tuned behaviour of the loop: ehubsim.policies.FIELDS
@@ -58,7 +60,7 @@ _TOP = {"sumo", "hubs", "demand", "profiles", "router", "policies", "modes", "se
         "strict"}
 _SUMO = {"config", "end_s", "gui", "args"}
 _DEMAND = {"od", "rates", "trips"}
-_ROUTER = {"algorithm", "solver", "prune", "speed_interval_s"}
+_ROUTER = {"algorithm", "solver", "prune", "speed_interval_s", "calibration"}
 MAX_PER_HOUR = 1_000_000  #: a rate above this is a typo (a city's whole hour of trips)
 
 
@@ -104,13 +106,14 @@ class Scenario:
     seed: int
     output: Path
     strict: bool = False  #: O-D pairs or trip rows that cannot be walked are an error
+    calibration: Path | None = None  #: the calibration file laid over ``modes`` (if any)
 
 
     def inputs(self) -> list[Path]:
         """Every file the run reads: the scenario, SUMO's configuration and the files it names
         (net, routes, additionals), the layout, the O-D or trips file."""
         return [p for p in (self.path, self.sumo_config, self.net_file, self.hubs, self.od,
-                            self.trips) if p] + sumocfg_inputs(self.sumo_config)
+                            self.trips, self.calibration) if p] + sumocfg_inputs(self.sumo_config)
 
 
 def sumocfg_inputs(cfg: Path) -> list[Path]:
@@ -264,8 +267,19 @@ def load_scenario(path: str | Path) -> Scenario:
 
     policies = parse_policies(doc.get("policies"), path, end_s=end_s)
 
+    calibration = None
+    overrides = doc.get("modes") or {}
+    if router.get("calibration") is not None:
+        from . import calibrate
+
+        given = router["calibration"]
+        if not isinstance(given, str) or not given:
+            raise _err("must be a calibration file (ehubsim calibrate)", path,
+                       "router.calibration", given)
+        calibration = (base / given).resolve()
+        overrides = calibrate.merge(overrides, calibrate.load(calibration, file=path))
     try:
-        params = mode_params(doc.get("modes") or {}, file=path)
+        params = mode_params(overrides, file=path)
     except InputError as exc:
         raise ScenarioError(str(exc).split(" (file")[0], file=path, field=exc.field,
                             value=exc.value) from None
@@ -283,7 +297,7 @@ def load_scenario(path: str | Path) -> Scenario:
         _check_trips(trips, path)
     return Scenario(path, cfg, net_file, end_s, gui, tuple(args), hubs, od, tuple(rates), trips,
                     tuple(profiles), algorithm, solver, prune, speed_iv, policies, params, seed,
-                    output, strict)
+                    output, strict, calibration)
 
 
 def _read_sumocfg(cfg: Path, path: Path) -> tuple[Path, float | None]:

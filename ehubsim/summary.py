@@ -11,11 +11,12 @@ from __future__ import annotations
 import dataclasses
 import statistics
 from collections import Counter
-from collections.abc import Iterable, Mapping
+from collections.abc import Iterable, Iterator, Mapping
 from dataclasses import dataclass, field
 
 import numpy as np
 
+from .journey import Leg
 from .ledger import FinalRecord, TripStatus, mode_combination
 from .modes import VEHICLE_MODES, Mode, ModeParams
 
@@ -228,18 +229,16 @@ class RunSummary:
                    output_error=data.get("output_error"))
 
 
-def leg_times(records: Iterable[FinalRecord], params: Mapping[Mode, ModeParams]
-              ) -> tuple[dict[Mode, list[tuple[float, float]]], list[tuple[float, float]]]:
-    """(planned, realised) seconds per leg, by mode, and per journey, of the completed
-    travellers never replanned.
+def aligned_legs(records: Iterable[FinalRecord], params: Mapping[Mode, ModeParams]
+                 ) -> Iterator[tuple[FinalRecord, Leg | None, float, float]]:
+    """Per leg of the completed travellers never replanned: (record, planned leg, planned
+    seconds, realised seconds); then per such journey (record, None, planned, realised).
 
     The planned legs are laid against the realised ones as the closed loop carries them out:
     a zero-length walk between two rentals at one hub is no leg in SUMO; a ride's planned time
-    gains its unlocking (``pickup_s``), and the leg after a ride its docking (``dropoff_s``), as
-    their realised legs hold those waits. Legs planned under one second are left out (their
-    ratio says nothing)."""
-    per: dict[Mode, list[tuple[float, float]]] = {m: [] for m in Mode}
-    journeys = []
+    gains its unlocking (``pickup_s``) and start (``start_s``), and the leg after a ride its
+    docking (``dropoff_s``), as their realised legs hold those waits. Legs planned under one
+    second are left out (their ratio says nothing)."""
     for r in records:
         if not r.completed or r.replans or r.planned_travel_time_s is None \
                 or r.realised_travel_time_s is None:
@@ -257,9 +256,21 @@ def leg_times(records: Iterable[FinalRecord], params: Mapping[Mode, ModeParams]
                 + (params[before].dropoff_s if before is not None and before.is_vehicle else 0.0)
             before = plan.mode
             if want >= 1.0:
-                per[plan.mode].append((want, done.end_s - done.start_s))
+                yield r, plan, want, done.end_s - done.start_s
         if r.planned_travel_time_s > 0:
-            journeys.append((r.planned_travel_time_s, r.realised_travel_time_s))
+            yield r, None, r.planned_travel_time_s, r.realised_travel_time_s
+
+
+def leg_times(records: Iterable[FinalRecord], params: Mapping[Mode, ModeParams]
+              ) -> tuple[dict[Mode, list[tuple[float, float]]], list[tuple[float, float]]]:
+    """(planned, realised) seconds per leg, by mode, and per journey (:func:`aligned_legs`)."""
+    per: dict[Mode, list[tuple[float, float]]] = {m: [] for m in Mode}
+    journeys = []
+    for _, leg, want, took in aligned_legs(records, params):
+        if leg is None:
+            journeys.append((want, took))
+        else:
+            per[leg.mode].append((want, took))
     return per, journeys
 
 
@@ -320,5 +331,5 @@ def summarise(records: Iterable[FinalRecord],
 
 
 __all__ = ["Fidelity", "HubCounts", "InvalidOD", "LeftOut", "Ratio", "RouterTiming",
-           "RunSummary", "Share", "TimeStats", "Timing", "TripTotals", "fidelity", "leg_times",
-           "summarise"]
+           "RunSummary", "Share", "TimeStats", "Timing", "TripTotals", "aligned_legs", "fidelity",
+           "leg_times", "summarise"]

@@ -42,9 +42,13 @@ def grid_oracle():
     return Oracle(NETS / "grid.net.xml", mode_params())
 
 
-#: a walk plan for a simulator that ends each edge's walk late (SUMO's nonInteracting model at
-#: a 2 s step): every router and the oracle price each edge walked 2 s more
-STEPPED = planning_params(mode_params(), "nonInteracting", 2.0)
+#: a plan for a simulator that ends each edge's walk late (SUMO's nonInteracting model at a 2 s
+#: step: each edge walked costs 2 s more), whose drivers dawdle and start from a standstill,
+#: with calibrated junction delays and speed factors: every router and the oracle price them
+STEPPED = planning_params(mode_params({
+    "walk": {"speed_factor": 0.9}, "ebike": {"junction_s": 1.5, "speed_factor": 0.95},
+    "escooter": {"junction_s": 0.5}, "ecar": {"junction_s": 2.5, "speed_factor": 0.8}}),
+    "nonInteracting", 2.0)
 
 
 @pytest.fixture(scope="session")

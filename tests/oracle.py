@@ -21,7 +21,8 @@ class Oracle:
     def __init__(self, net_file, params):
         self.params = params
         walk = params[Mode.WALK]
-        self.o = (walk.edge_s or 0.0) * walk.speed_mps  # metres more per edge walked
+        self.ws = walk.speed_mps * walk.speed_factor  # the walking speed planned with
+        self.o = (walk.edge_s or 0.0) * self.ws  # metres more per edge walked
         self.net = sumolib.net.readNet(str(net_file), withConnections=True, withInternal=True,
                                        withPrograms=True)
         self.edges = {e.getID(): e for e in self.net.getEdges() if e.getFunction() == ""}
@@ -43,7 +44,7 @@ class Oracle:
         vc = self.params[mode].vclass
         lane = max(ln.getSpeed() for ln in self.edges[e].getLanes() if ln.allows(vc))
         p = self.params[mode]
-        free = max(min(lane, p.speed_mps) - (p.speed_loss_mps or 0.0), 0.5)
+        free = max((min(lane, p.speed_mps) - (p.speed_loss_mps or 0.0)) * p.speed_factor, 0.5)
         if live is not None and e in live:  # a measured edge speed caps it, floor 0.5 m/s
             return max(min(free, live[e]), 0.5)
         return free
@@ -92,7 +93,7 @@ class Oracle:
                 secs = 0.0
             else:
                 secs = 1.5
-            secs += self.signal_wait(c)
+            secs += self.signal_wait(c) + self.params[mode].junction_s
             lane_id = c.getViaLaneID()
             while lane_id:  # an internal junction splits the internal lane in two
                 lane = self.net.getLane(lane_id)
@@ -190,7 +191,7 @@ class Oracle:
     def optimum(self, hubs, stock, o, d, prefs, live=None) -> float:
         """Brute-force optimal cost. ``stock[(hub id, mode)] = (best soc or None, free docks)``."""
         P = self.params
-        ws = P[Mode.WALK].speed_mps
+        ws = self.ws
         aw = prefs.factor(Mode.WALK)
         place = {h.id: (h.edge, h.pos_m) for h in hubs}
         by_id = {h.id: h for h in hubs}
@@ -259,7 +260,7 @@ class Oracle:
             assert leg.mode is Mode.WALK or prefs.allows(leg.mode)
             if leg.mode is Mode.WALK:
                 dist = self.walk_edges_dist(leg.edges, leg.from_pos_m, leg.to_pos_m)
-                t = (dist + self.o * len(leg.edges)) / P[Mode.WALK].speed_mps
+                t = (dist + self.o * len(leg.edges)) / self.ws
                 assert leg.energy_wh == 0
             else:
                 hub_a, hub_b = hubs_by_id[leg.from_hub], hubs_by_id[leg.to_hub]

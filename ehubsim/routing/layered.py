@@ -445,7 +445,7 @@ class FullGraphs:
         # each arc is (part of) one edge, which costs walk_edge_m more to walk
         return LayerGraph(Mode.WALK, J + k + 2, np.concatenate(src).astype(np.int64),
                           np.concatenate(dst).astype(np.int64),
-                          (length_all + net.walk_edge_m) / net.params[Mode.WALK].speed_mps,
+                          (length_all + net.walk_edge_m) / net.params[Mode.WALK].plan_speed_mps,
                           length_all,
                           np.concatenate(edges).astype(np.int64), hub=hub, origin=origin,
                           dest=dest)

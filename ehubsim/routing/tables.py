@@ -104,7 +104,7 @@ class HubTables:
         self.hub_ids = [h.id for h in state.hubs]
         self.h_edge = np.array([network.edge_index[h.edge] for h in state.hubs], dtype=np.int64)
         self.h_pos = np.array([h.pos_m for h in state.hubs], dtype=float)
-        self.walk_speed = network.params[Mode.WALK].speed_mps
+        self.walk_speed = network.params[Mode.WALK].plan_speed_mps
         self._edge_m = network.walk_edge_m
         self.sides = {m: hub_sides(network, self.h_edge, self.h_pos, m) for m in VEHICLE_MODES}
         self._setup_walk()
@@ -290,7 +290,7 @@ class HubTables:
         self._ride_legs[mode] = {}
         table = _RideTable(mode, rows, src_of_hub, loops, tpred, T, side, T.copy(),
                            np.zeros((self.k, self.k), dtype=bool), net.speed_version,
-                           float(net.params[mode].speed_mps))
+                           net.top_speed_mps(mode))
         for a in rows:
             self._apply_range(table, int(a))
         return table

@@ -273,6 +273,11 @@ def closed_scenario(scenario_path: Path, levels: Mapping, seed: int, out: Path):
         changes["solver"] = Solver(levels["solver"])
     if "prune" in levels:
         changes["prune"] = levels["prune"]
+    if "calibration" in levels:
+        from ..calibrate import apply, load
+
+        changes["params"] = apply(sc.params, load(levels["calibration"]))
+        changes["calibration"] = Path(levels["calibration"])
     policy = {k: v for k, v in levels.items() if k in POLICY_FACTORS}
     if "reservation" in levels:
         r = levels["reservation"]

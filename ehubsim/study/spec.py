@@ -25,7 +25,8 @@ profile file), ``alpha`` (``{mode: factor}``), ``ban`` (a list of modes), ``max_
 ``algorithm``, ``solver`` and ``prune`` (the MILP's: ``milp`` only), ``speeds`` (``free``, or
 ``{sumocfg: F, at_s: T}``: SUMO's edge speeds at time T of that configuration's background
 traffic), and for closed-loop studies ``reservation`` (``hold`` / ``none`` / per mode),
-``demand_scale`` (the scenario's rates x) and every numeric policy of :mod:`ehubsim.policies`
+``demand_scale`` (the scenario's rates x), ``calibration`` (a file of ``ehubsim calibrate``,
+or several) and every numeric policy of :mod:`ehubsim.policies`
 (``dismount_s``, ``speed_lag_s``, ...).
 """
 
@@ -52,7 +53,8 @@ from ..routing import Algorithm, Solver, option_problem
 KINDS = ("static", "closed-loop")
 STATIC_FACTORS = ("layout", "fleet_scale", "soc", "modes", "profile", "alpha", "ban",
                   "max_transitions", "algorithm", "solver", "prune", "speeds")
-CLOSED_FACTORS = (*STATIC_FACTORS[:-1], "reservation", "demand_scale", *POLICY_FACTORS)
+CLOSED_FACTORS = (*STATIC_FACTORS[:-1], "reservation", "demand_scale", "calibration",
+                  *POLICY_FACTORS)
 _TOP = {"kind", "base", "factors", "cells", "seeds", "baseline", "metrics", "plots", "output",
         "name"}
 MAX_CELLS = 100_000
@@ -113,7 +115,7 @@ def level_text(factor: str, value) -> str:
         return ""
     if factor == "layout":
         return Path(str(value)).stem
-    if factor == "profile":
+    if factor in ("profile", "calibration"):
         return Path(str(value)).stem
     if isinstance(value, Mapping):
         return ",".join(f"{k}={level_text('', v)}" for k, v in value.items())
@@ -311,6 +313,15 @@ def _level(name, value, here, path, where, kind):
         return [str(_mode(m, path, where, vehicle=True)) for m in value]
     if name == "profile":
         return str(_file(value, here, path, where))
+    if name == "calibration":  # a file of ehubsim calibrate, checked now
+        from ..calibrate import load
+
+        cal = _file(value, here, path, where)
+        try:
+            load(cal)
+        except InputError as exc:
+            raise _err(f"not a calibration file: {exc}", path, where, value) from None
+        return str(cal)
     if name == "alpha":
         if not isinstance(value, Mapping) or not value:
             raise _err("must map mode -> factor", path, where, value)
@@ -472,7 +483,7 @@ def cell_key(study: Study, cell: Cell, seed: int) -> str:
     finds under this key."""
     levels: dict[str, Any] = {}
     for k, v in sorted(cell.levels.items()):
-        if k in ("layout", "profile"):
+        if k in ("layout", "profile", "calibration"):
             levels[k] = file_digest(Path(v))
         elif k == "speeds" and isinstance(v, Mapping):
             levels[k] = {**v, "sumocfg": file_digest(Path(v["sumocfg"]))}

@@ -95,7 +95,9 @@ def verdict(name: str, f: Fidelity) -> str:
         [f"{m} p90 {r.p90:.3f}" for m, r in f.by_mode().items()
          if r.legs >= 20 and name != "x10" and r.p90 > 1.25]
     j = f.journey
-    if j.legs and not 0.95 <= j.median <= hi:
+    if not j.legs:
+        return "no journey kept its plan to the end"
+    if not 0.95 <= j.median <= hi:
         bad.append(f"journeys median {j.median:.3f}")
     return "within the targets" if not bad else "off target: " + ", ".join(bad)
 

@@ -7,11 +7,12 @@ Reads each run folder's ``trips.csv`` and the mode parameters it planned with
 (:func:`ehubsim.summary.aligned_legs`) and fits, per mode with at least ``MIN_LEGS`` legs, how
 far the realised time runs past the planned one:
 
-* a ride: ``realised - planned = d_start + d_junction x junctions crossed + d_rate x planned``,
+* a ride: ``realised - planned = d_start + d_junction x junctions crossed + d_rate x its
+  planned time`` (the ride's own, without the waits at the hubs),
   which becomes ``start_s`` (the start from a standstill), ``junction_s`` (each junction's
   yielding and slowing in traffic) and ``speed_factor`` (the planned speeds over 1 + d_rate);
-* a walk: ``realised - planned = d_edge x edges walked + d_rate x planned``: ``edge_s`` (the
-  pedestrian model's late end of each edge) and ``speed_factor``.
+* a walk: ``realised - planned = d_edge x edges walked + d_rate x its planned time``:
+  ``edge_s`` (the pedestrian model's late end of each edge) and ``speed_factor``.
 
 The fit is least squares with a soft L1 loss (``scipy.optimize.least_squares``, scale 10 s), so
 that the few rides caught in a jam do not drag every plan late, and within bounds that keep
@@ -87,7 +88,7 @@ def fit(runs) -> list[ModeFit]:
     the same mode parameters (each a mode's own rows of the fit)."""
     from scipy.optimize import least_squares
 
-    legs: dict[Mode, list[tuple[float, float, int]]] = {m: [] for m in Mode}
+    legs: dict[Mode, list[tuple[float, float, int, float]]] = {m: [] for m in Mode}
     params = runs[0][1]
     for records, planned_with in runs:
         if planned_with != params:
@@ -96,19 +97,20 @@ def fit(runs) -> list[ModeFit]:
         for _, leg, planned_s, realised_s in aligned_legs(records, planned_with):
             if leg is not None:
                 n = len(leg.edges) if leg.mode is Mode.WALK else max(len(leg.edges) - 1, 0)
-                legs[leg.mode].append((planned_s, realised_s, n))
+                legs[leg.mode].append((planned_s, realised_s, n, leg.time_s))
     out = []
     for mode in Mode:
         p = params[mode]
-        rows = np.array(legs[mode], dtype=float).reshape(-1, 3)
-        want, took, pieces = rows[:, 0], rows[:, 1], rows[:, 2]
+        rows = np.array(legs[mode], dtype=float).reshape(-1, 4)
+        want, took, pieces, moving = rows[:, 0], rows[:, 1], rows[:, 2], rows[:, 3]
         names = FIELDS["vehicle" if mode.is_vehicle else "walk"]
         now = {"start_s": p.start_s or 0.0, "junction_s": p.junction_s,
                "edge_s": p.edge_s or 0.0, "speed_factor": p.speed_factor}
         fields = {k: now[k] for k in names}
         after = want
         if len(rows) >= MIN_LEGS:
-            cols = ([np.ones_like(want)] if mode.is_vehicle else []) + [pieces, want]
+            # the rate applies to the leg's own time, not to the waits at hubs beside it
+            cols = ([np.ones_like(want)] if mode.is_vehicle else []) + [pieces, moving]
             X = np.stack(cols, axis=1)
             extra = took - want
             lo = ([-now["start_s"]] if mode.is_vehicle else []) + \

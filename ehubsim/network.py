@@ -128,6 +128,9 @@ class Network:
         self.to_node = topo["to_node"]
         self.length_m = topo["length_m"]
         self.has_geo = bool(topo["has_geo"])
+        #: walking areas on the net (SUMO's pedestrian network; the walking graph here joins
+        #: any two pedestrian edges at a junction instead)
+        self.walkingareas = int(topo["walkingareas"])
         self._proj: Any = None  # a pyproj.Proj, made on first use
         self.allows = {m: topo[f"allows/{m.value}"] for m in Mode}
         self.lane_speed_mps = {m: topo[f"lane_speed/{m.value}"] for m in Mode}
@@ -156,11 +159,9 @@ class Network:
         #: time is (metres + walk_edge_m x edges) / speed (:meth:`walked_m`)
         self.walk_edge_m = float(walk.edge_s or 0.0) * walk.plan_speed_mps
         self.speeds = LiveSpeeds(self.edge_index, self.n_edges)
-        # free flow: the lane limit, at most the mode's top speed, less what its driver loses,
-        # times the calibrated factor
-        self._free = {m: np.maximum((np.minimum(self.lane_speed_mps[m], self.params[m].speed_mps)
-                                     - self.params[m].cruise_loss_mps)
-                                    * self.params[m].speed_factor, MIN_LIVE_SPEED_MPS)
+        # free flow: the lane limit, at most the mode's top speed, less what its driver loses
+        self._free = {m: np.maximum(np.minimum(self.lane_speed_mps[m], self.params[m].speed_mps)
+                                    - self.params[m].cruise_loss_mps, MIN_LIVE_SPEED_MPS)
                       for m in VEHICLE_MODES}
         self._free_time: dict[Mode, np.ndarray] = {}  # edge times at free flow, per mode
         self._length_graphs = {m: self._edge_graph(m, length=True) for m in VEHICLE_MODES}
@@ -181,11 +182,11 @@ class Network:
         """Planning speed per edge for a vehicle mode (0 where the mode may not go): its
         free-flow speed (the lane limit, at most the mode's own speed), capped by the edge's
         measured mean speed (:meth:`update_speeds`; default the current ones) but never below
-        :data:`MIN_LIVE_SPEED_MPS`."""
+        :data:`MIN_LIVE_SPEED_MPS`, times the mode's calibrated ``speed_factor``."""
         m = self.speeds.values if measured is None else measured
         free = self._free[mode]
         speed = np.where(np.isnan(m), free, np.maximum(np.fmin(free, m), MIN_LIVE_SPEED_MPS))
-        return np.where(self.allows[mode], speed, 0.0)
+        return np.where(self.allows[mode], speed * self.params[mode].speed_factor, 0.0)
 
     def edge_time_s(self, mode: Mode, measured: np.ndarray | None = None) -> np.ndarray:
         """Time to traverse each edge by ``mode`` (inf where not allowed), under ``measured``
@@ -236,7 +237,8 @@ class Network:
 
     def top_speed_mps(self, mode: Mode) -> float:
         """No ride of ``mode`` is planned faster than this (m/s), on an edge or a junction."""
-        return float(max(self.params[mode].speed_mps, self._free[mode].max(initial=0.0)))
+        return float(max(self.params[mode].speed_mps,
+                         self._free[mode].max(initial=0.0) * self.params[mode].speed_factor))
 
     @property
     def speed_version(self) -> int:
@@ -547,7 +549,7 @@ def _via(net, conn, vclass: str, cap_mps: float, waits: dict) -> tuple[float, fl
 
 
 # ------------------------------------------------------------------ topology and its cache
-CACHE_VERSION = 3  #: bump when the topology's arrays change meaning (3: signal waits)
+CACHE_VERSION = 4  #: bump when the topology's arrays change meaning (3: signal waits)
 
 
 def load_topology(path: Path, params: Mapping[Mode, ModeParams], *, cache: bool = True) -> dict:
@@ -610,6 +612,8 @@ def _parse(path: Path, params: Mapping[Mode, ModeParams]) -> dict:
         "to_node": np.array([node_index[e.getToNode().getID()] for e in edges], dtype=np.int64),
         "length_m": np.array([e.getLength() for e in edges], dtype=float),
         "has_geo": np.array(bool(net.hasGeoProj())),
+        "walkingareas": np.array(sum(e.getFunction() == "walkingarea"
+                                     for e in net.getEdges(withInternal=True))),
         "proj": np.array(net._location.get("projParameter", "!") if net.hasGeoProj() else "!"),
         "offset": np.array(net.getLocationOffset(), dtype=float),
         "node_xy": np.array([net.getNode(n).getCoord()[:2] for n in nodes], dtype=float),

@@ -97,6 +97,12 @@ def prepare(scenario: Scenario, *, gui: bool = False) -> Prepared:
         step = 1.0
     params = planning_params(scenario.params, options.get("pedestrian.model", "striping"), step)
     net = Network(scenario.net_file, params)
+    if net.walkingareas and options.get("pedestrian.model", "striping") != "nonInteracting":
+        warnings.append(f"the net has {net.walkingareas} walking areas and SUMO's pedestrian "
+                        "model walks them: ehubsim's walks join any two sidewalks at a "
+                        "junction, and one SUMO's walking areas do not join ends the run "
+                        "('Disconnected walk'); use --pedestrian.model nonInteracting")
+        log.warning("%s", warnings[-1])
     if scenario.policies.gbfs_interval_s and not net.has_geo:
         raise ScenarioError("a GBFS feed gives stations in lon/lat, and the network has no geo "
                             "projection", file=scenario.path, field="policies.gbfs_interval_s",

@@ -44,10 +44,10 @@ class Oracle:
         vc = self.params[mode].vclass
         lane = max(ln.getSpeed() for ln in self.edges[e].getLanes() if ln.allows(vc))
         p = self.params[mode]
-        free = max((min(lane, p.speed_mps) - (p.speed_loss_mps or 0.0)) * p.speed_factor, 0.5)
+        free = max(min(lane, p.speed_mps) - (p.speed_loss_mps or 0.0), 0.5)
         if live is not None and e in live:  # a measured edge speed caps it, floor 0.5 m/s
-            return max(min(free, live[e]), 0.5)
-        return free
+            return max(min(free, live[e]), 0.5) * p.speed_factor
+        return free * p.speed_factor
 
     def sides(self, mode: Mode, hub) -> list[tuple[str, float]]:
         """Where a ride of ``mode`` may leave or reach the hub: its point, and on a two-way

@@ -31,6 +31,7 @@ if TYPE_CHECKING:
     from .routing import Algorithm, Router, make_router
     from .runner import RunResult, run
     from .scenario import Scenario, load_scenario
+    from .summary import Fidelity, RunSummary
 
 #: what ``from ehubsim import X`` loads X from, when first asked (``import ehubsim`` alone loads
 #: no numba, HiGHS, SUMO, Dask or matplotlib)
@@ -42,6 +43,7 @@ _LAZY = {
     **dict.fromkeys(("Algorithm", "Router", "make_router"), ".routing"),
     **dict.fromkeys(("RunResult", "run"), ".runner"),
     **dict.fromkeys(("Scenario", "load_scenario"), ".scenario"),
+    **dict.fromkeys(("Fidelity", "RunSummary"), ".summary"),
 }
 
 
@@ -60,9 +62,9 @@ def __dir__():
 __version__ = "0.2.0"
 
 __all__ = [
-    "Algorithm", "EhubPlugin", "EhubsimError", "Hub", "HubCounters", "HubState", "InputError",
-    "Journey", "LayoutError", "Leg", "Mode", "Network", "NetworkError", "ODError",
-    "OutputError", "Place", "Preferences", "ProfileError", "Router", "RunInterrupted",
-    "RunResult", "Scenario", "ScenarioError", "SimulationError", "SolverError", "Status",
+    "Algorithm", "EhubPlugin", "EhubsimError", "Fidelity", "Hub", "HubCounters", "HubState",
+    "InputError", "Journey", "LayoutError", "Leg", "Mode", "Network", "NetworkError", "ODError",
+    "OutputError", "Place", "Preferences", "ProfileError", "Router", "RunInterrupted", "RunResult",
+    "RunSummary", "Scenario", "ScenarioError", "SimulationError", "SolverError", "Status",
     "load_layout", "load_scenario", "make_router", "mode_params", "parse_hubs", "run",
 ]

@@ -216,12 +216,12 @@ def test_a_decision_point_the_plugin_misses_ends_in_one_failed_record(tmp_path, 
 def test_a_table_prefetch_that_fails_changes_nothing_in_the_ledger(tmp_path, monkeypatch):
     """The prefetch thread only grows tables ahead: when a job fails, the tables grow in the
     loop, the same ones, so the ledger is the same byte for byte."""
-    from ehubsim.routing import tables
+    from ehubsim.routing import prefetch
 
     router = {"algorithm": "exact", "speed_interval_s": 20}
     calm = busy(tmp_path / "calm", router=router)
     run(calm)
-    jobs, real = [], tables._Prefetcher._grow
+    jobs, real = [], prefetch._Prefetcher._grow
 
     def failing(self, job):
         jobs.append(len(jobs))
@@ -229,7 +229,7 @@ def test_a_table_prefetch_that_fails_changes_nothing_in_the_ledger(tmp_path, mon
             raise MemoryError("the prefetch ran out of memory")
         return real(self, job)
 
-    monkeypatch.setattr(tables._Prefetcher, "_grow", failing)
+    monkeypatch.setattr(prefetch._Prefetcher, "_grow", failing)
     sc = busy(tmp_path / "failed", router=router)
     summary = run(sc).summary
     assert len(jobs) > 9 and summary.outcome == "completed"

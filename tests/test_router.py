@@ -242,7 +242,7 @@ def test_tables_grown_in_the_worker_equal_the_ones_grown_here(grid_net, monkeypa
             here.refresh()
             calls.clear()
             there.refresh()
-            assert not there._asked and not there._awaiting  # consumed, used only if they match
+            assert not there._prefetch._asked and not there._prefetch._awaiting  # consumed
             # grown here only when the prefetched speeds are not the applied ones: one search
             # per mode and block of roots
             assert len(calls) == (0 if prefetched is applied else len(VEHICLE_MODES))

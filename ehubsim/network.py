@@ -102,7 +102,117 @@ def _frozen(a: np.ndarray) -> np.ndarray:
     return a
 
 
-class Network:
+class NetGeometry:
+    """Where things are on the net: edge shapes, points along edges, lon/lat, and snapping a
+    point to the nearest edge (a base of :class:`Network`, which sets what it reads)."""
+
+    path: Path
+    edge_ids: list[str]
+    edge_index: dict[str, int]
+    from_node: np.ndarray
+    to_node: np.ndarray
+    length_m: np.ndarray
+    has_geo: bool
+    main_component: dict[Mode, np.ndarray]
+    _topo: dict
+    _proj: Any
+    _segments: np.ndarray | None
+
+    @property
+    def n_edges(self) -> int:
+        return len(self.edge_ids)
+
+    def index_of(self, edge_id: str) -> int | None:
+        return self.edge_index.get(edge_id)
+
+    def lonlat_to_xy(self, lon: float, lat: float, *, file=None, field=None) -> tuple[float, float]:
+        if not self.has_geo:
+            raise NetworkError("lon/lat given but the network has no geo projection",
+                               file=file, field=field, value=(lon, lat))
+        x, y = self._projection()(lon, lat)
+        return float(x + self._topo["offset"][0]), float(y + self._topo["offset"][1])
+
+    def xy_to_lonlat(self, x: float, y: float) -> tuple[float, float]:
+        """Longitude and latitude of a network point (the net must have a projection)."""
+        if not self.has_geo:
+            raise NetworkError("the network has no geo projection", file=self.path,
+                               field="location.projParameter", value="!")
+        off = self._topo["offset"]
+        lon, lat = self._projection()(x - off[0], y - off[1], inverse=True)
+        return float(lon), float(lat)
+
+    def _projection(self):
+        """The net's projection, as sumolib builds it (``location.projParameter``; the
+        ``netOffset`` is added to its x/y)."""
+        if self._proj is None:
+            import pyproj
+
+            self._proj = pyproj.Proj(projparams=str(self._topo["proj"]))
+        return self._proj
+
+    def edge_shape(self, edge: int) -> np.ndarray:
+        """(n, 2) network coordinates of an edge's shape."""
+        start = self._topo["shape_start"]
+        return self._topo["shape_xy"][start[edge]:start[edge + 1]]
+
+    def point_xy(self, edge: int, pos_m: float) -> tuple[float, float]:
+        """Network coordinates of the point ``pos_m`` along an edge (its shape, scaled to the
+        edge's length as SUMO does)."""
+        shape = self.edge_shape(edge)
+        seg = np.hypot(*np.diff(shape, axis=0).T)
+        total = float(seg.sum())
+        if total <= 0:
+            return float(shape[0, 0]), float(shape[0, 1])
+        d = min(max(pos_m, 0.0), float(self.length_m[edge])) * total / float(self.length_m[edge])
+        k = min(int(np.searchsorted(np.cumsum(seg), d)), len(seg) - 1)
+        before = float(seg[:k].sum())
+        t = (d - before) / seg[k] if seg[k] > 0 else 0.0
+        x, y = shape[k] + t * (shape[k + 1] - shape[k])
+        return float(x), float(y)
+
+    def _segment_table(self):
+        if self._segments is None:
+            rows = []
+            for i in range(self.n_edges):
+                shape = self.edge_shape(i)
+                seglen = np.hypot(*np.diff(shape, axis=0).T)
+                total = seglen.sum()
+                scale = self.length_m[i] / total if total > 0 else 0.0
+                start = np.concatenate([[0.0], np.cumsum(seglen)[:-1]]) * scale
+                for k in range(len(shape) - 1):
+                    rows.append((i, *shape[k], *shape[k + 1], start[k], seglen[k] * scale))
+            self._segments = np.array(rows, dtype=float)
+        return self._segments
+
+    def snap(self, x: float, y: float, modes: Sequence[Mode] = (Mode.WALK,)) -> Snap:
+        """The nearest point on an edge that allows every mode in ``modes`` and lies in each
+        mode's largest connected component."""
+        seg = self._segment_table()
+        ok = np.ones(self.n_edges, dtype=bool)
+        for mode in modes:
+            ok &= self.main_component[mode]
+        seg = seg[ok[seg[:, 0].astype(int)]]
+        if seg.size == 0:
+            raise NetworkError(f"no edge allows all of {[str(m) for m in modes]}",
+                               file=self.path)
+        p0, p1 = seg[:, 1:3], seg[:, 3:5]
+        d = p1 - p0
+        dd = np.einsum("ij,ij->i", d, d)
+        t = np.clip(np.einsum("ij,ij->i", np.array([x, y]) - p0, d) / np.where(dd > 0, dd, 1), 0, 1)
+        proj = p0 + d * t[:, None]
+        dist = np.hypot(proj[:, 0] - x, proj[:, 1] - y)
+        k = int(np.argmin(dist))
+        edge = int(seg[k, 0])
+        pos = float(np.clip(seg[k, 5] + t[k] * seg[k, 6], 0.0, self.length_m[edge]))
+        return Snap(self.edge_ids[edge], pos, float(dist[k]))
+
+    def edge_endpoints_xy(self) -> tuple[np.ndarray, np.ndarray]:
+        """(E, 2) arrays of the from- and to-junction coordinates of every edge."""
+        xy = self._topo["node_xy"]
+        return xy[self.from_node], xy[self.to_node]
+
+
+class Network(NetGeometry):
     """The SUMO network as graphs per mode: its fixed topology (read-only arrays, built once
     per net file and cached) and its :class:`LiveSpeeds` (:attr:`speeds`).
 
@@ -170,10 +280,6 @@ class Network:
         self._segments: np.ndarray | None = None
 
     # ----------------------------------------------------------------- graphs
-    @property
-    def n_edges(self) -> int:
-        return len(self.edge_ids)
-
     @property
     def n_nodes(self) -> int:
         return len(self.node_ids)
@@ -355,96 +461,6 @@ class Network:
         """Share of each mode's edges that lie in its largest strongly connected component."""
         return {m: float(self.main_component[m].sum() / max(self.allows[m].sum(), 1))
                 for m in Mode}
-
-    # --------------------------------------------------------------- snapping
-    def index_of(self, edge_id: str) -> int | None:
-        return self.edge_index.get(edge_id)
-
-    def lonlat_to_xy(self, lon: float, lat: float, *, file=None, field=None) -> tuple[float, float]:
-        if not self.has_geo:
-            raise NetworkError("lon/lat given but the network has no geo projection",
-                               file=file, field=field, value=(lon, lat))
-        x, y = self._projection()(lon, lat)
-        return float(x + self._topo["offset"][0]), float(y + self._topo["offset"][1])
-
-    def xy_to_lonlat(self, x: float, y: float) -> tuple[float, float]:
-        """Longitude and latitude of a network point (the net must have a projection)."""
-        if not self.has_geo:
-            raise NetworkError("the network has no geo projection", file=self.path,
-                               field="location.projParameter", value="!")
-        off = self._topo["offset"]
-        lon, lat = self._projection()(x - off[0], y - off[1], inverse=True)
-        return float(lon), float(lat)
-
-    def _projection(self):
-        """The net's projection, as sumolib builds it (``location.projParameter``; the
-        ``netOffset`` is added to its x/y)."""
-        if self._proj is None:
-            import pyproj
-
-            self._proj = pyproj.Proj(projparams=str(self._topo["proj"]))
-        return self._proj
-
-    def edge_shape(self, edge: int) -> np.ndarray:
-        """(n, 2) network coordinates of an edge's shape."""
-        start = self._topo["shape_start"]
-        return self._topo["shape_xy"][start[edge]:start[edge + 1]]
-
-    def point_xy(self, edge: int, pos_m: float) -> tuple[float, float]:
-        """Network coordinates of the point ``pos_m`` along an edge (its shape, scaled to the
-        edge's length as SUMO does)."""
-        shape = self.edge_shape(edge)
-        seg = np.hypot(*np.diff(shape, axis=0).T)
-        total = float(seg.sum())
-        if total <= 0:
-            return float(shape[0, 0]), float(shape[0, 1])
-        d = min(max(pos_m, 0.0), float(self.length_m[edge])) * total / float(self.length_m[edge])
-        k = min(int(np.searchsorted(np.cumsum(seg), d)), len(seg) - 1)
-        before = float(seg[:k].sum())
-        t = (d - before) / seg[k] if seg[k] > 0 else 0.0
-        x, y = shape[k] + t * (shape[k + 1] - shape[k])
-        return float(x), float(y)
-
-    def _segment_table(self):
-        if self._segments is None:
-            rows = []
-            for i in range(self.n_edges):
-                shape = self.edge_shape(i)
-                seglen = np.hypot(*np.diff(shape, axis=0).T)
-                total = seglen.sum()
-                scale = self.length_m[i] / total if total > 0 else 0.0
-                start = np.concatenate([[0.0], np.cumsum(seglen)[:-1]]) * scale
-                for k in range(len(shape) - 1):
-                    rows.append((i, *shape[k], *shape[k + 1], start[k], seglen[k] * scale))
-            self._segments = np.array(rows, dtype=float)
-        return self._segments
-
-    def snap(self, x: float, y: float, modes: Sequence[Mode] = (Mode.WALK,)) -> Snap:
-        """The nearest point on an edge that allows every mode in ``modes`` and lies in each
-        mode's largest connected component."""
-        seg = self._segment_table()
-        ok = np.ones(self.n_edges, dtype=bool)
-        for mode in modes:
-            ok &= self.main_component[mode]
-        seg = seg[ok[seg[:, 0].astype(int)]]
-        if seg.size == 0:
-            raise NetworkError(f"no edge allows all of {[str(m) for m in modes]}",
-                               file=self.path)
-        p0, p1 = seg[:, 1:3], seg[:, 3:5]
-        d = p1 - p0
-        dd = np.einsum("ij,ij->i", d, d)
-        t = np.clip(np.einsum("ij,ij->i", np.array([x, y]) - p0, d) / np.where(dd > 0, dd, 1), 0, 1)
-        proj = p0 + d * t[:, None]
-        dist = np.hypot(proj[:, 0] - x, proj[:, 1] - y)
-        k = int(np.argmin(dist))
-        edge = int(seg[k, 0])
-        pos = float(np.clip(seg[k, 5] + t[k] * seg[k, 6], 0.0, self.length_m[edge]))
-        return Snap(self.edge_ids[edge], pos, float(dist[k]))
-
-    def edge_endpoints_xy(self) -> tuple[np.ndarray, np.ndarray]:
-        """(E, 2) arrays of the from- and to-junction coordinates of every edge."""
-        xy = self._topo["node_xy"]
-        return xy[self.from_node], xy[self.to_node]
 
     def __repr__(self) -> str:
         return f"Network({self.path.name!r}, edges={self.n_edges}, junctions={self.n_nodes})"

@@ -15,6 +15,7 @@ Runs:
                     background traffic
   signals-empty     the same, no background traffic
   signals-striping  the same with background traffic, SUMO's default (striping) pedestrians
+  mesosim           the default scenario under SUMO's mesoscopic (queue) model
   x10               the default scenario at ten times the travellers (target: median within
                     0.95-1.10); with --demand-scale X, X times
 
@@ -39,7 +40,7 @@ ROOT = Path(__file__).resolve().parent.parent
 DUBLIN = ROOT / "sumo_scenarios" / "dublin_cc"
 CACHE = ROOT / "benchmarks" / "cache"
 PEDESTRIAN_OPTIONS = ["--crossings.guess", "true", "--walkingareas", "true"]
-RUNS = ("dublin", "signals", "signals-empty", "signals-striping", "x10")
+RUNS = ("dublin", "signals", "signals-empty", "signals-striping", "mesosim", "x10")
 
 
 def signalled_net() -> Path:
@@ -71,6 +72,8 @@ def scenario_for(name: str, folder: Path, scale: float):
                                                    for r in sc.rates))
     if name == "dublin":
         return sc
+    if name == "mesosim":
+        return dataclasses.replace(sc, sumo_args=(*sc.sumo_args, "--mesosim", "true"))
     net = signalled_net()
     routes = [] if name == "signals-empty" else [str(DUBLIN / "background.rou.xml")]
     cfg = folder / f"{name}.sumocfg"

@@ -135,13 +135,15 @@ _FIELDS = {f.name: f.type for f in dataclasses.fields(ModeParams)}
 
 
 def planning_params(params: Mapping[Mode, ModeParams], pedestrian_model: str | None = None,
-                    step_s: float = 1.0) -> dict[Mode, ModeParams]:
+                    step_s: float = 1.0, *, mesosim: bool = False) -> dict[Mode, ModeParams]:
     """``params`` with what was left to the simulator filled in: the walking ``edge_s`` of SUMO's
     pedestrian model (``nonInteracting``: one ``step_s`` an edge, as SUMO ends each edge's
     walk at a step and starts the next one a step on, measured in
     tests/test_plan_is_the_ride.py; another model or none: 0, the plain walk), and each vehicle
-    mode's ``speed_loss_mps`` and ``start_s`` of its Krauss driver at that step. Left as they
-    are (``None`` read as 0) when there is no simulator."""
+    mode's ``speed_loss_mps`` and ``start_s`` of its Krauss driver at that step (none under
+    SUMO's mesoscopic model, ``mesosim``: its vehicles cross each edge in its length over the
+    speed, with no driver and no acceleration). Left as they are (``None`` read as 0) when
+    there is no simulator."""
     out = dict(params)
     walk = out[Mode.WALK]
     if walk.edge_s is None:
@@ -149,11 +151,13 @@ def planning_params(params: Mapping[Mode, ModeParams], pedestrian_model: str | N
         out[Mode.WALK] = dataclasses.replace(walk, edge_s=step)
     for mode in VEHICLE_MODES:
         p = out[mode]
-        loss = p.sigma * p.accel_mps2 * step_s / 2 if p.speed_loss_mps is None \
-            else p.speed_loss_mps
+        loss = p.speed_loss_mps
+        if loss is None:
+            loss = 0.0 if mesosim else p.sigma * p.accel_mps2 * step_s / 2
         start = p.start_s
         if start is None:
-            start = (p.speed_mps - loss) / (2 * p.accel_mps2) if p.accel_mps2 > 0 else 0.0
+            start = (p.speed_mps - loss) / (2 * p.accel_mps2) \
+                if p.accel_mps2 > 0 and not mesosim else 0.0
         out[mode] = dataclasses.replace(p, speed_loss_mps=loss, start_s=start)
     return out
 #: SUMO's vehicle classes (sumo.dlr.de/docs/Definition_of_Vehicles,_Vehicle_Types,_and_Routes)

@@ -95,7 +95,8 @@ def prepare(scenario: Scenario, *, gui: bool = False) -> Prepared:
         step = float(options.get("step-length", "1"))
     except ValueError:
         step = 1.0
-    params = planning_params(scenario.params, options.get("pedestrian.model", "striping"), step)
+    params = planning_params(scenario.params, options.get("pedestrian.model", "striping"), step,
+                             mesosim=options.get("mesosim", "false").lower() in ("true", "1"))
     net = Network(scenario.net_file, params)
     if net.walkingareas and options.get("pedestrian.model", "striping") != "nonInteracting":
         warnings.append(f"the net has {net.walkingareas} walking areas and SUMO's pedestrian "

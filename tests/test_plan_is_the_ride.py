@@ -79,14 +79,14 @@ def test_a_walk_is_realised_in_the_time_planned_for_the_pedestrian_model(step_s)
 
 
 def ridden_in_sumo(net: Network, mode: Mode, edges, p0: float, p1: float, every_s: float,
-                   count: int) -> list[float]:
+                   count: int, args=()) -> list[float]:
     """Seconds from departure to arrival of ``count`` rides over ``edges`` (from ``p0`` on the
     first to ``p1`` on the last), one every ``every_s``, in vehicles of the closed loop's own
     type for the mode (the bridge's)."""
     from ehubsim.sumo_bridge import SumoBridge
 
     libsumo.start(["sumo", "-n", str(net.path), "--no-step-log", "--no-warnings",
-                   "--seed", "1"])
+                   "--seed", "1", *args])
     try:
         bridge = SumoBridge(libsumo, net.params)
         libsumo.route.add("r", list(edges))
@@ -150,3 +150,20 @@ def test_a_ride_through_a_traffic_light_pays_its_expected_wait(mode):
     mean = sum(took) / len(took)
     assert abs(mean - planned) < 3.0, (mean, planned)
     assert mean - (planned - 12.8) > 10.0  # without the wait the plan would be far short
+
+
+@pytest.mark.parametrize("mode", [Mode.EBIKE, Mode.ECAR])
+def test_under_the_mesoscopic_model_a_ride_has_no_dawdling_and_no_start(mode):
+    """SUMO's queue model moves a vehicle segment by segment in its length over its speed: no
+    driver to dawdle, no acceleration; the plan for it drops both, and the ride (the whole
+    W-C arm of the signal net, alone: the queue model rides a partial edge's whole segments)
+    takes the planned time to a step."""
+    meso = planning_params(mode_params(), "nonInteracting", 1.0, mesosim=True)
+    assert meso[mode].speed_loss_mps == 0.0 and meso[mode].start_s == 0.0
+    assert SIMULATED[mode].speed_loss_mps > 0 and SIMULATED[mode].start_s > 0
+    net = Network(NETS / "signal.net.xml", meso)
+    edges, p0, p1 = ("wc",), 0.0, float(net.length_m[net.edge_index["wc"]]) - 0.1
+    took = ridden_in_sumo(net, mode, edges, p0, p1, every_s=60.0, count=3,
+                          args=("--mesosim", "true"))
+    for t in took:
+        assert abs(t - planned_ride_s(net, mode, edges, p0, p1)) <= 1.5, (t, took)

@@ -69,7 +69,8 @@ class EhubPlugin(Bookkeeping, HubExits, Rides, Unjamming, traci.step.StepListene
         self.policy = scenario.policies
         self.net = network or Network(scenario.net_file, planning_params(
             scenario.params, str(conn.simulation.getOption("pedestrian.model")),
-            float(conn.simulation.getDeltaT())))
+            float(conn.simulation.getDeltaT()),
+            mesosim=str(conn.simulation.getOption("mesosim")).lower() in ("true", "1")))
         hubs = hubs if hubs is not None else load_layout(scenario.hubs, self.net)
         self.state = HubState(hubs, self.net.params)
         self.router = make_router(self.net, self.state, algorithm=scenario.algorithm,

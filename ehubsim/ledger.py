@@ -17,14 +17,25 @@ import json
 import os
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import TYPE_CHECKING
+from typing import Protocol, TypeVar
 
 from .errors import OutputError
 from .journey import Leg
 from .modes import VEHICLE_MODES, Mode
 
-if TYPE_CHECKING:
-    from .summary import RunSummary
+
+class _Summary(Protocol):
+    """What the ledger needs of a run summary (:class:`ehubsim.summary.RunSummary`)."""
+
+    @property
+    def outcome(self) -> str: ...
+
+    def replace(self: S, **changes) -> S: ...
+
+    def to_json(self) -> dict: ...
+
+
+S = TypeVar("S", bound=_Summary)
 
 TRIP_COLUMNS = [
     "traveller", "profile", "spawn_s", "origin_edge", "destination_edge", "status", "reason",
@@ -270,7 +281,7 @@ class Ledger:
         self._write("hub_series.csv", self._series_fh, lambda: self._series.writerows(rows),
                     len(rows))
 
-    def close(self, summary: RunSummary) -> RunSummary:
+    def close(self, summary: S) -> S:
         """Write the summary and close the files; never raises (see :attr:`failure`). Returns
         the summary as written (with the output error, if a write failed)."""
         if self.closed:

@@ -216,7 +216,7 @@ def test_a_decision_point_the_plugin_misses_ends_in_one_failed_record(tmp_path, 
 def test_a_table_prefetch_that_fails_changes_nothing_in_the_ledger(tmp_path, monkeypatch):
     """The prefetch thread only grows tables ahead: when a job fails, the tables grow in the
     loop, the same ones, so the ledger is the same byte for byte."""
-    from ehubsim.routing import prefetch
+    from ehubsim.routing import tables as prefetch  # the prefetch thread lives with them
 
     router = {"algorithm": "exact", "speed_interval_s": 20}
     calm = busy(tmp_path / "calm", router=router)

@@ -77,6 +77,11 @@ class ModeParams:
         (:func:`planning_params`; 0 without a simulator).
     start_s : seconds a ride loses getting up to speed from a standstill at its hub (v / 2a).
         ``None``: that, with a simulator (0 without).
+    walking_areas : whether walks go through the net's walking areas and crossings (walking
+        only): SUMO's striping model walks them, so two sidewalks join at a junction only
+        through them; its nonInteracting model jumps a junction from any sidewalk to any
+        other. ``None``: what the simulator's pedestrian model does (:func:`planning_params`;
+        without a simulator, SUMO's default, striping: through them).
     junction_s : seconds a ride loses at each junction it crosses beyond the crossing itself
         and its traffic light (yielding, slowing in traffic); 0 unless calibrated
         (:mod:`ehubsim.calibrate`).
@@ -100,6 +105,7 @@ class ModeParams:
     start_s: float | None = None
     junction_s: float = 0.0
     speed_factor: float = 1.0
+    walking_areas: bool | None = None
 
     @property
     def plan_speed_mps(self) -> float:
@@ -148,7 +154,10 @@ def planning_params(params: Mapping[Mode, ModeParams], pedestrian_model: str | N
     walk = out[Mode.WALK]
     if walk.edge_s is None:
         step = step_s if pedestrian_model == "nonInteracting" else 0.0
-        out[Mode.WALK] = dataclasses.replace(walk, edge_s=step)
+        walk = out[Mode.WALK] = dataclasses.replace(walk, edge_s=step)
+    if walk.walking_areas is None:
+        out[Mode.WALK] = dataclasses.replace(walk,
+                                             walking_areas=pedestrian_model != "nonInteracting")
     for mode in VEHICLE_MODES:
         p = out[mode]
         loss = p.speed_loss_mps
@@ -200,6 +209,15 @@ def mode_params(overrides: Mapping | None = None, *, file=None) -> dict[Mode, Mo
                     and not mode.is_vehicle and value not in (None, 0, 0.0):
                 raise InputError(f"{key} applies to vehicle modes only", file=file,
                                  field=where, value=value)
+            if key == "walking_areas":
+                if mode is not Mode.WALK and value is not None:
+                    raise InputError("walking_areas applies to walking only", file=file,
+                                     field=where, value=value)
+                if value is not None and not isinstance(value, bool):
+                    raise InputError("must be true or false", file=file, field=where,
+                                     value=value)
+                changes[key] = value
+                continue
             if key in ("edge_s", "speed_loss_mps", "start_s") and value is None:
                 changes[key] = None  # from the simulator
                 continue

@@ -15,6 +15,9 @@ Two kinds of graph, chosen so that every planned leg is one SUMO accepts:
   that allows pedestrians. SUMO pedestrians walk an edge in either direction and, on a network
   without walking areas, may move between any two pedestrian edges that meet at a junction
   (SUMO docs, Simulation/Pedestrians), so junction paths are exactly the walks SUMO accepts.
+  Where a junction has walking areas and the pedestrian model walks them (striping), two
+  sidewalks join there only through its walking areas and crossings: each connected group of
+  them is a node of its own (:func:`_walking_nodes`; SUMO finds the way across it itself).
 
 Walks have no internal lengths: SUMO's nonInteracting pedestrians cross a junction without
 walking it (MSPModel_NonInteracting::PState::computeDuration).
@@ -250,14 +253,22 @@ class Network(NetGeometry):
         self._via_s = {m: topo[f"via_s/{m.value}"] for m in VEHICLE_MODES}
         self._arc_keys: dict[Mode, np.ndarray] = {}
         self._in_arcs: dict[Mode, tuple[np.ndarray, np.ndarray, np.ndarray]] = {}
-        self._walk_u, self._walk_v = topo["walk_u"], topo["walk_v"]
-        walk_edge = topo["walk_edge"]
+        #: the walking node at each end of every edge (a junction, or on a net with walking
+        #: areas one connected group of a junction's walking areas and crossings), and the
+        #: junction of every walking node (:func:`_walking_nodes`)
+        through = self.params[Mode.WALK].walking_areas is not False
+        key = "walk" if through else "plain_walk"  # SUMO's pedestrian model decides
+        self.walk_from, self.walk_to = topo[f"{key}_from"], topo[f"{key}_to"]
+        self.walk_junction = topo["walk_junction"] if through else np.arange(self.n_nodes)
+        self._walk_u, self._walk_v = topo[f"{key}_u"], topo[f"{key}_v"]
+        walk_edge = topo[f"{key}_edge"]
         self.walk_pair_edge: dict[tuple[int, int], int] = dict(zip(
             zip(self._walk_u.tolist(), self._walk_v.tolist(), strict=True), walk_edge.tolist(),
             strict=True))
         self._walk_len = self.length_m[walk_edge] if walk_edge.size else np.zeros(0)
         self.opposite = _opposites(self.from_node, self.to_node, self.length_m)
         for a in (self.from_node, self.to_node, self.length_m, self.opposite, self._walk_u,
+                  self.walk_from, self.walk_to, self.walk_junction,
                   self._walk_v, self._walk_len, *self.allows.values(),
                   *self.lane_speed_mps.values(), *self._via_m.values(), *self._via_s.values(),
                   *(a for pair in self._arcs.values() for a in pair)):
@@ -283,6 +294,12 @@ class Network(NetGeometry):
     @property
     def n_nodes(self) -> int:
         return len(self.node_ids)
+
+    @property
+    def n_walk_nodes(self) -> int:
+        """Nodes of the walking graph: the junctions, then the further walking nodes of
+        junctions whose walking areas do not all join (:attr:`walk_from`)."""
+        return len(self.walk_junction)
 
     def ride_speed_mps(self, mode: Mode, measured: np.ndarray | None = None) -> np.ndarray:
         """Planning speed per edge for a vehicle mode (0 where the mode may not go): its
@@ -396,15 +413,17 @@ class Network(NetGeometry):
         the street has no opposite edge that ``mode`` and pedestrians may both use)."""
         edges = np.asarray(edges, dtype=np.int64)
         other = self.opposite[edges]
-        ok = (other >= 0) & self.allows[mode][np.maximum(other, 0)] \
-            & self.allows[Mode.WALK][np.maximum(other, 0)]
+        o = np.maximum(other, 0)
+        ok = (other >= 0) & self.allows[mode][o] & self.allows[Mode.WALK][o] \
+            & ((self.walk_to[edges] == self.walk_from[o])  # a walker crosses to it at a
+               | (self.walk_from[edges] == self.walk_to[o]))  # junction SUMO joins them at
         other = np.where(ok, other, -1)
         back = self.length_m[np.maximum(other, 0)]
         mirrored = np.clip(back - np.asarray(pos, dtype=float), 0.0, back)
         return other, np.where(ok, mirrored, np.nan)
 
     def walk_arcs(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """Undirected junction arcs (u, v, length_m) of the walking graph."""
+        """Undirected arcs (u, v, length_m) between walking nodes (:attr:`walk_from`)."""
         return self._walk_u, self._walk_v, self._walk_len
 
     def walked_m(self, edges: int, cost_m: float) -> float:
@@ -413,7 +432,7 @@ class Network(NetGeometry):
         return max(float(cost_m) - self.walk_edge_m * edges, 0.0)
 
     def walk_edge_between(self, u: int, v: int) -> int:
-        """Index of the shortest pedestrian edge joining junctions u and v."""
+        """Index of the shortest pedestrian edge joining walking nodes u and v."""
         return self.walk_pair_edge[(min(u, v), max(u, v))]
 
     # ------------------------------------------------------------ live speeds
@@ -449,10 +468,11 @@ class Network(NetGeometry):
         allowed = self.allows[Mode.WALK]
         if allowed.any():
             u, v, length = self.walk_arcs()
-            g = sp.coo_matrix((length, (u, v)), shape=(self.n_nodes, self.n_nodes))
+            n = self.n_walk_nodes
+            g = sp.coo_matrix((length, (u, v)), shape=(n, n))
             _, labels = connected_components(g, directed=False)
-            big = np.bincount(labels[self.from_node[allowed]]).argmax()
-            comp[Mode.WALK] = allowed & (labels[self.from_node] == big)
+            big = np.bincount(labels[self.walk_from[allowed]]).argmax()
+            comp[Mode.WALK] = allowed & (labels[self.walk_from] == big)
         else:
             comp[Mode.WALK] = allowed.copy()
         return comp
@@ -483,6 +503,78 @@ def _opposites(from_node: np.ndarray, to_node: np.ndarray, length: np.ndarray) -
     mutual = out >= 0
     mutual[mutual] = out[out[mutual]] == np.flatnonzero(mutual)
     return np.where(mutual, out, -1)
+
+
+def _walking_nodes(net, edges, node_index: dict[str, int], walkable: np.ndarray
+                   ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(walk_from, walk_to, walk_junction): the walking node at each end of every edge, and
+    the junction of every walking node.
+
+    At a junction without walking areas every pedestrian edge meeting there joins (SUMO's
+    rule: one walking node, the junction's own index). At one with walking areas SUMO's
+    pedestrians walk them and its crossings: two pedestrian edges join there only through a
+    chain of walking areas and crossings, so each connected group of them is a walking node
+    of its own (the first keeps the junction's index, the others come after the junctions),
+    and an edge end no walking area reaches is a node alone."""
+    n_j = len(node_index)
+    parent: dict = {}
+
+    def find(x):
+        parent.setdefault(x, x)
+        while parent[x] != x:
+            parent[x] = parent[parent[x]]
+            x = parent[x]
+        return x
+
+    def union(a, b):
+        ra, rb = find(a), find(b)
+        if ra != rb:
+            parent[rb] = ra
+
+    index = {e.getID(): i for i, e in enumerate(edges)}
+    with_areas = set()
+    for e in net.getEdges(withInternal=True):
+        if e.getFunction() not in ("walkingarea", "crossing"):
+            continue
+        junction = node_index.get(e.getFromNode().getID())
+        if junction is None:
+            continue
+        with_areas.add(junction)
+        find(("area", e.getID()))
+        for lane in e.getLanes():
+            for c in lane.getOutgoing():
+                to = c.getToLane().getEdge()
+                if to.getFunction() in ("walkingarea", "crossing"):
+                    union(("area", e.getID()), ("area", to.getID()))
+                elif to.getID() in index:  # onto a sidewalk: that edge's start
+                    union(("area", e.getID()), ("end", index[to.getID()], 0))
+    for i, e in enumerate(edges):
+        if not walkable[i]:
+            continue
+        for lane in e.getLanes():
+            for c in lane.getOutgoing():
+                to = c.getToLane().getEdge()
+                if to.getFunction() == "walkingarea":  # from a sidewalk: that edge's end
+                    union(("end", i, 1), ("area", to.getID()))
+    ends = np.zeros((len(edges), 2), dtype=np.int64)
+    extra: dict = {}  # a junction's further groups -> their node index
+    first: dict[int, object] = {}  # a junction -> the group that keeps its index
+    walk_junction = list(range(n_j))
+    for i, e in enumerate(edges):
+        for side, node in ((0, e.getFromNode()), (1, e.getToNode())):
+            j = node_index[node.getID()]
+            if j not in with_areas or not walkable[i]:
+                ends[i, side] = j
+                continue
+            group = find(("end", i, side))
+            if first.setdefault(j, group) == group:
+                ends[i, side] = j
+            else:
+                if group not in extra:
+                    extra[group] = n_j + len(extra)
+                    walk_junction.append(j)
+                ends[i, side] = extra[group]
+    return ends[:, 0].copy(), ends[:, 1].copy(), np.array(walk_junction, dtype=np.int64)
 
 
 def _turn_penalty_s(direction: str, state: str, signalised: bool) -> float:
@@ -565,7 +657,7 @@ def _via(net, conn, vclass: str, cap_mps: float, waits: dict) -> tuple[float, fl
 
 
 # ------------------------------------------------------------------ topology and its cache
-CACHE_VERSION = 4  #: bump when the topology's arrays change meaning (3: signal waits)
+CACHE_VERSION = 6  #: bump when the topology's arrays change meaning (6: walking nodes)
 
 
 def load_topology(path: Path, params: Mapping[Mode, ModeParams], *, cache: bool = True) -> dict:
@@ -609,7 +701,7 @@ def _parse(path: Path, params: Mapping[Mode, ModeParams]) -> dict:
     """The topology arrays of a SUMO net, read with sumolib."""
     try:
         net = sumolib.net.readNet(str(path), withConnections=True, withInternal=True,
-                                  withPedestrianConnections=False, withPrograms=True)
+                                  withPedestrianConnections=True, withPrograms=True)
     except Exception as exc:  # sumolib raises bare Exceptions and SAX errors
         raise NetworkError("cannot read SUMO network", file=path, field="(contents)",
                            value=str(exc)[:200]) from None
@@ -672,19 +764,25 @@ def _parse(path: Path, params: Mapping[Mode, ModeParams]) -> dict:
         topo[f"arc_dst/{mode.value}"] = arr[:, 1].copy()
         topo[f"via_m/{mode.value}"] = np.array([pairs[k][0] for k in keys], dtype=float)
         topo[f"via_s/{mode.value}"] = np.array([pairs[k][1] for k in keys], dtype=float)
-    # walking junction graph, undirected, the shortest pedestrian edge per junction pair
+    # walking graphs, undirected, the shortest pedestrian edge per pair of walking nodes: through
+    # the walking areas (walk_*), and by the junction rule (plain_walk_*: junctions only)
+    walk_from, walk_to, walk_junction = _walking_nodes(net, edges, node_index,
+                                                       topo["allows/walk"])
+    topo["walk_junction"] = walk_junction
     length = topo["length_m"]
-    from_node, to_node = topo["from_node"], topo["to_node"]
-    best: dict[tuple[int, int], int] = {}
-    for i in np.flatnonzero(topo["allows/walk"]).tolist():
-        ju, jv = int(from_node[i]), int(to_node[i])
-        if ju == jv:
-            continue
-        key = (min(ju, jv), max(ju, jv))
-        if key not in best or length[i] < length[best[key]]:
-            best[key] = i
-    keys = sorted(best)
-    topo["walk_u"] = np.array([k[0] for k in keys], dtype=np.int64)
-    topo["walk_v"] = np.array([k[1] for k in keys], dtype=np.int64)
-    topo["walk_edge"] = np.array([best[k] for k in keys], dtype=np.int64)
+    for key, ends in (("walk", (walk_from, walk_to)),
+                      ("plain_walk", (topo["from_node"], topo["to_node"]))):
+        topo[f"{key}_from"], topo[f"{key}_to"] = ends
+        best: dict[tuple[int, int], int] = {}
+        for i in np.flatnonzero(topo["allows/walk"]).tolist():
+            ju, jv = int(ends[0][i]), int(ends[1][i])
+            if ju == jv:
+                continue
+            pair = (min(ju, jv), max(ju, jv))
+            if pair not in best or length[i] < length[best[pair]]:
+                best[pair] = i
+        keys = sorted(best)
+        topo[f"{key}_u"] = np.array([k[0] for k in keys], dtype=np.int64)
+        topo[f"{key}_v"] = np.array([k[1] for k in keys], dtype=np.int64)
+        topo[f"{key}_edge"] = np.array([best[k] for k in keys], dtype=np.int64)
     return topo

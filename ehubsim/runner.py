@@ -100,9 +100,10 @@ def prepare(scenario: Scenario, *, gui: bool = False) -> Prepared:
     net = Network(scenario.net_file, params)
     if net.walkingareas and options.get("pedestrian.model", "striping") != "nonInteracting":
         warnings.append(f"the net has {net.walkingareas} walking areas and SUMO's pedestrian "
-                        "model walks them: ehubsim's walks join any two sidewalks at a "
-                        "junction, and one SUMO's walking areas do not join ends the run "
-                        "('Disconnected walk'); use --pedestrian.model nonInteracting")
+                        "model walks them: ehubsim's walks go only where they and the "
+                        "crossings join, but the plan does not price their lengths or the "
+                        "lights' waits at crossings, so walks take longer than planned "
+                        "(1.9x measured on a signalled Dublin)")
         log.warning("%s", warnings[-1])
     if scenario.policies.gbfs_interval_s and not net.has_geo:
         raise ScenarioError("a GBFS feed gives stations in lon/lat, and the network has no geo "

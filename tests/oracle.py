@@ -24,17 +24,51 @@ class Oracle:
         self.ws = walk.speed_mps * walk.speed_factor  # the walking speed planned with
         self.o = (walk.edge_s or 0.0) * self.ws  # metres more per edge walked
         self.net = sumolib.net.readNet(str(net_file), withConnections=True, withInternal=True,
-                                       withPrograms=True)
+                                       withPrograms=True, withPedestrianConnections=True)
         self.edges = {e.getID(): e for e in self.net.getEdges() if e.getFunction() == ""}
+        self._ends = self._walking_ends()
         self.walk = nx.Graph()
         for e in self.edges.values():
             if any(ln.allows("pedestrian") for ln in e.getLanes()):
-                u, v = e.getFromNode().getID(), e.getToNode().getID()
+                u, v = self.end(e.getID(), 0), self.end(e.getID(), 1)
                 w = e.getLength()
                 if not self.walk.has_edge(u, v) or self.walk[u][v]["weight"] > w:
                     self.walk.add_edge(u, v, weight=w, cost=w + self.o)
         self._walk_cache = {}
         self._signal: dict = {}
+
+    def _walking_ends(self) -> dict:
+        """(edge, 0 start / 1 end) -> its walking node: the junction, unless the junction has
+        walking areas, where SUMO's walkers go only through them and its crossings: then the
+        group of walking areas and crossings that edge end reaches (alone if it reaches none)."""
+        g = nx.Graph()
+        areas = [e for e in self.net.getEdges(withInternal=True)
+                 if e.getFunction() in ("walkingarea", "crossing")]
+        with_areas = {e.getFromNode().getID() for e in areas}
+        if self.params[Mode.WALK].walking_areas is False:  # nonInteracting: junctions only
+            with_areas = set()
+        for e in [*areas, *self.edges.values()]:
+            for lane in e.getLanes():
+                for c in lane.getOutgoing():
+                    to = c.getToLane().getEdge()
+                    a = ("area", e.getID()) if e in areas else ("end", e.getID(), 1)
+                    b = ("area", to.getID()) if to.getFunction() else ("end", to.getID(), 0)
+                    if e in areas or to.getFunction() == "walkingarea":
+                        g.add_edge(a, b)
+        out = {}
+        for eid, e in self.edges.items():
+            for side, node in ((0, e.getFromNode()), (1, e.getToNode())):
+                if node.getID() not in with_areas:
+                    out[(eid, side)] = node.getID()
+                else:
+                    key = ("end", eid, side)
+                    group = frozenset(nx.node_connected_component(g, key)) if key in g \
+                        else frozenset([key])
+                    out[(eid, side)] = (node.getID(), group)
+        return out
+
+    def end(self, edge: str, side: int):
+        return self._ends[(edge, side)]
 
     # ---------------------------------------------------------------- pieces
     def length(self, e):
@@ -52,12 +86,15 @@ class Oracle:
     def sides(self, mode: Mode, hub) -> list[tuple[str, float]]:
         """Where a ride of ``mode`` may leave or reach the hub: its point, and on a two-way
         street the same point of the edge back (same junctions reversed, a length within 5 %
-        or 2 m, the nearest; the pair mutual; the mode and pedestrians allowed on it)."""
+        or 2 m, the nearest; the pair mutual; the mode and pedestrians allowed on it; a walker
+        able to cross to it at one of its junctions)."""
         out = [(hub.edge, hub.pos_m)]
         e = self.edges[hub.edge]
         other = self._back(e)
         if other is not None and self._back(other) is e and self.allows(mode, other.getID()) \
-                and self.allows(Mode.WALK, other.getID()):
+                and self.allows(Mode.WALK, other.getID()) \
+                and (self.end(e.getID(), 1) == self.end(other.getID(), 0)
+                     or self.end(e.getID(), 0) == self.end(other.getID(), 1)):
             out.append((other.getID(), min(max(other.getLength() - hub.pos_m, 0.0),
                                            other.getLength())))
         return out
@@ -135,9 +172,8 @@ class Oracle:
         o = self.o  # each edge walked, whole or in part, costs o metres more
         best = abs(pa - pb) + o if ea == eb else math.inf
         A, B = self.edges[ea], self.edges[eb]
-        for na, ca in ((A.getFromNode().getID(), pa), (A.getToNode().getID(), A.getLength() - pa)):
-            for nb, cb in ((B.getFromNode().getID(), pb),
-                           (B.getToNode().getID(), B.getLength() - pb)):
+        for na, ca in ((self.end(ea, 0), pa), (self.end(ea, 1), A.getLength() - pa)):
+            for nb, cb in ((self.end(eb, 0), pb), (self.end(eb, 1), B.getLength() - pb)):
                 try:
                     path = nx.shortest_path(self.walk, na, nb, weight="cost")
                 except (nx.NetworkXNoPath, nx.NodeNotFound):
@@ -302,8 +338,7 @@ class Oracle:
     def walk_edges_dist(self, edges, p0, p1) -> float:
         if len(edges) == 1:
             return abs(p1 - p0)
-        ends = lambda e: (self.edges[e].getFromNode().getID(),  # noqa: E731
-                          self.edges[e].getToNode().getID())
+        ends = lambda e: (self.end(e, 0), self.end(e, 1))  # noqa: E731
         f, t = ends(edges[0])
         reach = {f: p0, t: self.length(edges[0]) - p0}
         for e in edges[1:-1]:

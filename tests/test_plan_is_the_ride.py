@@ -167,3 +167,81 @@ def test_under_the_mesoscopic_model_a_ride_has_no_dawdling_and_no_start(mode):
                           args=("--mesosim", "true"))
     for t in took:
         assert abs(t - planned_ride_s(net, mode, edges, p0, p1)) <= 1.5, (t, took)
+
+
+CORNERS = NETS / "corners.net.xml"  # walking areas, no crossings (build_nets.py corners)
+
+
+def test_walking_areas_split_a_junction_into_the_groups_its_sidewalks_join():
+    net = Network(CORNERS)
+    i = net.edge_index
+    assert net.walkingareas == 12 and net.n_walk_nodes > net.n_nodes
+    assert net.walk_to[i["wc"]] == net.walk_from[i["-sc"]]  # round the corner at C
+    assert net.walk_to[i["wc"]] != net.walk_from[i["ce"]]  # across the road: no crossing
+    plain = Network(NETS / "signal.net.xml")  # no walking areas: a junction joins them all
+    j = plain.edge_index
+    assert plain.n_walk_nodes == plain.n_nodes
+    assert plain.walk_to[j["wc"]] == plain.walk_from[j["ce"]]
+    jumping = Network(CORNERS, SIMULATED)  # nonInteracting walkers jump any junction
+    assert not jumping.params[Mode.WALK].walking_areas
+    assert jumping.walk_to[i["wc"]] == jumping.walk_from[i["ce"]]
+
+
+def _place(net: Network, rng) -> Place:
+    walk = [e for n, e in enumerate(net.edge_ids) if net.main_component[Mode.WALK][n]]
+    e = str(rng.choice(walk))
+    return Place(e, float(rng.uniform(0, net.length_m[net.edge_index[e]])))
+
+
+@pytest.mark.parametrize("seed", range(8))
+def test_on_a_net_with_walking_areas_the_routers_equal_the_oracle(seed):
+    import numpy as np
+
+    from .conftest import build, stock_of
+    from .helpers import cross_check, random_layout
+    from .oracle import Oracle
+
+    params = planning_params(mode_params(), "striping", 1.0)  # through the walking areas
+    net = Network(CORNERS, params)
+    oracle = Oracle(CORNERS, params)
+    rng = np.random.default_rng(200 + seed)
+    hubs, state, exact = build(net, random_layout(net, rng, 3))
+    for _ in range(4):
+        o, d = _place(net, rng), _place(net, rng)
+        prefs = Preferences(max_transitions=4)
+        want, _ = cross_check(net, hubs, state, exact, o, d, prefs, oracle)
+        best = oracle.optimum(hubs, stock_of(state), (o.edge, o.pos_m), (d.edge, d.pos_m), prefs)
+        assert want.ok and want.cost == pytest.approx(best, rel=1e-6, abs=1e-6)
+
+
+def test_walks_planned_over_walking_areas_are_walks_sumo_takes():
+    """SUMO's striping walkers go through walking areas only: the plan's walks on the corners
+    net all arrive, where the junction rule's walk across C (no crossing there) is refused."""
+    import numpy as np
+
+    net = Network(CORNERS, planning_params(mode_params(), "striping", 1.0))
+    router = make_router(net, HubState([], net.params))
+    rng = np.random.default_rng(4)
+    legs = []
+    while len(legs) < 12:
+        j = router.route(_place(net, rng), _place(net, rng), Preferences())
+        if j.ok and len(j.legs[0].edges) >= 3:
+            legs.append(j.legs[0])
+    libsumo.start(["sumo", "-n", str(CORNERS), "--no-step-log", "--no-warnings",
+                   "--pedestrian.model", "striping"])
+    try:
+        for n, leg in enumerate(legs):
+            libsumo.person.add(f"p{n}", leg.edges[0], leg.from_pos_m, depart=0)
+            libsumo.person.appendWalkingStage(f"p{n}", list(leg.edges), leg.to_pos_m)
+        arrived: set[str] = set()
+        while len(arrived) < len(legs):
+            libsumo.simulationStep()
+            arrived.update(libsumo.simulation.getArrivedPersonIDList())
+            assert libsumo.simulation.getTime() < 3600
+        libsumo.person.add("across", "wc", 250.0, depart=libsumo.simulation.getTime())
+        libsumo.person.appendWalkingStage("across", ["wc", "ce"], 50.0)  # the junction rule
+        with pytest.raises(libsumo.FatalTraCIError, match="Disconnected walk"):
+            for _ in range(120):  # SUMO finds out when the walker reaches C
+                libsumo.simulationStep()
+    finally:
+        libsumo.close()

@@ -98,7 +98,7 @@ class PaperRouter(TablesOnDemand):
         if bad is not None:
             return bad
         net, k = self.net, self.graphs.k
-        J, E = net.n_nodes, net.n_edges
+        J, E, W = net.n_nodes, net.n_edges, net.n_walk_nodes
         walk = self.graphs.walk_graph(origin, destination)
         graphs: list[tuple[Mode, LayerGraph, tuple]] = [(Mode.WALK, walk, _adjacency(walk))]
         for m in VEHICLE_MODES:
@@ -107,10 +107,11 @@ class PaperRouter(TablesOnDemand):
                 if g is not None:
                     graphs.append((m, g, adj))
         to_node = net.to_node.tolist()
+        junction = net.walk_junction.tolist()
         # physical node of (graph, local node): junctions, then hubs; O and D apart
         def phys(gi: int, v: int) -> int:
-            if gi == 0:
-                return v  # J junctions, J + a hubs, J + k origin, J + k + 1 destination
+            if gi == 0:  # W walking nodes (each on its junction), W + a hubs, then O and D
+                return junction[v] if v < W else J + (v - W)
             return to_node[v] if v < E else J + ((v - E) % k)
         dep = {gi: g.dep.tolist() for gi, (_, g, _) in enumerate(graphs) if gi}
         budget = {gi: g.budget_m.tolist() for gi, (_, g, _) in enumerate(graphs) if gi}

@@ -402,19 +402,19 @@ class FullGraphs:
 
     def walk_graph(self, o: Place, d: Place) -> LayerGraph:
         net, k = self.net, self.k
-        J = net.n_nodes
+        J = net.n_walk_nodes
         u, v, length, pair_edge = self._walk_base
         hub = J + np.arange(k)
         origin, dest = J + k, J + k + 1
         src, dst, lens, edges = [u, v], [v, u], [length, length], [pair_edge, pair_edge]
         he, hp = self.h_edge, self.h_pos
         hl = net.length_m[he]
-        for a, b in ((hub, net.from_node[he]), (net.from_node[he], hub)):
+        for a, b in ((hub, net.walk_from[he]), (net.walk_from[he], hub)):
             src.append(a)
             dst.append(b)
             lens.append(hp)
             edges.append(he)
-        for a, b in ((hub, net.to_node[he]), (net.to_node[he], hub)):
+        for a, b in ((hub, net.walk_to[he]), (net.walk_to[he], hub)):
             src.append(a)
             dst.append(b)
             lens.append(hl - hp)
@@ -425,10 +425,10 @@ class FullGraphs:
                 if i != j and he[i] == he[j]:
                     extra.append((hub[i], hub[j], abs(hp[i] - hp[j]), he[i]))
         eo, ed = net.edge_index[o.edge], net.edge_index[d.edge]
-        extra += [(origin, int(net.from_node[eo]), o.pos_m, eo),
-                  (origin, int(net.to_node[eo]), net.length_m[eo] - o.pos_m, eo),
-                  (int(net.from_node[ed]), dest, d.pos_m, ed),
-                  (int(net.to_node[ed]), dest, net.length_m[ed] - d.pos_m, ed)]
+        extra += [(origin, int(net.walk_from[eo]), o.pos_m, eo),
+                  (origin, int(net.walk_to[eo]), net.length_m[eo] - o.pos_m, eo),
+                  (int(net.walk_from[ed]), dest, d.pos_m, ed),
+                  (int(net.walk_to[ed]), dest, net.length_m[ed] - d.pos_m, ed)]
         for i in range(k):
             if he[i] == eo:
                 extra.append((origin, hub[i], abs(hp[i] - o.pos_m), eo))

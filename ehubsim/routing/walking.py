@@ -40,7 +40,7 @@ class WalkTables:
 
     def _setup_walk(self) -> None:
         net, k = self.net, self.k
-        J = net.n_nodes
+        J = net.n_walk_nodes
         u, v, length = net.walk_arcs()
         o = self._edge_m  # every piece of a walk is (part of) one edge: each costs o more
         self._walk_graph = csr_min(np.concatenate([u, v]), np.concatenate([v, u]),
@@ -48,7 +48,7 @@ class WalkTables:
         hub_nodes = J + np.arange(k)
         hl = net.length_m[self.h_edge]
         src = np.concatenate([u, v, hub_nodes, hub_nodes])
-        dst = np.concatenate([v, u, net.from_node[self.h_edge], net.to_node[self.h_edge]])
+        dst = np.concatenate([v, u, net.walk_from[self.h_edge], net.walk_to[self.h_edge]])
         w = np.concatenate([length, length, self.h_pos, hl - self.h_pos]) + o
         graph = csr_min(src, dst, w, J + k)
         if k:
@@ -68,8 +68,8 @@ class WalkTables:
         net = self.net
         at = self._walk_at
         o = self._edge_m
-        a = (pos + o)[:, None] + at[net.from_node[edges]]
-        b = (net.length_m[edges] - pos + o)[:, None] + at[net.to_node[edges]]
+        a = (pos + o)[:, None] + at[net.walk_from[edges]]
+        b = (net.length_m[edges] - pos + o)[:, None] + at[net.walk_to[edges]]
         out = np.minimum(a, b)
         same = edges[:, None] == self.h_edge[None, :]
         if same.any():
@@ -118,12 +118,12 @@ class WalkTables:
                 hub, edge, pos) + _EPS:
             return [edge]
         at = self._walk_at
-        ends = [(pos + at[net.from_node[edge], hub], int(net.from_node[edge])),
-                (net.length_m[edge] - pos + at[net.to_node[edge], hub], int(net.to_node[edge]))]
+        ends = [(pos + at[net.walk_from[edge], hub], int(net.walk_from[edge])),
+                (net.length_m[edge] - pos + at[net.walk_to[edge], hub], int(net.walk_to[edge]))]
         _, junction = min(ends)
         pred = self._hub_walk_pred[hub]
         nodes = [junction]
-        J = net.n_nodes
+        J = net.n_walk_nodes
         while pred[nodes[-1]] >= 0 and pred[nodes[-1]] < J:
             nodes.append(int(pred[nodes[-1]]))
         # nodes: place junction ... hub-side junction
@@ -135,8 +135,8 @@ class WalkTables:
     def _walk_via_junction(self, hub: int, edge: int, pos: float) -> float:
         net = self.net
         at = self._walk_at
-        return float(min(pos + at[net.from_node[edge], hub],
-                         net.length_m[edge] - pos + at[net.to_node[edge], hub]))
+        return float(min(pos + at[net.walk_from[edge], hub],
+                         net.length_m[edge] - pos + at[net.walk_to[edge], hub]))
 
     def direct_walk(self, o: tuple[int, float], d: tuple[int, float], limit_m: float):
         """(metres, edge path) of the shortest walk from o to d where it is at most ``limit_m``
@@ -170,8 +170,8 @@ class WalkTables:
                               np.empty(n), np.empty(n, dtype=np.int32), np.empty(m),
                               np.empty(m, dtype=np.int32))
         indptr, indices, data, dist, pred, heap_d, heap_v = self._walk_buf
-        starts = np.array([net.from_node[eo], net.to_node[eo]], dtype=np.int32)
-        ends = np.array([net.from_node[ed], net.to_node[ed]], dtype=np.int32)
+        starts = np.array([net.walk_from[eo], net.walk_to[eo]], dtype=np.int32)
+        ends = np.array([net.walk_from[ed], net.walk_to[ed]], dtype=np.int32)
         cost, end = search_between(indptr, indices, data, starts,
                                    np.array([po, net.length_m[eo] - po]) + e_m, ends,
                                    np.array([pd, net.length_m[ed] - pd]) + e_m, best,

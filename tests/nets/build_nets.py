@@ -15,6 +15,9 @@ signal: a crossroads C under a traffic light (netconvert's own programme: 90 s, 
         42 s green, 3 s yellow), 300 m arms W, E, N, S of two-way 50 km/h roads with
         sidewalks; and beyond E a priority junction P where a minor road from Q joins the
         main road on to F. Plain x/y metres.
+corners: the signal net's streets with walking areas and no crossings: SUMO's walkers there
+        go round a corner but cannot cross a road, so each junction's sidewalks fall into
+        groups that do not join.
 
     python tests/nets/build_nets.py [range grid signal]   # default: all
 """
@@ -105,7 +108,15 @@ def build_signal() -> Path:
     return write("signal", nodes, edges)
 
 
-BUILDERS = {"range": build_range, "grid": build_grid, "signal": build_signal}
+def build_corners() -> Path:
+    out = HERE / "corners.net.xml"
+    subprocess.run(["netconvert", "-n", "signal.nod.xml", "-e", "signal.edg.xml", "-o", out.name,
+                    "--no-warnings", "--walkingareas", "true"], cwd=HERE, check=True)
+    return out
+
+
+BUILDERS = {"range": build_range, "grid": build_grid, "signal": build_signal,
+            "corners": build_corners}
 
 if __name__ == "__main__":
     import sys

@@ -25,7 +25,6 @@ seed (``benchmarks/bench_fidelity.py --calibrate``).
 from __future__ import annotations
 
 import dataclasses
-import json
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
@@ -36,7 +35,7 @@ from ._files import read_csv, read_yaml
 from .errors import InputError
 from .ledger import FinalRecord
 from .modes import Mode, ModeParams, mode_params
-from .summary import Ratio, aligned_legs
+from .summary import Ratio, aligned_legs, planned_with
 
 MIN_LEGS = 20  #: a mode with fewer legs keeps its parameters
 SCALE_S = 10.0  #: the soft L1 loss's scale: residuals beyond it count less than squared
@@ -63,14 +62,10 @@ def load_runs(folders: Sequence[str | Path]) -> list[tuple[list[FinalRecord],
         if not trips.is_file() or not summary.is_file():
             raise InputError("is not a run's output folder (no trips.csv and summary.json)",
                              file=folder, field="OUTPUT")
-        try:
-            doc = json.loads(summary.read_text(encoding="utf-8"))
-        except (OSError, ValueError) as exc:
-            raise InputError(f"cannot be read: {exc}", file=summary) from None
-        if not isinstance(doc, dict) or not isinstance(doc.get("mode_params"), dict):
-            raise InputError("names no mode_params (a run from before calibration existed?)",
-                             file=summary, field="mode_params")
-        params = mode_params(doc["mode_params"], file=summary)
+        params = planned_with(folder)
+        if params is None:
+            raise InputError("is unreadable or names no mode_params (a run from before "
+                             "calibration existed?)", file=summary, field="mode_params")
         _, rows = read_csv(trips, InputError, "run's trips")
         records = []
         for n, row in enumerate(rows, start=2):
@@ -90,11 +85,11 @@ def fit(runs) -> list[ModeFit]:
 
     legs: dict[Mode, list[tuple[float, float, int, float]]] = {m: [] for m in Mode}
     params = runs[0][1]
-    for records, planned_with in runs:
-        if planned_with != params:
+    for records, run_params in runs:
+        if run_params != params:
             raise InputError("the runs planned with different mode parameters: calibrate "
                              "runs of one set-up together", field="OUTPUT")
-        for _, leg, planned_s, realised_s in aligned_legs(records, planned_with):
+        for _, leg, planned_s, realised_s in aligned_legs(records, run_params):
             if leg is not None:
                 n = len(leg.edges) if leg.mode is Mode.WALK else max(len(leg.edges) - 1, 0)
                 legs[leg.mode].append((planned_s, realised_s, n, leg.time_s))

@@ -138,6 +138,11 @@ DEFAULT_PARAMS: Mapping[Mode, ModeParams] = {
 }
 
 _FIELDS = {f.name: f.type for f in dataclasses.fields(ModeParams)}
+#: fields of one kind of mode only: the other kind may give them at their default alone
+_WALK_ONLY = frozenset({"edge_s", "walking_areas"})
+_VEHICLE_ONLY = frozenset({"accel_mps2", "sigma", "speed_loss_mps", "start_s", "junction_s"})
+#: fields whose None leaves them to the simulator (:func:`planning_params`)
+_FROM_SIMULATOR = frozenset({"edge_s", "speed_loss_mps", "start_s", "walking_areas"})
 
 
 def planning_params(params: Mapping[Mode, ModeParams], pedestrian_model: str | None = None,
@@ -202,24 +207,21 @@ def mode_params(overrides: Mapping | None = None, *, file=None) -> dict[Mode, Mo
                                      "scooter, passenger", file=file, field=where, value=value)
                 changes[key] = value
                 continue
-            if key == "edge_s" and mode is not Mode.WALK and value is not None:
-                raise InputError("edge_s applies to walking only", file=file, field=where,
-                                 value=value)
-            if key in ("speed_loss_mps", "start_s", "accel_mps2", "sigma", "junction_s") \
-                    and not mode.is_vehicle and value not in (None, 0, 0.0):
-                raise InputError(f"{key} applies to vehicle modes only", file=file,
-                                 field=where, value=value)
+            kind = _WALK_ONLY if key in _WALK_ONLY else _VEHICLE_ONLY
+            if key in kind and (key in _WALK_ONLY) == mode.is_vehicle:
+                if value == getattr(DEFAULT_PARAMS[mode], key):
+                    continue  # the other kind's field at its default (as summary.json has it)
+                raise InputError(f"{key} applies to "
+                                 f"{'walking' if kind is _WALK_ONLY else 'vehicle modes'} only",
+                                 file=file, field=where, value=value)
+            if value is None and key in _FROM_SIMULATOR:
+                changes[key] = None  # what the simulator gives (planning_params)
+                continue
             if key == "walking_areas":
-                if mode is not Mode.WALK and value is not None:
-                    raise InputError("walking_areas applies to walking only", file=file,
-                                     field=where, value=value)
-                if value is not None and not isinstance(value, bool):
+                if not isinstance(value, bool):
                     raise InputError("must be true or false", file=file, field=where,
                                      value=value)
                 changes[key] = value
-                continue
-            if key in ("edge_s", "speed_loss_mps", "start_s") and value is None:
-                changes[key] = None  # from the simulator
                 continue
             try:
                 if isinstance(value, bool):
@@ -241,7 +243,7 @@ def mode_params(overrides: Mapping | None = None, *, file=None) -> dict[Mode, Mo
             if key == "sigma" and number > 1:
                 raise InputError("sigma (SUMO's driver imperfection) must be in [0, 1]",
                                  file=file, field=where, value=value)
-            if key == "accel_mps2" and number <= 0 and mode.is_vehicle:
+            if key == "accel_mps2" and number <= 0:
                 raise InputError("accel_mps2 must be > 0", file=file, field=where, value=value)
             if key == "reserve_soc" and number >= 1:
                 raise InputError("reserve_soc must be in [0, 1)", file=file, field=where,

@@ -28,8 +28,8 @@ import numpy as np
 from ._files import read_csv
 from .errors import InputError
 from .ledger import FinalRecord, hub_stockouts, mode_combination
-from .modes import Mode, ModeParams, mode_params
-from .summary import Ratio, leg_times
+from .modes import Mode, mode_params
+from .summary import Ratio, leg_times, planned_with
 
 LEAFLET = Path(__file__).parent / "data" / "leaflet"
 INPUTS = ("trips.csv", "hub_series.csv", "hubs.csv")
@@ -209,7 +209,7 @@ def write_report(folder: str | Path) -> tuple[list[Path], str]:
         except ValueError as exc:
             raise InputError(f"is not a run's trips.csv: {exc}", file=folder / "trips.csv",
                              field=f"line {n}") from None
-    per, journeys = leg_times(records, _planned_with(folder))
+    per, journeys = leg_times(records, planned_with(folder) or mode_params())
     labels = [m for m in Mode if per[m]]
     fig, axes = subplots(Figure, 1, max(len(labels), 1), figsize=(3.2 * max(len(labels), 1), 3.4),
                          dpi=100, squeeze=False)
@@ -238,18 +238,6 @@ def write_report(folder: str | Path) -> tuple[list[Path], str]:
     else:
         note = "the network has no geo projection: plots only, no map"
     return files, note
-
-
-def _planned_with(folder: Path) -> dict[Mode, ModeParams]:
-    """The mode parameters the run planned with, from its ``summary.json`` (the defaults for a
-    ledger that has none)."""
-    try:
-        doc = json.loads((folder / "summary.json").read_text(encoding="utf-8"))
-    except (OSError, ValueError):
-        return mode_params()
-    if not isinstance(doc, dict):
-        return mode_params()
-    return mode_params(doc.get("mode_params") or {}, file=folder / "summary.json")
 
 
 def _ratio(pairs: list[tuple[float, float]]) -> dict:

@@ -9,10 +9,12 @@ notes on what was left out. ``output_error`` is written only when a write failed
 from __future__ import annotations
 
 import dataclasses
+import json
 import statistics
 from collections import Counter
 from collections.abc import Iterable, Iterator, Mapping
 from dataclasses import dataclass, field
+from pathlib import Path
 
 import numpy as np
 
@@ -229,6 +231,22 @@ class RunSummary:
                    output_error=data.get("output_error"))
 
 
+def planned_with(folder: Path) -> dict[Mode, ModeParams] | None:
+    """The mode parameters a run planned with, from its ``summary.json`` (None where there is
+    no readable summary or it names none: a run from before they were kept); a bad value is a
+    typed error naming the file."""
+    from .modes import mode_params
+
+    path = Path(folder) / "summary.json"
+    try:
+        doc = json.loads(path.read_text(encoding="utf-8"))
+    except (OSError, ValueError):
+        return None
+    if not isinstance(doc, dict) or not isinstance(doc.get("mode_params"), dict):
+        return None
+    return mode_params(RunSummary.from_json(doc).mode_params, file=path)
+
+
 def aligned_legs(records: Iterable[FinalRecord], params: Mapping[Mode, ModeParams]
                  ) -> Iterator[tuple[FinalRecord, Leg | None, float, float]]:
     """Per leg of the completed travellers never replanned: (record, planned leg, planned
@@ -332,4 +350,4 @@ def summarise(records: Iterable[FinalRecord],
 
 __all__ = ["Fidelity", "HubCounts", "InvalidOD", "LeftOut", "Ratio", "RouterTiming",
            "RunSummary", "Share", "TimeStats", "Timing", "TripTotals", "aligned_legs", "fidelity",
-           "leg_times", "summarise"]
+           "leg_times", "planned_with", "summarise"]

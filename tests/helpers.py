@@ -138,6 +138,12 @@ def range_layout(soc, docks_b=2):
     ]
 
 
+def random_place(net, rng):
+    walk = [e for i, e in enumerate(net.edge_ids) if net.main_component[Mode.WALK][i]]
+    e = str(rng.choice(walk))
+    return Place(e, float(rng.uniform(0, net.length_m[net.edge_index[e]])))
+
+
 def random_layout(net, rng, k):
     edges = [e for i, e in enumerate(net.edge_ids)
              if all(net.main_component[m][i] for m in Mode)]

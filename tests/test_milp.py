@@ -19,17 +19,21 @@ from ehubsim.routing import (
 )
 
 from .conftest import ROOT, build
-from .helpers import ABS, DEST, ORIG, REL, cross_check, instances, random_layout, range_layout
+from .helpers import (
+    ABS,
+    DEST,
+    ORIG,
+    REL,
+    cross_check,
+    instances,
+    random_layout,
+    random_place,
+    range_layout,
+)
 
 SOCS = [0.9, 0.07, 0.075, 0.081, 0.09, 0.1, 0.2, 0.5, 0.06, 0.3]
 
 
-
-
-def random_place(net, rng):
-    walk = [e for i, e in enumerate(net.edge_ids) if net.main_component[Mode.WALK][i]]
-    e = str(rng.choice(walk))
-    return Place(e, float(rng.uniform(0, net.length_m[net.edge_index[e]])))
 
 
 @pytest.mark.parametrize("seed", range(30))
@@ -105,23 +109,17 @@ def test_dublin_instances_exact_equals_milp(dublin, seed):
                     prefs)
 
 
-@settings(max_examples=40, deadline=None, derandomize=True, database=None,
-          suppress_health_check=[HealthCheck.too_slow])
+@pytest.mark.parametrize(("net_name", "oracle_name"), [("grid_net", "grid_oracle"),
+                                                       ("stepped_net", "stepped_oracle")],
+                         ids=["plain", "stepped"])
+@settings(max_examples=35, deadline=None, derandomize=True, database=None,
+          suppress_health_check=[HealthCheck.too_slow, HealthCheck.function_scoped_fixture])
 @given(data=st.data())
-def test_property_exact_equals_milp(grid_net, grid_oracle, data):
-    layout, o, d, prefs = data.draw(instances(grid_net))
-    hubs, state, exact = build(grid_net, layout)
-    cross_check(grid_net, hubs, state, exact, o, d, prefs, grid_oracle)
-
-
-@settings(max_examples=25, deadline=None, derandomize=True, database=None,
-          suppress_health_check=[HealthCheck.too_slow])
-@given(data=st.data())
-def test_property_exact_equals_milp_where_each_edge_walked_costs_a_step(stepped_net,
-                                                                         stepped_oracle, data):
-    layout, o, d, prefs = data.draw(instances(stepped_net))
-    hubs, state, exact = build(stepped_net, layout)
-    cross_check(stepped_net, hubs, state, exact, o, d, prefs, stepped_oracle)
+def test_property_exact_equals_milp(request, net_name, oracle_name, data):
+    net, oracle = request.getfixturevalue(net_name), request.getfixturevalue(oracle_name)
+    layout, o, d, prefs = data.draw(instances(net))
+    hubs, state, exact = build(net, layout)
+    cross_check(net, hubs, state, exact, o, d, prefs, oracle)
 
 
 def test_statuses_map_to_the_projects_own(range_net, dublin):

@@ -19,6 +19,7 @@ from ehubsim.preferences import Preferences
 from ehubsim.routing import make_router
 
 from .conftest import NETS
+from .helpers import random_place
 
 WALKS = [  # (origin, destination): one to seven edges on the grid
     (("x00", 3.3), ("x00", 50.7)), (("x00", 3.3), ("x10", 77.7)),
@@ -187,12 +188,6 @@ def test_walking_areas_split_a_junction_into_the_groups_its_sidewalks_join():
     assert jumping.walk_to[i["wc"]] == jumping.walk_from[i["ce"]]
 
 
-def _place(net: Network, rng) -> Place:
-    walk = [e for n, e in enumerate(net.edge_ids) if net.main_component[Mode.WALK][n]]
-    e = str(rng.choice(walk))
-    return Place(e, float(rng.uniform(0, net.length_m[net.edge_index[e]])))
-
-
 @pytest.mark.parametrize("seed", range(8))
 def test_on_a_net_with_walking_areas_the_routers_equal_the_oracle(seed):
     import numpy as np
@@ -207,7 +202,7 @@ def test_on_a_net_with_walking_areas_the_routers_equal_the_oracle(seed):
     rng = np.random.default_rng(200 + seed)
     hubs, state, exact = build(net, random_layout(net, rng, 3))
     for _ in range(4):
-        o, d = _place(net, rng), _place(net, rng)
+        o, d = random_place(net, rng), random_place(net, rng)
         prefs = Preferences(max_transitions=4)
         want, _ = cross_check(net, hubs, state, exact, o, d, prefs, oracle)
         best = oracle.optimum(hubs, stock_of(state), (o.edge, o.pos_m), (d.edge, d.pos_m), prefs)
@@ -224,7 +219,7 @@ def test_walks_planned_over_walking_areas_are_walks_sumo_takes():
     rng = np.random.default_rng(4)
     legs = []
     while len(legs) < 12:
-        j = router.route(_place(net, rng), _place(net, rng), Preferences())
+        j = router.route(random_place(net, rng), random_place(net, rng), Preferences())
         if j.ok and len(j.legs[0].edges) >= 3:
             legs.append(j.legs[0])
     libsumo.start(["sumo", "-n", str(CORNERS), "--no-step-log", "--no-warnings",

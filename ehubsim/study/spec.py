@@ -340,17 +340,12 @@ def _level(name, value, here, path, where, kind):
         if isinstance(value, bool) or not isinstance(value, int) or not 0 <= value <= 20:
             raise _err("must be a whole number in [0, 20]", path, where, value)
         return value
-    if name == "algorithm":
+    if name in ("algorithm", "solver"):
+        kind = Algorithm if name == "algorithm" else Solver
         try:
-            return Algorithm(value).value
+            return kind(value).value
         except ValueError:
-            raise _err(f"unknown algorithm; expected one of {[a.value for a in Algorithm]}",
-                       path, where, value) from None
-    if name == "solver":
-        try:
-            return Solver(value).value
-        except ValueError:
-            raise _err(f"unknown solver; expected one of {[v.value for v in Solver]}",
+            raise _err(f"unknown {name}; expected one of {[v.value for v in kind]}",
                        path, where, value) from None
     if name == "prune":
         if not isinstance(value, bool):

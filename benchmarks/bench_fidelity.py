@@ -153,14 +153,10 @@ def main(argv=None) -> int:
                 if result is None:
                     continue
                 s = result.summary
-            f = s.fidelity
             print(f"[{name}] {s.travellers} travellers, {s.completed} completed, "
-                  f"{time.perf_counter() - t:.0f} s: {verdict(name, f)}")
-            for what, r in [*f.by_mode().items(), ("journeys", f.journey)]:
-                if r.legs:
-                    print(f"[{name}]   {what:9s} legs {r.legs:6d}  median x{r.median:.3f}  "
-                          f"p90 x{r.p90:.3f}")
-            rows.append((name, f))
+                  f"{time.perf_counter() - t:.0f} s")
+            show(name, s.fidelity)
+            rows.append((name, s.fidelity))
     print("\n| run | " + " | ".join(["walk", "e-bike", "e-scooter", "e-car", "journeys"])
           + " |\n|---|---|---|---|---|---|")
     for name, f in rows:

@@ -9,7 +9,7 @@ Layout format::
         modes:
           ebike:    {vehicles: 8, docks: 15, soc: 0.9}
           escooter: {vehicles: 5, docks: 10, soc: [0.9, 0.5, 0.2, 1.0, 0.7]}
-          ecar:     {vehicles: 2, docks: 3, soc: 0.8, charge_power_w: 11000}
+          ecar:     {vehicles: 2, docks: 3, soc: 0.8, charge_power_w: 11000, chargers: 1}
         shared_docks: {modes: [ebike, escooter], docks: 16}   # optional, or a list of them
 
 ``shared_docks`` are docks that several of the hub's modes share (one row of docks that takes
@@ -20,11 +20,14 @@ drop-off needs either. A mode is in at most one group.
 A hub given by coordinates snaps to the nearest edge that allows every mode the hub offers
 (and walking) and lies in each mode's largest strongly connected component. ``soc`` is one value
 for all vehicles or a list with one value per vehicle, each in [0, 1]. ``charge_power_w`` is
-optional (default: the mode's ``charge_power_w``).
+optional (default: the mode's ``charge_power_w``). ``chargers`` (optional; default: one per
+dock) is how many of the mode's vehicles charge at once: the rest wait for a charger in the order
+they arrived.
 """
 
 from __future__ import annotations
 
+import contextlib
 import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
@@ -38,7 +41,7 @@ from .modes import VEHICLE_MODES, Mode, ModeParams
 from .network import Network
 
 _HUB_KEYS = {"id", "edge", "pos", "lon", "lat", "x", "y", "modes", "name", "shared_docks"}
-_MODE_KEYS = {"vehicles", "docks", "soc", "charge_power_w"}
+_MODE_KEYS = {"vehicles", "docks", "soc", "charge_power_w", "chargers"}
 MAX_DOCKS = 10_000  #: per hub and mode; the largest real stations have a few hundred
 SNAP_LIMIT_M = 50.0  #: default: a hub given by coordinates may lie this far from its edge
 
@@ -50,6 +53,7 @@ class HubMode:
     docks: int
     soc: tuple[float, ...]  #: one state of charge (0..1) per vehicle present
     charge_power_w: float
+    chargers: int | None = None  #: vehicles that charge at once (None: every docked one)
 
     @property
     def vehicles(self) -> int:
@@ -109,6 +113,11 @@ class Hub:
     def total_docks(self) -> int:
         """Every dock of the hub, each counted once."""
         return sum(spec.docks for spec in self.modes.values()) + sum(g.docks for g in self.shared)
+
+
+def has_chargers(hubs: Sequence[Hub]) -> bool:
+    """Whether any hub mode limits how many of its vehicles charge at once."""
+    return any(spec.chargers is not None for h in hubs for spec in h.modes.values())
 
 
 def split_shared(docks: int, n: int) -> list[int]:
@@ -288,7 +297,14 @@ def _parse_mode(spec, params: ModeParams, *, file, where) -> HubMode:
     if power < 0 or not math.isfinite(power):
         raise LayoutError("must be a finite number >= 0", file=file,
                           field=f"{where}.charge_power_w", value=power)
-    return HubMode(docks=docks, soc=tuple(float(s) for s in socs), charge_power_w=power)
+    chargers = spec.get("chargers")
+    if chargers is not None:
+        chargers = _number(chargers, file=file, field=f"{where}.chargers", integer=True)
+        if not 0 <= chargers <= MAX_DOCKS:
+            raise LayoutError(f"must be in [0, {MAX_DOCKS}]", file=file,
+                              field=f"{where}.chargers", value=chargers)
+    return HubMode(docks=docks, soc=tuple(float(s) for s in socs), charge_power_w=power,
+                   chargers=chargers)
 
 
 def _place(entry, modes: list[Mode], network: Network, *, file, where,
@@ -359,6 +375,7 @@ class _Slot:
 
     docks: int
     power_w: float
+    chargers: int | None = None  # vehicles charging at once (None: all)
     docked: list[str] = field(default_factory=list)  # vehicle ids, in arrival order
     held: set[str] = field(default_factory=set)       # docked vehicles held for a traveller
     dock_holds: int = 0                               # docks held for riders on their way
@@ -385,6 +402,9 @@ class HubState:
         self.version = {m: np.zeros(k, dtype=np.int64) for m in VEHICLE_MODES}
         self.changes = dict.fromkeys(VEHICLE_MODES, 0)  # per mode: the sum of its versions
         self._closed: set[tuple[int, Mode]] = set()  # hub modes taking no new rentals
+        #: hub modes a query is to plan no pickup (no drop-off) at: :meth:`expecting`
+        self._no_pick: set[tuple[int, Mode]] = set()
+        self._no_drop: set[tuple[int, Mode]] = set()
         #: (hub, mode) -> (shared docks, the modes sharing them) where the mode shares docks
         self._shared: dict[tuple[int, Mode], tuple[int, tuple[Mode, ...]]] = {}
         for i, hub in enumerate(self.hubs):
@@ -392,7 +412,7 @@ class HubState:
                 for mode in g.modes:
                     self._shared[(i, mode)] = (g.docks, g.modes)
             for mode, spec in hub.modes.items():
-                slot = _Slot(spec.docks, spec.charge_power_w)
+                slot = _Slot(spec.docks, spec.charge_power_w, spec.chargers)
                 for n, soc in enumerate(spec.soc):
                     vid = f"{hub.id}/{mode}/{n}"
                     self.soc[vid] = soc
@@ -503,7 +523,8 @@ class HubState:
 
     def _refresh(self, hub: int, mode: Mode) -> None:
         slot = self._slots[(hub, mode)]
-        best = None if (hub, mode) in self._closed else self._best(slot)
+        best = None if (hub, mode) in self._closed or (hub, mode) in self._no_pick \
+            else self._best(slot)
         self.best_soc[mode][hub] = self.soc[best] if best else -1.0
         self._bump(hub, mode)
         for other in self._shared.get((hub, mode), (0, ()))[1]:
@@ -511,7 +532,7 @@ class HubState:
                 self._bump(hub, other)
 
     def _bump(self, hub: int, mode: Mode) -> None:
-        self.free_docks[mode][hub] = self.free(hub, mode)
+        self.free_docks[mode][hub] = 0 if (hub, mode) in self._no_drop else self.free(hub, mode)
         self.version[mode][hub] += 1
         self.changes[mode] += 1
 
@@ -577,27 +598,75 @@ class HubState:
         slot.docked.append(vehicle)
         self._refresh(hub, mode)
 
+    @contextlib.contextmanager
+    def expecting(self, no_pick, no_drop):
+        """For the queries inside: no pickup planned at the (hub, mode) pairs of ``no_pick``,
+        no drop-off at those of ``no_drop`` (what is expected at arrival, not what is there
+        now); the arrays routers read say so, and say what is there again after."""
+        touched = (set(no_pick) - self._no_pick) | (set(no_drop) - self._no_drop)
+        self._no_pick |= set(no_pick)
+        self._no_drop |= set(no_drop)
+        for slot in sorted(touched, key=lambda s: (s[0], s[1].value)):
+            self._refresh(*slot)
+        try:
+            yield
+        finally:
+            self._no_pick -= set(no_pick)
+            self._no_drop -= set(no_drop)
+            for slot in sorted(touched, key=lambda s: (s[0], s[1].value)):
+                self._refresh(*slot)
+
+    def charging(self, hub: int, mode: Mode) -> tuple[int, int]:
+        """(vehicles charging, vehicles waiting for a charger) at a hub mode now."""
+        slot = self._slots.get((hub, mode))
+        if slot is None or slot.power_w <= 0:
+            return 0, 0
+        low = sum(self.soc[v] < 1.0 for v in slot.docked)
+        on = low if slot.chargers is None else min(low, slot.chargers)
+        return on, low - on
+
     def charge(self, seconds: float) -> None:
-        """Recharge every docked vehicle for ``seconds`` at its hub's power, up to full."""
+        """Recharge docked vehicles for ``seconds`` at their hub's power, up to full: every
+        one, or where the hub mode has ``chargers``, the first that many not yet full in the
+        order they arrived (the rest wait)."""
         for (hub, mode), slot in self._slots.items():
             if not slot.docked or slot.power_w <= 0:
                 continue
             gain = slot.power_w * seconds / 3600.0 / self.params[mode].battery_wh
+            free = math.inf if slot.chargers is None else slot.chargers
             changed = False
             for v in slot.docked:
+                if free <= 0:
+                    break
                 if self.soc[v] < 1.0:
                     self.soc[v] = min(1.0, self.soc[v] + gain)
                     changed = True
+                    free -= 1
             if changed:
                 self._refresh(hub, mode)
+
+    def swap(self, hub: int, mode: Mode, below: float) -> int:
+        """Full batteries for the free docked vehicles charged below ``below`` (a van's
+        swap); how many were swapped."""
+        slot = self._slot(hub, mode)
+        n = 0
+        for v in slot.docked:
+            if v not in slot.held and self.soc[v] < below:
+                self.soc[v] = 1.0
+                n += 1
+        if n:
+            self._refresh(hub, mode)
+        return n
 
 
 class HubCounters:
     """What happened at each hub and mode during a run: pickups, drop-offs, stock-outs,
     replans for a charge too low (``low_soc``), riders turned away by a full hub and by a hub
-    closed while SUMO cannot let its rentals out (``closed``)."""
+    closed while SUMO cannot let its rentals out (``closed``), vehicles vans loaded and
+    unloaded."""
 
-    EVENTS = ("pickups", "dropoffs", "stockouts", "low_soc", "full_docks", "closed")
+    EVENTS = ("pickups", "dropoffs", "stockouts", "low_soc", "full_docks", "closed",
+              "van_loads", "van_unloads")
 
     def __init__(self, slots):
         self._counts = {slot: dict.fromkeys(self.EVENTS, 0) for slot in slots}

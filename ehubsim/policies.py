@@ -23,6 +23,7 @@ from dataclasses import dataclass, field
 
 from .errors import ScenarioError
 from .modes import VEHICLE_MODES, Mode
+from .rebalancing import Rebalancing, parse_rebalancing
 
 HOLD, NO_HOLD = "hold", "none"
 
@@ -88,13 +89,22 @@ FIELDS: tuple[Field, ...] = (
           "moving time of its last this many rides in the run (1 until 10 have ended; never "
           "below 1), learned from the loop's own vehicles; 0: rides at the speeds alone",
           positive=False, integer=True),
+    Field("expected_flow_s", "s",
+          "with router.availability expected, each hub mode's net flow of vehicles is learned "
+          "from the run's own pickups and returns, decayed with this time constant, and "
+          "extrapolated to a traveller's arrival; 0: planned pickups and returns alone",
+          positive=False),
+    Field("rebalancing", "mapping, or none",
+          "vans that move e-bikes and e-scooters between hubs in SUMO's traffic "
+          "(ehubsim.rebalancing.Rebalancing: vans, capacity, interval_s, strategy, depot, ...)"),
     Field("max_replans_per_step", "replans",
           "a traveller replanned more often than this in one step (the router and the hub "
           "disagree) fails instead", minimum=1, integer=True),
 )
 NAMES = tuple(f.name for f in FIELDS)
 #: the policies a study may vary as factors of their own (numbers)
-NUMERIC = tuple(f.name for f in FIELDS if f.name not in ("reservation", "gbfs_start"))
+NUMERIC = tuple(f.name for f in FIELDS
+                if f.name not in ("reservation", "gbfs_start", "rebalancing"))
 
 
 @dataclass(frozen=True)
@@ -118,6 +128,8 @@ class Policies:
     exit_wait_s: float = 120.0
     dismount_s: float = 120.0
     pace_rides: int = 50
+    expected_flow_s: float = 900.0
+    rebalancing: Rebalancing | None = None
     max_replans_per_step: int = 4
 
     def holds(self, mode: Mode) -> bool:
@@ -144,6 +156,8 @@ def check_value(name: str, value, path=None, where: str | None = None):
         return _start(value, path, where)
     if name == "gbfs_interval_s" and value is None:
         return None
+    if name == "rebalancing":
+        return parse_rebalancing(value, path, where)
     if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
         raise _err("must be a finite number" + (f" of {spec.unit}" if spec.unit else ""), path,
                    where, value)

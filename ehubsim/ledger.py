@@ -44,6 +44,10 @@ TRIP_COLUMNS = [
 ]
 SERIES_COLUMNS = ["time_s", "hub", "mode", "stock", "held", "dock_holds", "docks", "mean_soc",
                   "pickups", "dropoffs", "stockouts", "full_docks"]
+#: the series' columns where a hub mode has chargers (vehicles charging, waiting for one)
+CHARGER_COLUMNS = ["charging", "charge_waiting"]
+#: the operator's logs, written as their rows come (header first)
+LOGS = ("rebalancing.csv", "stockouts.csv")
 
 
 @dataclass
@@ -218,11 +222,12 @@ class Ledger:
     it got) and raised once; that file is written no more, the others go on, and the records
     stay in :attr:`final` either way."""
 
-    FILES = ("trips.csv", "hub_series.csv", "summary.json", "hubs.csv")
+    FILES = ("trips.csv", "hub_series.csv", "summary.json", "hubs.csv", *LOGS)
     _SUMMARY_RESERVE = 1 << 16
 
-    def __init__(self, folder: Path):
+    def __init__(self, folder: Path, *, chargers: bool = False):
         self.folder = Path(folder)
+        self._logs: dict[str, tuple] = {}  # name -> (file, writer)
         self.folder.mkdir(parents=True, exist_ok=True)
         for name in self.FILES:
             (self.folder / name).unlink(missing_ok=True)
@@ -235,14 +240,15 @@ class Ledger:
         self._trips = csv.DictWriter(self._trips_fh, TRIP_COLUMNS)
         self._series_fh = (self.folder / "hub_series.csv").open("w", newline="")
         self._series = csv.writer(self._series_fh)
-        self.rows_written = {"trips.csv": 0, "hub_series.csv": 0}
+        self.rows_written = {"trips.csv": 0, "hub_series.csv": 0, **dict.fromkeys(LOGS, 0)}
         self.final: dict[str, FinalRecord] = {}
         self.failure: OutputError | None = None  # the first failed write
         self._failed: set[str] = set()
         self.closed = False
         self._write("trips.csv", self._trips_fh, self._trips.writeheader, 0)
         self._write("hub_series.csv", self._series_fh,
-                    lambda: self._series.writerow(SERIES_COLUMNS), 0)
+                    lambda: self._series.writerow(SERIES_COLUMNS
+                                                  + (CHARGER_COLUMNS if chargers else [])), 0)
 
     def _write(self, name: str, fh, write, rows: int) -> None:
         if name in self._failed:
@@ -277,6 +283,16 @@ class Ledger:
         row = final.row()
         self._write("trips.csv", self._trips_fh, lambda: self._trips.writerow(row), 1)
 
+    def log(self, name: str, columns: list[str], row: dict) -> None:
+        """One row of an operator's log (``LOGS``), its file opened with the first."""
+        if name not in self._logs:
+            fh = (self.folder / name).open("w", newline="")
+            w = csv.DictWriter(fh, columns)
+            self._logs[name] = (fh, w)
+            self._write(name, fh, w.writeheader, 0)
+        fh, w = self._logs[name]
+        self._write(name, fh, lambda: w.writerow(row), 1)
+
     def hub_rows(self, rows) -> None:
         self._write("hub_series.csv", self._series_fh, lambda: self._series.writerows(rows),
                     len(rows))
@@ -291,7 +307,7 @@ class Ledger:
             summary = summary.replace(output_error=str(self.failure))
             if summary.outcome == "completed":  # the run ended, its ledger did not
                 summary = summary.replace(outcome="error", reason=str(self.failure))
-        for fh in (self._trips_fh, self._series_fh):
+        for fh in (self._trips_fh, self._series_fh, *(f for f, _ in self._logs.values())):
             with contextlib.suppress(OSError):  # already reported as the failure
                 fh.close()
         text = json.dumps(summary.to_json(), indent=2) + "\n"

@@ -33,7 +33,7 @@ from .errors import (
     ScenarioError,
     SimulationError,
 )
-from .hubs import load_layout
+from .hubs import has_chargers, load_layout
 from .ledger import FinalRecord, Ledger
 from .loop import EhubPlugin
 from .modes import STRIPING_DAWDLING, Mode, planning_params
@@ -115,10 +115,26 @@ def prepare(scenario: Scenario, *, gui: bool = False) -> Prepared:
                             "projection", file=scenario.path, field="policies.gbfs_interval_s",
                             value=scenario.policies.gbfs_interval_s)
     hubs = load_layout(scenario.hubs, net)
+    _check_rebalancing(scenario, hubs)
     demand = travellers(scenario, net)
     notes = {"not_spawned": demand.not_spawned, "invalid_od": demand.invalid_od,
              "warnings": warnings}
     return Prepared(net, hubs, demand.travellers, notes)
+
+
+def _check_rebalancing(scenario: Scenario, hubs) -> None:
+    """The vans' depot is a hub of the layout, and some hub offers what they carry."""
+    reb = scenario.policies.rebalancing
+    if reb is None:
+        return
+    ids = [h.id for h in hubs]
+    if reb.depot is not None and reb.depot not in ids:
+        raise ScenarioError(f"not a hub of the layout {scenario.hubs.name}", file=scenario.path,
+                            field="policies.rebalancing.depot", value=reb.depot)
+    if not any(m in h.modes for h in hubs for m in reb.modes):
+        raise ScenarioError("no hub of the layout offers what the vans carry",
+                            file=scenario.path, field="policies.rebalancing.modes",
+                            value=[m.value for m in reb.modes])
 
 
 def _passing_warning(net: Network, options: dict[str, str]) -> str:
@@ -186,10 +202,10 @@ def _output_plan(scenario: Scenario):
     return plan
 
 
-def _open_ledger(scenario: Scenario) -> Ledger:
+def _open_ledger(scenario: Scenario, hubs) -> Ledger:
     out = scenario.output
     try:
-        return Ledger(out)
+        return Ledger(out, chargers=has_chargers(hubs))
     except OSError as exc:
         raise ScenarioError(f"cannot write the output folder: {exc.strerror or exc}",
                             file=scenario.path, field="output", value=str(out)) from None
@@ -248,7 +264,7 @@ def run(scenario: Scenario, *, gui: bool | None = None, progress: bool = False,
 
 def _run_locked(scenario: Scenario, prepared: Prepared, gui: bool, progress: bool, conn,
                 on_step) -> RunResult:
-    ledger = _open_ledger(scenario)
+    ledger = _open_ledger(scenario, prepared.hubs)
     conn = conn or bridge.connection(gui)
     cmd = bridge.sumo_command(scenario.sumo_config, end_s=scenario.end_s, seed=scenario.seed,
                               args=scenario.sumo_args, gui=gui)

@@ -26,11 +26,14 @@ Paths are relative to the scenario file. Every field (defaults in brackets)::
                                 #   over modes: (start_s, junction_s, edge_s, speed_factor)
       speed_interval_s: 60      # [60] how often live edge speeds are read from SUMO (each
                                 #   reading reaches the router policies.speed_lag_s later)
+      availability: now         # [now] or expected: a hub counts for a pickup (a drop-off)
+                                #   if a vehicle (a dock) is expected there at arrival
     policies:                   # every tuned behaviour of the loop: ehubsim.policies.FIELDS
       reservation: {ebike: none, escooter: none, ecar: hold}   # [none] hold | none, per mode
       charge_interval_s: 60     # [60] how often docked vehicles recharge
       gbfs_interval_s: 60       # [none] write a GBFS 3.0 feed of the hubs under output/gbfs/
       dismount_s: 120           # [120] ... and speed_lag_s, hub_departure_gap_s, ...
+      rebalancing: {vans: 2, capacity: 12, interval_s: 600, strategy: optimal}  # [none]
     modes: {}                   # [defaults] per-mode parameter overrides (see ehubsim.modes)
     seed: 42                    # [0] drives every random draw of the run
     output: ../out/run          # [out/<scenario name>] folder for the ledger
@@ -60,7 +63,9 @@ _TOP = {"sumo", "hubs", "demand", "profiles", "router", "policies", "modes", "se
         "strict"}
 _SUMO = {"config", "end_s", "gui", "args"}
 _DEMAND = {"od", "rates", "trips"}
-_ROUTER = {"algorithm", "solver", "prune", "speed_interval_s", "calibration"}
+_ROUTER = {"algorithm", "solver", "prune", "speed_interval_s", "calibration", "availability"}
+#: what a plan counts on at a hub: the stock now, or the stock expected at arrival
+AVAILABILITY = ("now", "expected")
 MAX_PER_HOUR = 1_000_000  #: a rate above this is a typo (a city's whole hour of trips)
 
 
@@ -107,6 +112,7 @@ class Scenario:
     output: Path
     strict: bool = False  #: O-D pairs or trip rows that cannot be walked are an error
     calibration: Path | None = None  #: the calibration file laid over ``modes`` (if any)
+    availability: str = "now"  #: now | expected (:mod:`ehubsim.loop.outlook`)
 
 
     def inputs(self) -> list[Path]:
@@ -266,6 +272,10 @@ def load_scenario(path: str | Path) -> Scenario:
                        positive=True)
 
     policies = parse_policies(doc.get("policies"), path, end_s=end_s)
+    availability = router.get("availability", "now")
+    if availability not in AVAILABILITY:
+        raise _err(f"must be one of {list(AVAILABILITY)}", path, "router.availability",
+                   availability)
 
     calibration = None
     overrides = doc.get("modes") or {}
@@ -297,7 +307,7 @@ def load_scenario(path: str | Path) -> Scenario:
         _check_trips(trips, path)
     return Scenario(path, cfg, net_file, end_s, gui, tuple(args), hubs, od, tuple(rates), trips,
                     tuple(profiles), algorithm, solver, prune, speed_iv, policies, params, seed,
-                    output, strict, calibration)
+                    output, strict, calibration, availability)
 
 
 def _read_sumocfg(cfg: Path, path: Path) -> tuple[Path, float | None]:

@@ -73,6 +73,7 @@ class HubCounts:
     """What the hubs and the un-jamming policies counted over the run."""
 
     stockouts: int = 0
+    stockouts_expected_by_plan: int = 0  #: of them: the plan expected fewer than 1 vehicle
     walked_after_stockouts: int = 0
     rerouted_on_the_way: int = 0
     rerouted_from_lane_ends: int = 0
@@ -153,6 +154,20 @@ class TripTotals:
         default_factory=lambda: {m.value: 0 for m in VEHICLE_MODES})
 
 
+@dataclass(frozen=True)
+class VanTotals:
+    """What the operator's vans did (``policies.rebalancing``)."""
+
+    vans: int = 0
+    strategy: str = ""
+    van_km: float = 0.0
+    drives: int = 0
+    vehicles_moved: dict[str, int] = field(default_factory=dict)
+    batteries_swapped: int = 0
+    vehicles_in_vans_at_end: dict[str, int] = field(default_factory=dict)
+    hubs_vans_cannot_reach: list[str] = field(default_factory=list)
+
+
 #: the groups a summary is made of, in the order summary.json lists their fields
 _GROUPS = {"trips": TripTotals, "hubs": HubCounts, "timing": Timing}
 
@@ -174,6 +189,7 @@ class RunSummary:
     not_spawned: LeftOut = LeftOut()
     invalid_od: InvalidOD = InvalidOD()
     warnings: list[str] = field(default_factory=list)
+    rebalancing: VanTotals | None = None  #: with vans only
     output_error: str | None = None
 
     def __getattr__(self, name: str):
@@ -194,9 +210,9 @@ class RunSummary:
             value = getattr(self, f.name)
             if f.name in _GROUPS:
                 out.update(dataclasses.asdict(value))
-            elif f.name != "output_error" or value is not None:
-                out[f.name] = dataclasses.asdict(value) if isinstance(value, (LeftOut, InvalidOD)) \
-                    else value
+            elif f.name not in ("output_error", "rebalancing") or value is not None:
+                out[f.name] = dataclasses.asdict(value) if isinstance(
+                    value, (LeftOut, InvalidOD, VanTotals)) else value
         return out
 
     @classmethod
@@ -228,6 +244,8 @@ class RunSummary:
                    not_spawned=LeftOut(**data.get("not_spawned", {})),
                    invalid_od=InvalidOD(**data.get("invalid_od", {})),
                    warnings=list(data.get("warnings", [])),
+                   rebalancing=VanTotals(**data["rebalancing"]) if data.get("rebalancing")
+                   else None,
                    output_error=data.get("output_error"))
 
 

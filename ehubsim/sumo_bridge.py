@@ -319,6 +319,38 @@ class SumoBridge:
         self.conn.vehicle.add(vid, route, typeID=self.vtype[mode], depart="triggered",
                               departPos=f"{depart_pos:.3f}", arrivalPos=f"{arrival_pos:.3f}")
 
+    # ------------------------------------------------------------------- vans
+    @property
+    def van_type(self) -> str:
+        """The operator's vans: SUMO's default car as a delivery van (vClass delivery, 6.5 m),
+        defined when first asked for."""
+        vtype = f"{self.prefix}_van"
+        if not getattr(self, "_van_defined", False):
+            vt = self.conn.vehicletype
+            vt.copy("DEFAULT_VEHTYPE", vtype)
+            vt.setVehicleClass(vtype, "delivery")
+            vt.setLength(vtype, 6.5)
+            vt.setColor(vtype, (255, 140, 0, 255))
+            self._van_defined = True
+        return vtype
+
+    def van_route(self, from_edge: str, to_edge: str) -> tuple[list[str], float] | None:
+        """(edges, travel time s) of SUMO's fastest route for a van between two edges now
+        (``simulation.findRoute``: the current edge travel times); None if none exists."""
+        try:
+            stage = self.conn.simulation.findRoute(from_edge, to_edge, vType=self.van_type)
+        except self._error:
+            return None
+        edges = list(stage.edges)
+        return (edges, float(stage.travelTime)) if edges else None
+
+    def add_van(self, vid: str, edges, depart_pos: float, arrival_pos: float) -> None:
+        """A van leaves now along ``edges`` (it is inserted as soon as its lane has room)."""
+        route = f"{vid}_route"
+        self.conn.route.add(route, list(edges))
+        self.conn.vehicle.add(vid, route, typeID=self.van_type, depart="now",
+                              departPos=f"{depart_pos:.3f}", arrivalPos=f"{arrival_pos:.3f}")
+
     def vehicles(self) -> set[str]:
         """The vehicles on the network now (inserted, not yet arrived)."""
         return set(self.conn.vehicle.getIDList())

@@ -18,6 +18,7 @@ from ..summary import (
     RouterTiming,
     RunSummary,
     Timing,
+    VanTotals,
     summarise,
 )
 from .state import LoopState
@@ -82,12 +83,15 @@ class Bookkeeping(LoopState):
         for hub, mode in self.state.slots():
             h = self.state.hubs[hub]
             soc = self.state.mean_soc(hub, mode)
-            rows.append([now, h.id, mode.value, self.state.stock(hub, mode),
-                         self.state.held(hub, mode), self.state.dock_holds(hub, mode),
-                         self.state.capacity(hub, mode),
-                         "" if math.isnan(soc) else round(soc, 4),
-                         c.get(hub, mode, "pickups"), c.get(hub, mode, "dropoffs"),
-                         c.get(hub, mode, "stockouts"), c.get(hub, mode, "full_docks")])
+            row = [now, h.id, mode.value, self.state.stock(hub, mode),
+                   self.state.held(hub, mode), self.state.dock_holds(hub, mode),
+                   self.state.capacity(hub, mode),
+                   "" if math.isnan(soc) else round(soc, 4),
+                   c.get(hub, mode, "pickups"), c.get(hub, mode, "dropoffs"),
+                   c.get(hub, mode, "stockouts"), c.get(hub, mode, "full_docks")]
+            if self._chargers:
+                row += self.state.charging(hub, mode)
+            rows.append(row)
         self.ledger.hub_rows(rows)
         if not label:
             return
@@ -136,6 +140,7 @@ class Bookkeeping(LoopState):
                 lost.setdefault(mode.value, {})[why] = n
         counters = HubCounts(
             stockouts=c.total("stockouts"),
+            stockouts_expected_by_plan=self.expected_stockouts,
             walked_after_stockouts=self.gave_up,
             rerouted_on_the_way=self.rerouted,
             rerouted_from_lane_ends=self.lane_ends,
@@ -166,16 +171,19 @@ class Bookkeeping(LoopState):
             mode_params={m.value: dataclasses.asdict(p) for m, p in self.net.params.items()},
             spawned=self.spawned, not_spawned=LeftOut(sum(skipped.values()), skipped),
             invalid_od=InvalidOD(**notes.get("invalid_od", {})),
-            warnings=list(notes.get("warnings", [])))
+            warnings=list(notes.get("warnings", [])),
+            rebalancing=VanTotals(**self.vans.summary()) if self.vans is not None else None)
         return self.ledger.close(summary)
 
     def check_invariants(self) -> None:
-        """Stock ledger per hub and mode: initial - pickups + returns = stock, within docks."""
+        """Stock ledger per hub and mode: initial - pickups + returns - loaded into vans +
+        unloaded from them = stock, within docks; per mode, every vehicle docked, ridden,
+        aboard a van or lost."""
         c = self.counts
         for slot in self.state.slots():
             stock = self.state.stock(*slot)
             if self.initial_stock[slot] - c.get(*slot, "pickups") + c.get(*slot, "dropoffs") \
-                    != stock:
+                    - c.get(*slot, "van_loads") + c.get(*slot, "van_unloads") != stock:
                 raise AssertionError(f"stock ledger broken at {slot}")
             if not 0 <= stock <= self.state.capacity(*slot):
                 raise AssertionError(f"stock outside [0, docks] at {slot}")
@@ -186,3 +194,13 @@ class Bookkeeping(LoopState):
         for vid, soc in self.state.soc.items():
             if not 0.0 <= soc <= 1.0:
                 raise AssertionError(f"charge of {vid} outside [0, 1]: {soc}")
+        vans = self.vans.carried() if self.vans is not None else {}
+        for mode in VEHICLE_MODES:
+            fleet = sum(n for (h, m), n in self.initial_stock.items() if m is mode)
+            docked = sum(self.state.stock(h, m) for h, m in self.state.slots() if m is mode)
+            riding = sum(1 for tr in self.rentals.values() if tr.ride.mode is mode)
+            lost = sum(n for (m, _), n in self.lost.items() if m is mode)
+            if docked + riding + vans.get(mode, 0) + lost != fleet:
+                raise AssertionError(f"{mode.value}: {docked} docked + {riding} ridden + "
+                                     f"{vans.get(mode, 0)} in vans + {lost} lost != fleet "
+                                     f"{fleet}")

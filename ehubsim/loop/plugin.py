@@ -25,7 +25,7 @@ import numpy as np
 import traci.step
 
 from ..demand import TravellerSpec, travellers
-from ..hubs import HubCounters, HubState, load_layout
+from ..hubs import HubCounters, HubState, has_chargers, load_layout
 from ..journey import Leg, Place
 from ..ledger import Ledger, RealisedLeg, TripRecord
 from ..modes import VEHICLE_MODES, Mode, planning_params
@@ -35,6 +35,7 @@ from ..scenario import Scenario, load_scenario
 from ..sumo_bridge import SumoBridge
 from .books import Bookkeeping
 from .exits import HubExits
+from .outlook import Outlook, Planned
 from .pace import Pace
 from .rides import Rides
 from .traveller import (
@@ -47,8 +48,10 @@ from .traveller import (
     Traveller,
 )
 from .unjam import Unjamming
+from .vans import Vans
 
 log = logging.getLogger(__name__)
+_EXPECT_ROUNDS = 3  #: re-solves of a plan whose hubs are expected short at its arrival
 
 
 class EhubPlugin(Bookkeeping, HubExits, Rides, Unjamming, traci.step.StepListener):
@@ -97,8 +100,10 @@ class EhubPlugin(Bookkeeping, HubExits, Rides, Unjamming, traci.step.StepListene
         self.pending = list(demand)
         self.pending.reverse()  # pop() takes the earliest
         self.bridge = SumoBridge(conn, self.net.params)
-        self.ledger = ledger if ledger is not None else Ledger(scenario.output)
+        self.ledger = ledger if ledger is not None else \
+            Ledger(scenario.output, chargers=has_chargers(hubs))
         self.ledger.hubs(self._hub_places())
+        self._chargers = has_chargers(hubs)  #: the hub series says who charges and waits
         self.gbfs = None
         if (every := scenario.policies.gbfs_interval_s):
             from ..gbfs import FeedWriter
@@ -119,6 +124,11 @@ class EhubPlugin(Bookkeeping, HubExits, Rides, Unjamming, traci.step.StepListene
         self._next_speed = now
         self._speeds_due: tuple[float, np.ndarray, dict] | None = None
         self.pace = Pace(self.policy.pace_rides)  #: each vehicle mode's, from its own rides
+        #: the stock each hub mode is expected to hold later (plans, vans, learned flow)
+        self.outlook = Outlook(self.policy.expected_flow_s)
+        self.expected_stockouts = 0  #: stock-outs the plan expected (fewer than 1 vehicle)
+        reb = self.policy.rebalancing
+        self.vans = Vans(reb, self) if reb is not None else None
         self._next_charge = now + scenario.policies.charge_interval_s
         self._next_series = now
         self._next_presence = now
@@ -150,6 +160,8 @@ class EhubPlugin(Bookkeeping, HubExits, Rides, Unjamming, traci.step.StepListene
             ev = self.bridge.events()
             self._vehicles(ev)
             self._persons(ev, now)
+            if self.vans is not None:
+                self.vans.step(now, ev.arrived_vehicles)
             if self._speeds_due is not None and now >= self._speeds_due[0]:
                 self.net.update_speeds(self._speeds_due[1], self._speeds_due[2])
                 self._speeds_due = None
@@ -272,23 +284,89 @@ class EhubPlugin(Bookkeeping, HubExits, Rides, Unjamming, traci.step.StepListene
         return f"ehub_{traveller_id}"
 
     def _route(self, record: TripRecord, origin: Place, dest: Place, prefs):
+        """The router's journey; with ``availability: expected``, re-solved without the hub
+        modes that the plan reaches when no vehicle (no dock) is expected there any more, until
+        none is left (lazily, as a MILP adds violated cuts; at most ``_EXPECT_ROUNDS``)."""
         journey = self.router.route(origin, dest, prefs)
         self.router_ms.append(journey.solve_ms)
+        if self.sc.availability != "expected" or not journey.ok:
+            return journey
+        pid = self._pid(record.traveller)
+        no_pick: set = set()
+        no_drop: set = set()
+        for _ in range(_EXPECT_ROUNDS):
+            short_pick, short_drop = self._short(journey.legs, pid)
+            if not (short_pick - no_pick or short_drop - no_drop):
+                break
+            no_pick |= short_pick
+            no_drop |= short_drop
+            with self.state.expecting(no_pick, no_drop):
+                again = self.router.route(origin, dest, prefs)
+            self.router_ms.append(again.solve_ms)
+            if not again.ok:
+                break
+            journey = again
         return journey
+
+    def _schedule(self, legs, start: float) -> list[tuple[float, float]]:
+        """(arrival at the leg's first hub, at its last) of each leg planned from ``start``:
+        the plan's own times (``found``: docking the last vehicle, unlocking the next and its
+        start between legs)."""
+        out, t, before = [], start, None
+        for leg in legs:
+            if before is not None:
+                t += self.net.params[before].dropoff_s
+            begin = t
+            if leg.mode.is_vehicle:
+                p = self.net.params[leg.mode]
+                t += p.pickup_s + (p.start_s or 0.0)
+            t += leg.time_s
+            out.append((begin, t))
+            before = leg.mode
+        return out
+
+    def _short(self, legs, pid: str) -> tuple[set, set]:
+        """The hub modes a plan picks up at (drops off at) where fewer than one vehicle (one
+        dock) is expected at its arrival; a held vehicle or dock is certain."""
+        no_pick, no_drop = set(), set()
+        now = self.now
+        for leg, (t_a, t_b) in zip(legs, self._schedule(legs, now), strict=True):
+            if not leg.mode.is_vehicle or self.policy.holds(leg.mode):
+                continue
+            a, b = (self.hub_index[h] for h in leg.hubs)
+            if self.outlook.vehicles((a, leg.mode), t_a, now,
+                                     self.state.available(a, leg.mode), pid) < 1:
+                no_pick.add((a, leg.mode))
+            if self.outlook.docks((b, leg.mode), t_b, now,
+                                  self.state.free(b, leg.mode), pid) < 1:
+                no_drop.add((b, leg.mode))
+        return no_pick, no_drop
 
     def _adopt(self, tr: Traveller, legs) -> None:
         """Make ``legs`` the traveller's plan, holding vehicles and docks where the policy says."""
         self._release(tr)
         pace = self.net.speeds.pace
         tr.plan = [PlannedLeg(leg, pace=pace.get(leg.mode, 1.0)) for leg in legs]
-        for p in tr.plan:
-            if p.leg.mode.is_vehicle and self.policy.holds(p.leg.mode):
-                a, b = (self.hub_index[h] for h in p.leg.hubs)
-                p.vehicle = self.state.hold_vehicle(a, p.leg.mode)
-                p.dock = self.state.hold_dock(b, p.leg.mode)
+        pid, now = self._pid(tr.spec.id), self.now
+        planned = []
+        for p, (t_a, t_b) in zip(tr.plan, self._schedule(legs, now), strict=True):
+            if not p.leg.mode.is_vehicle:
+                continue
+            a, b = (self.hub_index[h] for h in p.leg.hubs)
+            mode = p.leg.mode
+            p.expected = self.outlook.vehicles((a, mode), t_a, now,
+                                               self.state.available(a, mode), pid)
+            p.arrival_s = t_a
+            if self.policy.holds(mode):
+                p.vehicle = self.state.hold_vehicle(a, mode)
+                p.dock = self.state.hold_dock(b, mode)
+            planned += [Planned((a, mode), t_a, -1, p.vehicle is not None),
+                        Planned((b, mode), t_b, 1, p.dock)]
+        self.outlook.plan(pid, planned)
 
     def _release(self, tr: Traveller) -> None:
-        """Give back every hold of the traveller's plan."""
+        """Give back every hold of the traveller's plan (and what it expected)."""
+        self.outlook.forget(self._pid(tr.spec.id))
         for p in tr.plan:
             if p.vehicle is not None:
                 self.state.release_vehicle(self.hub_index[p.leg.hubs[0]], p.leg.mode,

@@ -21,6 +21,8 @@ from .traveller import (
 )
 
 log = logging.getLogger(__name__)
+STOCKOUT_COLUMNS = ["time_s", "traveller", "hub", "mode", "availability", "planned_arrival_s",
+                    "expected_vehicles", "expected_by_plan"]
 
 
 
@@ -37,6 +39,8 @@ class Rides(LoopState):
             if self.state.available(a, mode) == 0:
                 closed = self.state.closed(a, mode)
                 self.counts.add(a, mode, "closed" if closed else "stockouts")
+                if not closed:
+                    self._stockout(tr, planned, a, mode, now)
                 tr.stockouts += 1
                 patience = self.patience[tr.spec.profile]
                 if patience is not None and tr.stockouts >= patience:  # walks the rest
@@ -53,10 +57,24 @@ class Rides(LoopState):
         if vid is None:  # a held vehicle is there; a free one was just counted
             raise RuntimeError(f"no {mode.value} to take at hub {leg.from_hub}")
         self.counts.add(a, mode, "pickups")
+        self.outlook.done(self._pid(tr.spec.id), (a, mode), -1)
+        self.outlook.event((a, mode), now, -1)
         dock_held = planned.dock
         planned.vehicle, planned.dock = None, False  # the rental carries them on
         self._ride(tr, leg, vid, self.state.soc[vid], a, b, dock_held, now, wait_s)
         tr.ride.planned_s = leg.time_s / planned.pace
+
+    def _stockout(self, tr: Traveller, planned: PlannedLeg, hub: int, mode, now: float) -> None:
+        """A row of ``stockouts.csv``: the stock-out, and what the plan expected to find."""
+        expected = planned.expected
+        foreseen = expected is not None and expected < 1
+        self.expected_stockouts += foreseen
+        self.ledger.log("stockouts.csv", STOCKOUT_COLUMNS, {
+            "time_s": now, "traveller": tr.spec.id, "hub": self.state.hubs[hub].id,
+            "mode": mode.value, "availability": self.sc.availability,
+            "planned_arrival_s": "" if planned.arrival_s is None else round(planned.arrival_s, 2),
+            "expected_vehicles": "" if expected is None else round(expected, 3),
+            "expected_by_plan": int(foreseen)})
 
     def _ride(self, tr, leg: Leg, vid: str, soc: float, a: int, b: int, dock_held: bool,
               now: float, wait_s: float = 0.0) -> None:
@@ -155,6 +173,8 @@ class Rides(LoopState):
         if rental.dock_held or self.state.can_dock(b, mode):
             self.state.dock(b, mode, rental.vehicle, soc, held=rental.dock_held)
             self.counts.add(b, mode, "dropoffs")
+            self.outlook.done(pid, (b, mode), 1)
+            self.outlook.event((b, mode), now, 1)
             dock_s = params.dropoff_s
             if dock_s > 0:
                 self.bridge.append_wait(self._pid(tr.spec.id), f"docking at hub "
@@ -170,6 +190,7 @@ class Rides(LoopState):
             return
         # a full dock: ride on to the nearest hub of the mode with a free dock, then replan
         self.counts.add(b, mode, "full_docks")
+        self.outlook.done(pid, (b, mode), 1)  # it will not return here
         nxt = self.router.nearest_dock(mode, b, soc)
         if nxt is None:
             self._finish(tr, "failed", "no hub with a free dock within range", now)

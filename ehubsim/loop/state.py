@@ -23,8 +23,10 @@ if TYPE_CHECKING:
     from ..routing import Router
     from ..scenario import Scenario
     from ..sumo_bridge import SumoBridge
+    from .outlook import Outlook
     from .pace import Pace
     from .traveller import Traveller
+    from .vans import Vans
 
 
 class LoopState:
@@ -65,6 +67,10 @@ class LoopState:
     _edge_step_s: float
     _speeds_due: tuple[float, np.ndarray, dict] | None
     pace: Pace
+    _chargers: bool
+    outlook: Outlook
+    expected_stockouts: int
+    vans: Vans | None
 
     if TYPE_CHECKING:  # the steps one part calls in another (defined by the parts)
         def _pid(self, traveller_id: str) -> str: ...

@@ -84,6 +84,8 @@ class PlannedLeg:
     vehicle: str | None = None
     dock: bool = False
     pace: float = 1.0  # the mode's pace it was planned at (:mod:`ehubsim.loop.pace`)
+    expected: float | None = None  # vehicles expected at the pickup hub on arrival, as planned
+    arrival_s: float | None = None  # the planned arrival at the pickup hub
 
 
 @dataclass

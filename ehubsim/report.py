@@ -7,7 +7,8 @@ Reads ``trips.csv``, ``hub_series.csv``, ``hubs.csv`` and ``summary.json`` and w
 map, stock-outs and full docks by hub, journeys by mode combination, planned against realised
 travel time (CDFs), realised against planned time per leg and mode (the legs that kept their
 plan, waits at hubs included as :func:`ehubsim.summary.leg_times` pairs them) with its table
-``fidelity.csv`` (per mode and per journey: legs, median and p90 realised / planned); and
+``fidelity.csv`` (per mode and per journey: legs, median and p90 realised / planned), the
+vans' deliveries where the run had them (``rebalancing.csv``); and
 ``map.html``: the hubs on a
 Leaflet map (Leaflet 1.9.4, BSD-2, inlined so the page works offline; OpenStreetMap tiles load
 when online), sized by pickups and coloured by stock-out minutes, with rides between hubs as
@@ -42,6 +43,8 @@ SCHEMA = {
     "hub_series.csv": {"time_s": _NUM, "hub": str, "mode": str, "stock": _INT, "held": _INT,
                        "docks": _INT, "pickups": _INT, "stockouts": _INT, "full_docks": _INT},
     "hubs.csv": {"hub": str, "name": str, "lon": _OPT, "lat": _OPT},
+    "rebalancing.csv": {"time_s": _NUM, "from": str, "to": str, "mode": str, "count": _INT,
+                        "distance_m": _NUM},
 }
 
 
@@ -232,12 +235,47 @@ def write_report(folder: str | Path) -> tuple[list[Path], str]:
         w.writerows(rows)
     files.append(path)
 
+    if (folder / "rebalancing.csv").is_file():
+        save(_van_plot(_rows(folder / "rebalancing.csv"), Figure), "rebalancing.png")
+
     note = ""
     if hubs and all(h["lon"] not in ("", None) for h in hubs):
         files.append(write_map(out / "map.html", hubs, series, pickups, stockout_min, flows))
     else:
         note = "the network has no geo projection: plots only, no map"
     return files, note
+
+
+def _van_plot(moves: list[dict], figure):
+    """The vans' drives: vehicles delivered over time per mode, and what each hub gave and
+    received (the 25 hubs with most moved)."""
+    fig, (ax1, ax2) = subplots(figure, 1, 2, figsize=(11, 3.6), dpi=100)
+    loaded = [m for m in moves if int(m["count"]) > 0]
+    for mode in sorted({m["mode"] for m in loaded}):
+        pts = sorted((float(m["time_s"]) / 60, int(m["count"])) for m in loaded
+                     if m["mode"] == mode)
+        ax1.step([0.0] + [t for t, _ in pts], np.cumsum([0] + [n for _, n in pts]),
+                 where="post", label=mode)
+    km = sum(float(m["distance_m"]) for m in moves) / 1e3
+    ax1.set_title(f"vehicles delivered by vans ({len(moves)} drives, {km:.1f} van-km)",
+                  fontsize=9)
+    ax1.set_xlabel("simulated time (min)")
+    ax1.grid(alpha=0.3)
+    if loaded:
+        ax1.legend(fontsize=8)
+    gave: Counter = Counter()
+    got: Counter = Counter()
+    for m in loaded:
+        gave[m["from"]] += int(m["count"])
+        got[m["to"]] += int(m["count"])
+    busiest = sorted(set(gave) | set(got), key=lambda h: (-(gave[h] + got[h]), h))[:25]
+    x = np.arange(len(busiest))
+    ax2.bar(x - 0.2, [gave[h] for h in busiest], 0.4, label="taken away")
+    ax2.bar(x + 0.2, [got[h] for h in busiest], 0.4, label="brought")
+    ax2.set_xticks(x, busiest, rotation=90, fontsize=7)
+    ax2.set_title("vehicles vans took from and brought to each hub", fontsize=9)
+    ax2.legend(fontsize=8)
+    return fig
 
 
 def _ratio(pairs: list[tuple[float, float]]) -> dict:

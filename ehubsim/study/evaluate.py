@@ -72,6 +72,7 @@ def layout_doc(path: Path, levels: Mapping, net: Network) -> dict:
         doc["hubs"] = entries = kept
     scale = levels.get("fleet_scale")
     soc = levels.get("soc")
+    chargers = levels.get("chargers")
     for entry in entries:
         caps = _fair_caps(entry)
         for m, spec in entry["modes"].items():
@@ -85,6 +86,8 @@ def layout_doc(path: Path, levels: Mapping, net: Network) -> dict:
                 value = soc.get(m) if isinstance(soc, Mapping) else soc
                 if value is not None:
                     spec["soc"] = float(value)
+            if chargers is not None:
+                spec["chargers"] = int(chargers)
     return doc
 
 
@@ -258,7 +261,7 @@ def closed_scenario(scenario_path: Path, levels: Mapping, seed: int, out: Path):
     out.mkdir(parents=True, exist_ok=True)
     changes: dict = {"seed": int(seed), "output": out / "ledger"}
     hub_file = Path(levels.get("layout", sc.hubs))
-    if any(k in levels for k in ("modes", "fleet_scale", "soc")):
+    if any(k in levels for k in ("modes", "fleet_scale", "soc", "chargers")):
         net = network(sc.net_file)
         doc = layout_doc(hub_file, levels, net)
         hub_file = out / "layout.yaml"
@@ -285,6 +288,18 @@ def closed_scenario(scenario_path: Path, levels: Mapping, seed: int, out: Path):
         policy["reservation"] = {m: (r if isinstance(r, str) else
                                      r.get(m.value, sc.policies.reservation[m]))
                                  for m in VEHICLE_MODES}
+    if "vans" in levels or "strategy" in levels:
+        from ..rebalancing import Rebalancing
+
+        reb = sc.policies.rebalancing or Rebalancing()
+        if levels.get("vans") == 0 or levels.get("strategy") == "none":
+            policy["rebalancing"] = None
+        else:
+            policy["rebalancing"] = dataclasses.replace(
+                reb, vans=levels.get("vans", reb.vans),
+                strategy=levels.get("strategy", reb.strategy))
+    if "availability" in levels:
+        changes["availability"] = levels["availability"]
     if policy:
         changes["policies"] = sc.policies.replace(**policy)
     if "demand_scale" in levels:
@@ -337,7 +352,12 @@ def evaluate_closed(base: Mapping, levels: Mapping, seed: int, out: Path
                "planned_time_mean_s": s.planned_travel_time_s.mean,
                "realised_time_mean_s": s.realised_travel_time_s.mean,
                "replans": s.replans, "stockouts": s.stockouts,
-               "full_docks": s.full_dock_events, "pickups": s.pickups}
+               "full_docks": s.full_dock_events, "pickups": s.pickups,
+               "walked_after_stockouts": s.walked_after_stockouts,
+               "stockouts_expected_by_plan": s.stockouts_expected_by_plan,
+               "van_km": s.rebalancing.van_km if s.rebalancing else 0.0,
+               "vehicles_moved": sum(s.rebalancing.vehicles_moved.values())
+               if s.rebalancing else 0}
     ratio = [r.realised_travel_time_s / r.planned_travel_time_s for r in result.records
              if r.completed and r.planned_travel_time_s and r.realised_travel_time_s is not None]
     metrics["realised_over_planned"] = _r(np.median(ratio)) if ratio else None

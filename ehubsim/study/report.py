@@ -24,7 +24,7 @@ from .spec import Study
 
 KEY_METRICS = ("cost_mean", "travel_time_mean_s", "no_journey_share", "miss_rate", "mean_gap",
                "completion_rate", "realised_time_median_s", "stockouts", "stockout_minutes",
-               "full_docks", "replans")
+               "walked_after_stockouts", "full_docks", "replans", "van_km")
 
 
 def ci95(values: Sequence[float]) -> tuple[float, float, float]:

@@ -26,8 +26,10 @@ profile file), ``alpha`` (``{mode: factor}``), ``ban`` (a list of modes), ``max_
 ``{sumocfg: F, at_s: T}``: SUMO's edge speeds at time T of that configuration's background
 traffic), and for closed-loop studies ``reservation`` (``hold`` / ``none`` / per mode),
 ``demand_scale`` (the scenario's rates x), ``calibration`` (a file of ``ehubsim calibrate``,
-or several) and every numeric policy of :mod:`ehubsim.policies`
-(``dismount_s``, ``speed_lag_s``, ...).
+or several), the operator's ``vans`` (0: none; the scenario's other rebalancing settings, or
+the defaults), ``strategy`` (``none`` / ``threshold`` / ``optimal``), ``chargers`` (per hub
+mode), ``availability`` (``now`` / ``expected``) and every numeric policy of
+:mod:`ehubsim.policies` (``dismount_s``, ``speed_lag_s``, ...).
 """
 
 from __future__ import annotations
@@ -54,6 +56,7 @@ KINDS = ("static", "closed-loop")
 STATIC_FACTORS = ("layout", "fleet_scale", "soc", "modes", "profile", "alpha", "ban",
                   "max_transitions", "algorithm", "solver", "prune", "speeds")
 CLOSED_FACTORS = (*STATIC_FACTORS[:-1], "reservation", "demand_scale", "calibration",
+                  "availability", "vans", "strategy", "chargers",
                   *POLICY_FACTORS)
 _TOP = {"kind", "base", "factors", "cells", "seeds", "baseline", "metrics", "plots", "output",
         "name"}
@@ -76,7 +79,8 @@ METRICS = {
                     "realised_time_mean_s", "replans", "stockouts", "full_docks", "pickups",
                     "realised_over_planned", *_FIDELITY, *_USES,
                     *(f"energy_{m.value}_wh" for m in VEHICLE_MODES), *_SHARES,
-                    "stockout_minutes"),
+                    "stockout_minutes", "walked_after_stockouts", "stockouts_expected_by_plan",
+                    "van_km", "vehicles_moved"),
 }
 _NAME_OK = set("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-. +=,")
 
@@ -361,6 +365,18 @@ def _level(name, value, here, path, where, kind):
             raise _err("must be a time in (0, 86400] s", path, f"{where}.at_s", at)
         return {"sumocfg": str(_file(value["sumocfg"], here, path, f"{where}.sumocfg")),
                 "at_s": float(at)}
+    if name == "availability":
+        if value not in ("now", "expected"):
+            raise _err("must be now or expected", path, where, value)
+        return value
+    if name == "strategy":
+        if value not in ("none", "threshold", "optimal"):
+            raise _err("must be none, threshold or optimal", path, where, value)
+        return value
+    if name in ("vans", "chargers"):
+        if isinstance(value, bool) or not isinstance(value, int) or not 0 <= value <= 10_000:
+            raise _err("must be a whole number in [0, 10000]", path, where, value)
+        return value
     if name in POLICY_FACTORS:
         try:
             return check_policy(name, value, path, where)

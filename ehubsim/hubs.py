@@ -402,9 +402,9 @@ class HubState:
         self.version = {m: np.zeros(k, dtype=np.int64) for m in VEHICLE_MODES}
         self.changes = dict.fromkeys(VEHICLE_MODES, 0)  # per mode: the sum of its versions
         self._closed: set[tuple[int, Mode]] = set()  # hub modes taking no new rentals
-        #: hub modes a query is to plan no pickup (no drop-off) at: :meth:`expecting`
-        self._no_pick: set[tuple[int, Mode]] = set()
-        self._no_drop: set[tuple[int, Mode]] = set()
+        #: per mode, the hubs a query is to plan no pickup (no drop-off) at: :meth:`expecting`
+        self.no_pick = {m: np.zeros(k, dtype=bool) for m in VEHICLE_MODES}
+        self.no_drop = {m: np.zeros(k, dtype=bool) for m in VEHICLE_MODES}
         #: (hub, mode) -> (shared docks, the modes sharing them) where the mode shares docks
         self._shared: dict[tuple[int, Mode], tuple[int, tuple[Mode, ...]]] = {}
         for i, hub in enumerate(self.hubs):
@@ -523,8 +523,7 @@ class HubState:
 
     def _refresh(self, hub: int, mode: Mode) -> None:
         slot = self._slots[(hub, mode)]
-        best = None if (hub, mode) in self._closed or (hub, mode) in self._no_pick \
-            else self._best(slot)
+        best = None if (hub, mode) in self._closed else self._best(slot)
         self.best_soc[mode][hub] = self.soc[best] if best else -1.0
         self._bump(hub, mode)
         for other in self._shared.get((hub, mode), (0, ()))[1]:
@@ -532,7 +531,7 @@ class HubState:
                 self._bump(hub, other)
 
     def _bump(self, hub: int, mode: Mode) -> None:
-        self.free_docks[mode][hub] = 0 if (hub, mode) in self._no_drop else self.free(hub, mode)
+        self.free_docks[mode][hub] = self.free(hub, mode)
         self.version[mode][hub] += 1
         self.changes[mode] += 1
 
@@ -598,23 +597,31 @@ class HubState:
         slot.docked.append(vehicle)
         self._refresh(hub, mode)
 
+    def pickable(self, mode: Mode) -> np.ndarray:
+        """Per hub: a vehicle of ``mode`` may be planned to be picked up there (one is free,
+        and the query does not expect it gone)."""
+        return (self.best_soc[mode] >= 0) & ~self.no_pick[mode]
+
+    def droppable(self, mode: Mode) -> np.ndarray:
+        """Per hub: a vehicle of ``mode`` may be planned to dock there."""
+        return (self.free_docks[mode] > 0) & ~self.no_drop[mode]
+
     @contextlib.contextmanager
     def expecting(self, no_pick, no_drop):
         """For the queries inside: no pickup planned at the (hub, mode) pairs of ``no_pick``,
         no drop-off at those of ``no_drop`` (what is expected at arrival, not what is there
-        now); the arrays routers read say so, and say what is there again after."""
-        touched = (set(no_pick) - self._no_pick) | (set(no_drop) - self._no_drop)
-        self._no_pick |= set(no_pick)
-        self._no_drop |= set(no_drop)
-        for slot in sorted(touched, key=lambda s: (s[0], s[1].value)):
-            self._refresh(*slot)
+        now). Routers read :meth:`pickable` and :meth:`droppable`; the stock, its versions and
+        the tables built on them stay as they are."""
+        for hub, mode in no_pick:
+            self.no_pick[mode][hub] = True
+        for hub, mode in no_drop:
+            self.no_drop[mode][hub] = True
         try:
             yield
         finally:
-            self._no_pick -= set(no_pick)
-            self._no_drop -= set(no_drop)
-            for slot in sorted(touched, key=lambda s: (s[0], s[1].value)):
-                self._refresh(*slot)
+            for m in VEHICLE_MODES:
+                self.no_pick[m][:] = False
+                self.no_drop[m][:] = False
 
     def charging(self, hub: int, mode: Mode) -> tuple[int, int]:
         """(vehicles charging, vehicles waiting for a charger) at a hub mode now."""

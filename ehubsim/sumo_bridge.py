@@ -344,6 +344,16 @@ class SumoBridge:
         edges = list(stage.edges)
         return (edges, float(stage.travelTime)) if edges else None
 
+    def edge_allows(self, edge: str, vclass: str) -> bool:
+        """Whether any lane of ``edge`` admits ``vclass`` (a sidewalk is often lane 0)."""
+        lanes = int(self.conn.edge.getLaneNumber(edge))
+        for i in range(lanes):
+            allowed = self.conn.lane.getAllowed(f"{edge}_{i}")
+            disallowed = self.conn.lane.getDisallowed(f"{edge}_{i}")
+            if (not allowed or vclass in allowed) and vclass not in disallowed:
+                return True
+        return False
+
     def add_van(self, vid: str, edges, depart_pos: float, arrival_pos: float) -> None:
         """A van leaves now along ``edges`` (it is inserted as soon as its lane has room)."""
         route = f"{vid}_route"

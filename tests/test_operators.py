@@ -288,3 +288,65 @@ def test_every_ledger_invariant_holds_with_every_operator_policy_on(tmp_path):
         assert sorted(rows) == sorted(t[0] for t in trips)
         assert result.summary.travellers == len(trips)
         assert result.summary.rebalancing is not None and result.summary.rebalancing.drives > 0
+
+
+@pytest.mark.parametrize("algorithm", ["exact", "milp", "milp-reduced", "paper", "paper-reduced"])
+def test_every_router_plans_around_the_hub_modes_a_query_expects_short(algorithm):
+    """Under ``HubState.expecting`` no algorithm picks up where no vehicle is expected, or docks
+    where no dock is; the stock, its versions and the exact router's tables stay untouched,
+    and after it every router plans as before."""
+    from ehubsim.journey import Place
+    from ehubsim.network import Network
+    from ehubsim.preferences import Preferences
+    from ehubsim.routing import make_router
+
+    from .helpers import NET
+
+    net = Network(NET)
+    hubs_doc = [
+        {"id": "A", "edge": "x00", "pos": 60, "modes": {"ebike": {"vehicles": 2, "docks": 4}}},
+        {"id": "A2", "edge": "x01", "pos": 60, "modes": {"ebike": {"vehicles": 2, "docks": 4}}},
+        {"id": "Z", "edge": "x30", "pos": 100, "modes": {"ebike": {"vehicles": 0, "docks": 4}}},
+        {"id": "Z2", "edge": "x31", "pos": 100, "modes": {"ebike": {"vehicles": 0, "docks": 4}}}]
+    from ehubsim.hubs import parse_hubs
+
+    state = HubState(parse_hubs(hubs_doc, net), net.params)
+    router = make_router(net, state, algorithm=algorithm)
+    prefs = Preferences.build(alpha={"walk": 2.0}, ban=["ecar", "escooter"])
+    o, d = Place("x00", 20.0), Place("x30", 150.0)
+
+    def used(journey):
+        return {(leg.hubs[0], leg.hubs[1]) for leg in journey.legs if leg.mode.is_vehicle}
+
+    before = router.route(o, d, prefs)
+    assert before.ok and used(before)
+    (a, b), = used(before)
+    versions = state.version[E].copy()
+    with state.expecting({(state.index[a], E)}, {(state.index[b], E)}):
+        masked = router.route(o, d, prefs)
+    assert masked.ok
+    assert all(x != a and y != b for x, y in used(masked))
+    assert (state.version[E] == versions).all()
+    after = router.route(o, d, prefs)
+    assert used(after) == used(before) and after.cost == pytest.approx(before.cost)
+    router.close()
+
+
+def test_a_van_sumo_removes_on_the_way_loses_its_load_and_nothing_else(tmp_path):
+    """SUMO takes the loaded van off the network mid-drive: at the next planning round its two
+    e-bikes are lost (said so in the summary) and the fleet ledger holds at every step."""
+    sc = scenario(tmp_path, hubs=FULL_AND_EMPTY, trips=[("r1", 900, "x00", "x30", 55, 120)],
+                  policies={"reservation": "none", "rebalancing": VAN})
+    removed = []
+
+    def on_step(plugin, conn):
+        plugin.check_invariants()
+        for v in conn.vehicle.getIDList():
+            if "_van" in v and not removed and conn.vehicle.getDistance(v) > 100:
+                conn.vehicle.remove(v)
+                removed.append(v)
+
+    result = run(sc, on_step=on_step)
+    assert removed
+    assert result.summary.vehicles_lost == {"ebike": {"aboard a van SUMO removed": 2}}
+    assert result.summary.rebalancing.vehicles_moved["ebike"] == 0

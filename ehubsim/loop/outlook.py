@@ -2,13 +2,15 @@
 returns travellers and vans have planned before then, and the hub's recent net flow.
 
     expected vehicles(t) = available now - planned pickups before t (not held) + planned returns
-                           before t + flow x (t - now)
+                           before t + min(flow, 0) x (t - now)
     expected free docks(t) = free now - planned returns before t (dock not held) + planned pickups
-                             before t - flow x (t - now)
+                             before t - max(flow, 0) x (t - now)
 
 The flow is learned online from the run's own pickups (-1) and returns (+1): an exponentially
 decayed sum with time constant ``decay_s`` (``policies.expected_flow_s``), divided by it, in
-vehicles per second. Plain Python: the plugin tells it what was planned and what happened.
+vehicles per second. Only its drain is extrapolated (a hub that empties is expected to go on
+emptying, one that fills is not counted on to fill: the returns that fill it are mostly planned
+ones, counted already). Plain Python: the plugin tells it what was planned and what happened.
 """
 
 from __future__ import annotations
@@ -106,9 +108,9 @@ class Outlook:
     def vehicles(self, slot: Slot, t: float, now: float, available: int,
                  exclude: str | None = None) -> float:
         pick_free, _, ret, _ = self.planned_before(slot, t, exclude)
-        return available - pick_free + ret + self.flow(slot, now) * max(0.0, t - now)
+        return available - pick_free + ret + min(self.flow(slot, now), 0.0) * max(0.0, t - now)
 
     def docks(self, slot: Slot, t: float, now: float, free: int,
               exclude: str | None = None) -> float:
         _, pick, _, ret_free = self.planned_before(slot, t, exclude)
-        return free - ret_free + pick - self.flow(slot, now) * max(0.0, t - now)
+        return free - ret_free + pick - max(self.flow(slot, now), 0.0) * max(0.0, t - now)

@@ -161,7 +161,7 @@ class EhubPlugin(Bookkeeping, HubExits, Rides, Unjamming, traci.step.StepListene
             self._vehicles(ev)
             self._persons(ev, now)
             if self.vans is not None:
-                self.vans.step(now, ev.arrived_vehicles)
+                self.vans.step(now, ev)
             if self._speeds_due is not None and now >= self._speeds_due[0]:
                 self.net.update_speeds(self._speeds_due[1], self._speeds_due[2])
                 self._speeds_due = None

@@ -2,11 +2,13 @@
 on the stock expected at the interval's end, split into van loads, and driven.
 
 A van's job: drive (empty) to the giving hub, load for ``handling_s`` a vehicle, drive to the
-receiving hub, unload. Each drive is a SUMO vehicle of the delivery type on SUMO's route
-between the hubs' edges, in the traffic; the hubs' stock changes only when the van is there and
-its handling is done (vehicles leave the docks as the loading ends, and dock as the unloading
-ends). What does not fit at the receiving hub goes on to the nearest hub of its mode with a free
-dock. Every drive is a row of ``rebalancing.csv``.
+receiving hub, unload. The moves are planned on the driving times of the car graph at the live
+speeds; each drive is a SUMO vehicle of the delivery type on the route SUMO finds for it
+between the hubs' stops (the hub's street, or the nearest a van may stop in), in the traffic.
+The hubs' stock changes only when the van is there and its handling is done (vehicles leave
+the docks as the loading ends, and dock as the unloading ends). What does not fit at the
+receiving hub goes on to the nearest hub of its mode with a free dock. Every drive is a row of
+``rebalancing.csv``.
 """
 
 from __future__ import annotations
@@ -15,8 +17,11 @@ import math
 from collections import Counter
 from dataclasses import dataclass, field
 
+import numpy as np
+
 from ..modes import Mode
 from ..rebalancing import Move, Rebalancing, imbalance, plan_moves
+from ..routing.shortest import shortest_rows
 from .outlook import Planned
 
 COLUMNS = ["time_s", "van", "from", "to", "mode", "count", "distance_m", "drive_s", "swapped"]
@@ -27,7 +32,7 @@ class Van:
     name: str
     hub: int  #: where it stands, or drives from
     job: Move | None = None
-    phase: str = "idle"  #: idle | to_pickup | loading | to_dropoff | unloading
+    phase: str = "idle"  #: idle | to_pickup | loading | to_dropoff | unloading | gone
     dest: int = -1  #: the hub it drives to
     sumo_id: str = ""
     drives: int = 0
@@ -49,31 +54,65 @@ class Vans:
         depot = st.index[reb.depot] if reb.depot is not None else 0
         self.vans = [Van(f"van{n}", depot) for n in range(reb.vans)]
         self.slots = [(h, m) for h, m in st.slots() if m in reb.modes]
-        self.xy = [plugin.net.point_xy(plugin.net.edge_index[h.edge], h.pos_m)
-                   for h in st.hubs]
+        net = plugin.net
+        self.xy = [net.point_xy(net.edge_index[h.edge], h.pos_m) for h in st.hubs]
+        #: where a van stops for each hub: (edge, pos, metres to the hub's docks), its own
+        #: street if cars and vans may drive it, else the nearest car street a van may stop in
+        #: (None: none); the moves are planned on the car graph's live driving times
+        self.stops: list[tuple[str, float, float] | None] = []
+        car, main = net.allows[Mode.ECAR], net.main_component[Mode.ECAR]
+        for h, (x, y) in zip(st.hubs, self.xy, strict=True):
+            e = net.edge_index[h.edge]
+            if car[e] and main[e] and plugin.bridge.edge_allows(h.edge, "delivery"):
+                self.stops.append((h.edge, h.pos_m, 0.0))
+                continue
+            snap = net.snap(x, y, [Mode.ECAR])
+            ok = plugin.bridge.edge_allows(snap.edge, "delivery")
+            self.stops.append((snap.edge, snap.pos_m, snap.offset_m) if ok else None)
+        self._stop_edge = np.array([-1 if s is None else net.edge_index[s[0]]
+                                    for s in self.stops])
         self.queue: list[Move] = []
-        self._times: dict[tuple[int, int], float] = {}  # this round's driving times
+        self._rows: dict[int, np.ndarray] = {}  # hub -> driving times to every edge, now
         self._next_plan = plugin.now
         self.by_sumo: dict[str, Van] = {}
+        self._departed: set[str] = set()  # drives SUMO has inserted and not yet delivered
         self.km = 0.0
         self.moved: Counter = Counter()  # mode -> vehicles unloaded at another hub
         self.swaps = 0
         self.drives = 0
-        self.unserved: set[int] = set()  # hubs SUMO finds no van route to or from
+        #: hubs without a street a van may stop in (their stock is never moved)
+        self.unserved = {i for i, stop in enumerate(self.stops) if stop is None}
 
     # ------------------------------------------------------------------ step
-    def step(self, now: float, arrived: set[str]) -> None:
-        for sid in sorted(arrived & self.by_sumo.keys()):
+    def step(self, now: float, ev) -> None:
+        """One step: the vans SUMO delivered, handling that ended, the interval's plan, idle
+        vans given jobs (``ev``: the step's :class:`~ehubsim.sumo_bridge.StepEvents`)."""
+        self._departed |= ev.departed & self.by_sumo.keys()
+        for sid in sorted(ev.arrived_vehicles & self.by_sumo.keys()):
+            self._departed.discard(sid)
             self._arrive(self.by_sumo.pop(sid), now)
         for van in self.vans:
             if van.phase in ("loading", "unloading") and van.ready_s <= now:
                 self._handled(van, now)
         if now >= self._next_plan:
             self._next_plan = now + self.reb.interval_s
+            self._removed(now)
             self._plan(now)
         for van in self.vans:
             if van.phase == "idle":
                 self._next_job(van, now)
+
+    def _removed(self, now: float) -> None:
+        """Vans SUMO took off the network on the way (they never arrive): their load is lost
+        and they drive no more."""
+        gone = sorted(self._departed - self.p.bridge.vehicles())
+        for sid in gone:
+            van = self.by_sumo.pop(sid)
+            self._departed.discard(sid)
+            for _ in van.load:
+                self.p.lost[(van.mode, "aboard a van SUMO removed")] += 1
+            van.load, van.phase, van.job = [], "gone", None
+            self.p.outlook.forget(van.name)
 
     def carried(self) -> Counter:
         """Vehicles aboard the vans, per mode."""
@@ -91,21 +130,27 @@ class Vans:
 
     # -------------------------------------------------------------- planning
     def drive_s(self, a: int, b: int) -> float:
-        """SUMO's driving time for a van from hub a to hub b (inf: no route)."""
+        """The driving time from hub a's stop to hub b's on the car graph at the live speeds
+        (inf: no way); SUMO routes the drive itself with the van's own permissions."""
         if a == b:
             return 0.0
-        key = (a, b)
-        if key not in self._times:
-            hubs = self.p.state.hubs
-            found = self.p.bridge.van_route(hubs[a].edge, hubs[b].edge)
-            self._times[key] = math.inf if found is None else found[1]
-            if found is None:
-                self.unserved.add(b)
-        return self._times[key]
+        if self._stop_edge[a] < 0 or self._stop_edge[b] < 0:
+            return math.inf
+        return float(self._times_from([a])[a][self._stop_edge[b]])
+
+    def _times_from(self, hubs) -> dict[int, np.ndarray]:
+        """Driving-time rows from these hubs' stops, one batched search for those not yet
+        known at this round's speeds."""
+        todo = sorted({h for h in hubs if h not in self._rows and self._stop_edge[h] >= 0})
+        if todo:
+            graph = self.p.net.ride_graph(Mode.ECAR)
+            dist, _ = shortest_rows(graph, self._stop_edge[todo])
+            self._rows.update(zip(todo, dist, strict=True))
+        return self._rows
 
     def _plan(self, now: float) -> None:
         """This interval's moves, on the stock expected at its end, as van-sized jobs."""
-        self._times.clear()
+        self._rows.clear()  # the speeds may have changed since the last round
         st, out, horizon = self.p.state, self.p.outlook, now + self.reb.interval_s
         self.queue = []
         for mode in self.reb.modes:
@@ -120,6 +165,7 @@ class Vans:
                     give[h] = min(n, st.available(h, m))
                 elif n < 0:
                     need[h] = min(-n, st.free(h, m))
+            self._times_from(give)
             moves = plan_moves(self.reb.strategy, mode, give, need, self.drive_s)
             for mv in moves:  # van loads, the largest first
                 left = mv.count
@@ -163,26 +209,25 @@ class Vans:
 
     # --------------------------------------------------------------- driving
     def _drive(self, van: Van, dest: int, phase: str, now: float) -> None:
-        hubs, net = self.p.state.hubs, self.p.net
-        a, b = hubs[van.hub], hubs[dest]
-        found = self.p.bridge.van_route(a.edge, b.edge)
-        if found is None or (found[0] == [a.edge] and b.pos_m < a.pos_m):
-            # no route, or a point behind on the same edge (SUMO drives no vehicle backwards)
-            if found is None:
-                self.unserved.add(dest)
-                van.phase, van.job = "idle", None
-                self.p.outlook.forget(van.name)
-                return
-            van.dest, van.phase, van.depart_s, van.route_m = dest, phase, now, a.pos_m - b.pos_m
+        net = self.p.net
+        a, b = self.stops[van.hub], self.stops[dest]
+        found = None if a is None or b is None else self.p.bridge.van_route(a[0], b[0])
+        if found is None or a is None or b is None:  # no route now: the job is dropped
+            van.phase, van.job = "idle", None
+            self.p.outlook.forget(van.name)
+            return
+        if found[0] == [a[0]] and b[1] < a[1]:
+            # a point behind on the same street: the van moves along the kerb (SUMO drives
+            # no vehicle backwards)
+            van.dest, van.phase, van.depart_s, van.route_m = dest, phase, now, a[1] - b[1]
             self._arrive(van, now)
             return
         edges = found[0]
         length = sum(float(net.length_m[net.edge_index[e]]) for e in edges)
-        van.route_m = length - a.pos_m - (float(net.length_m[net.edge_index[edges[-1]]])
-                                          - b.pos_m)
+        van.route_m = length - a[1] - (float(net.length_m[net.edge_index[edges[-1]]]) - b[1])
         van.drives += 1
         van.sumo_id = f"{self.p.bridge.prefix}_{van.name}_d{van.drives}"
-        self.p.bridge.add_van(van.sumo_id, edges, a.pos_m, b.pos_m)
+        self.p.bridge.add_van(van.sumo_id, edges, a[1], b[1])
         self.by_sumo[van.sumo_id] = van
         van.dest, van.phase, van.depart_s = dest, phase, now
 
@@ -214,7 +259,10 @@ class Vans:
                         for v in st.docked(van.hub, m)
                         if v not in st.held_vehicles(van.hub, m))
         van.phase = phase
-        van.ready_s = now + (n + swaps) * self.reb.handling_s
+        stop = self.stops[van.hub]
+        walk = 2 * stop[2] / self.p.net.params[Mode.WALK].speed_mps if stop else 0.0
+        # each vehicle handled, and the way to the docks and back where the van stops apart
+        van.ready_s = now + (n + swaps) * self.reb.handling_s + (walk if n + swaps else 0.0)
 
     def _handled(self, van: Van, now: float) -> None:
         """The handling is over: the vehicles leave (or take) the docks now."""

@@ -84,7 +84,8 @@ class PaperRouter(TablesOnDemand):
 
     def _ride(self, mode: Mode):
         """The mode's riding graph and adjacency, rebuilt when stock or speeds change."""
-        key = (self.state.version[mode].tobytes(), self.net.speed_version)
+        key = (self.state.version[mode].tobytes(), self.net.speed_version,
+               self.state.no_pick[mode].tobytes(), self.state.no_drop[mode].tobytes())
         got = self._rides.get(mode)
         if got is None or got[0] != key:
             g = self.graphs.ride_graph(mode)

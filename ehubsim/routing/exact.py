@@ -88,8 +88,8 @@ class ExactRouter(HoldsTables):
                 change = self._changes[every] = np.array(
                     [[change_time_s(net, a, b) for b in every] for a in every])
             args = (aw * wo / ws, aw * wd / ws, tuple(t.ride[m].R for m in modes),
-                    t._W_s, np.stack([self.state.best_soc[m] >= 0 for m in modes]),
-                    np.stack([self.state.free_docks[m] > 0 for m in modes]),
+                    t._W_s, np.stack([self.state.pickable(m) for m in modes]),
+                    np.stack([self.state.droppable(m) for m in modes]),
                     np.array([prefs.factor(m) for m in modes]), aw, change, tmax, best, *par)
             while True:  # rides still at their range's lower bound are checked, then re-solved
                 cost, layer, hub, mode = layered_query(*args)

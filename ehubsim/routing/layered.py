@@ -464,8 +464,8 @@ class FullGraphs:
         indptr, pred, arc = net.in_arcs(mode)
         budget = np.array([net.params[mode].range_m(s) if s >= 0 else 0.0
                            for s in state.best_soc[mode]])
-        pick = offered & (state.best_soc[mode] >= 0) & (budget > 0)
-        drop = offered & (state.free_docks[mode] > 0)
+        pick = offered & state.pickable(mode) & (budget > 0)
+        drop = offered & state.droppable(mode)
         dep = np.where(pick, E + np.arange(k), -1)
         arr = np.where(drop, E + k + np.arange(k), -1)
         src, dst, tim, lens, edges = [coo.row], [coo.col], [coo.data], [lgraph.data], \

@@ -75,7 +75,7 @@ class ReducedGraph:
 
     def ride_ok(self, mode: Mode):
         state = self.r.state
-        return state.best_soc[mode] >= 0, state.free_docks[mode] > 0
+        return state.pickable(mode), state.droppable(mode)
 
     # the reduced graph as layer graphs for the MILP ------------------------------------
     def walk_layer(self) -> LayerGraph:
@@ -268,9 +268,9 @@ class ReducedPaperRouter(_OnTables):
                             continue
                         if trans + 1 > prefs.max_transitions:
                             continue
-                        if mode.is_vehicle and state.free_docks[mode][node] <= 0:
+                        if mode.is_vehicle and not state.droppable(mode)[node]:
                             continue
-                        if m.is_vehicle and state.best_soc[m][node] < 0:
+                        if m.is_vehicle and not state.pickable(m)[node]:
                             continue
                     if m is Mode.WALK:
                         if node == "O":

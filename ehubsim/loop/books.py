@@ -198,7 +198,8 @@ class Bookkeeping(LoopState):
         for mode in VEHICLE_MODES:
             fleet = sum(n for (h, m), n in self.initial_stock.items() if m is mode)
             docked = sum(self.state.stock(h, m) for h, m in self.state.slots() if m is mode)
-            riding = sum(1 for tr in self.rentals.values() if tr.ride.mode is mode)
+            riding = sum(1 for tr in self.active.values()  # ridden, or walked by its rider
+                         if tr.rental is not None and tr.rental.mode is mode)
             lost = sum(n for (m, _), n in self.lost.items() if m is mode)
             if docked + riding + vans.get(mode, 0) + lost != fleet:
                 raise AssertionError(f"{mode.value}: {docked} docked + {riding} ridden + "

@@ -168,7 +168,9 @@ class HubTables(WalkTables):
             e = np.maximum(eb, 0)
             pb = np.where(ok, pos[cols, s], 0.0)
             lb = net.length_m[e]
-            end = cost_e[e] * (lb - pb) / lb
+            # a side that does not exist costs nothing here (it is inf below): inf - inf is no
+            # value and numpy warned of it on every net with one-way streets for a mode
+            end = np.where(ok, cost_e[e] * (lb - pb) / lb, 0.0)
             val = dist[:, e] - end
             for t in (0, 1):
                 back = ok & (eb == ea[:, t, None]) & (pb < pa[:, t, None] - _EPS)

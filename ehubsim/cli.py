@@ -41,11 +41,23 @@ def _alpha(text: str) -> tuple[str, float]:
         raise argparse.ArgumentTypeError(f"alpha value is not a number: {text!r}") from None
 
 
+def _modes_list(text: str) -> list[str]:
+    return [m.strip() for m in text.split(",") if m.strip()]
+
+
+def _alphas(text: str) -> list[tuple[str, float]]:
+    return [_alpha(part.strip()) for part in text.split(",") if part.strip()]
+
+
 def _profile_options(p) -> None:
     p.add_argument("--max-transitions", type=int, default=None, metavar="N",
                    help="T_max, the most mode changes (default 4, or the profile's)")
-    p.add_argument("--ban", nargs="+", default=[], metavar="MODE", help="modes not to use")
-    p.add_argument("--alpha", nargs="+", type=_alpha, default=[], metavar="MODE=VALUE",
+    # one value a flag (comma-separated, or the flag again), so that no option swallows the
+    # positional arguments after it (``--ban ecar NET``)
+    p.add_argument("--ban", action="extend", type=_modes_list, default=[],
+                   metavar="MODE[,MODE]", help="modes not to use (repeatable)")
+    p.add_argument("--alpha", action="extend", type=_alphas, default=[],
+                   metavar="MODE=VALUE[,...]",
                    help="preference factor per mode (1 = neutral, 1e5 = not preferred)")
     p.add_argument("--profile", help="YAML profile with alpha, ban, max_transitions")
 
@@ -333,6 +345,13 @@ def cmd_sites(args) -> int:
           + (f" -> {args.out}" if args.out else "")
           + (f", {args.geojson}" if args.geojson else ""),
           file=sys.stderr if to_stdout else sys.stdout)
+    if not edges:
+        walkable = int(net.allows[Mode.WALK].sum())
+        hint = ("no edge of the net takes pedestrians: build it with sidewalks (netconvert "
+                "--sidewalks.guess, or osmnx edges through ehubsim build-net)") if not walkable \
+            else (f"{walkable} edges take pedestrians, but none of them also "
+                  f"{'takes ' + what if modes else 'lies in the largest walkable part'}")
+        print(f"hint: {hint}", file=sys.stderr)
     return 0
 
 

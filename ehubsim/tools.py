@@ -107,17 +107,17 @@ def sites(net: Network, modes: Sequence[Mode] = ()) -> list[int]:
 
 
 def write_sites(net: Network, edges: list[int], csv_path=None, geojson=None) -> None:
-    """A CSV (edge, length, midpoint x/y and lon/lat) and/or a GeoJSON of the edges' shapes in
-    lon/lat (which needs a net with a projection)."""
+    """A CSV (edge, length, and the point halfway along the street in x/y and lon/lat: a hub's
+    default position) and/or a GeoJSON of the edges' shapes in lon/lat (which needs a net with
+    a projection)."""
     if geojson is not None and not net.has_geo:
         raise InputError("GeoJSON is in lon/lat, and the network has no geo projection",
                          file=net.path, field="--geojson", value=str(geojson))
-    a, b = net.edge_endpoints_xy()
     buf = io.StringIO(newline="")
     w = csv.writer(buf)
     w.writerow(["edge", "length_m", "x", "y", "lon", "lat"])
     for e in edges:
-        x, y = (a[e] + b[e]) / 2
+        x, y = net.point_xy(e, float(net.length_m[e]) / 2)  # on the street, not the chord
         lonlat = [round(v, 7) for v in net.xy_to_lonlat(x, y)] if net.has_geo else ["", ""]
         w.writerow([net.edge_ids[e], round(float(net.length_m[e]), 2), round(x, 2),
                     round(y, 2), *lonlat])

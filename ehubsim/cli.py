@@ -104,7 +104,8 @@ def _parser() -> argparse.ArgumentParser:
     sample.add_argument("-n", type=int, default=500, help="pairs (default 500)")
     sample.add_argument("--seed", type=_natural, default=0)
     sample.add_argument("--bands", help="straight-line bands in metres, e.g. 0-500,500-1500,"
-                        "1500- (default: the Dublin scenario's 300-1000,...,3500-)")
+                        "1500- (default: the Dublin study's 300-1000,...,3500- on a net that spans "
+                        "them, else five bands over the net's own extent)")
     sample.add_argument("-o", "--out", required=True, help="O-D CSV to write")
     check = odsub.add_parser("check", help="list the rows of an O-D file that cannot be walked")
     check.add_argument("net")
@@ -306,14 +307,16 @@ def cmd_od(args) -> int:
 
     if args.od_command == "sample":
         _outputs([args.net], [(args.out, "--out")])
-        bands = tools.parse_bands(args.bands) if args.bands else tools.DEFAULT_BANDS
+        bands = tools.parse_bands(args.bands) if args.bands else None
         if not 0 < args.n <= tools.MAX_OD_PAIRS:
             raise InputError(f"must be a whole number in [1, {tools.MAX_OD_PAIRS:,}]",
                              field="-n", value=args.n)
         net = Network(args.net)
+        bands = bands or tools.fitted_bands(net)
         rows = tools.sample_od(net, args.n, np.random.default_rng(args.seed), bands)
         tools.write_od(Path(args.out), rows)
-        print(f"wrote {len(rows)} O-D pairs ({len(bands)} bands, seed {args.seed}) to "
+        shown = ",".join(f"{lo:g}-{'' if hi == float('inf') else f'{hi:g}'}" for lo, hi in bands)
+        print(f"wrote {len(rows)} O-D pairs (bands {shown} m, seed {args.seed}) to "
               f"{args.out}")
         return 0
     net = Network(args.net)

@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import csv
 import io
+import itertools
 import json
 import math
 import sys
@@ -43,6 +44,34 @@ def parse_bands(text: str) -> tuple[tuple[float, float], ...]:
     return tuple(out)
 
 
+def longest_walk_line(net: Network, sample: int = 2000) -> float:
+    """The longest straight line (m) between the midpoints of two edges of the walking
+    network's connected part (over at most ``sample`` edges spread evenly over the net's
+    edge order: a lower bound within a few metres)."""
+    idx = np.flatnonzero(net.main_component[Mode.WALK])
+    if idx.size < 2:
+        return 0.0
+    idx = idx[np.linspace(0, idx.size - 1, min(sample, idx.size)).astype(np.int64)]
+    a, b = net.edge_endpoints_xy()
+    mid = ((a + b) / 2)[idx]
+    d2 = ((mid[:, None, :] - mid[None, :, :]) ** 2).sum(axis=2)
+    return float(math.sqrt(d2.max()))
+
+
+def fitted_bands(net: Network) -> tuple[tuple[float, float], ...]:
+    """The default O-D bands for ``net``: the Dublin study's (:data:`DEFAULT_BANDS`) where the
+    net spans them (its longest walkable line is at least 1.25 x their last start), else five
+    bands over the net's own extent, from 5 % to 80 % of its longest walkable line (the
+    farthest pairs are too few to fill a band)."""
+    longest = longest_walk_line(net)
+    if longest >= 1.25 * DEFAULT_BANDS[-1][0]:
+        return DEFAULT_BANDS
+    cuts = [round(longest * f, -1) for f in (0.05, 0.2, 0.35, 0.5, 0.65, 0.8)]
+    if len(set(cuts)) < len(cuts):  # a net of a few streets: metres, not tens
+        cuts = [round(longest * f, 1) for f in (0.05, 0.2, 0.35, 0.5, 0.65, 0.8)]
+    return tuple(itertools.pairwise(cuts))
+
+
 def sample_od(net: Network, n: int, rng, bands: Sequence[tuple[float, float]] = DEFAULT_BANDS,
               *, max_tries: int = 200) -> list[tuple]:
     """``n`` O-D pairs on edges of the walking network's connected part, as many in each
@@ -65,8 +94,12 @@ def sample_od(net: Network, n: int, rng, bands: Sequence[tuple[float, float]] = 
         tries += 1
         if tries > max_tries * n:
             band = next(bands[i] for i, k in need.items() if k)
-            raise InputError(f"could not fill this straight-line band on the net ({need} "
-                             "pairs missing per band)", file=net.path, field="--bands",
+            missing = ", ".join(f"{lo:g}-{hi:g} m: {need[i]}" for i, (lo, hi) in
+                                enumerate(bands) if need[i])
+            raise InputError(f"could not fill this straight-line band: the longest straight "
+                             f"line between walkable edges of the net is "
+                             f"{longest_walk_line(net):,.0f} m (pairs missing: {missing}); "
+                             "give --bands within it", file=net.path, field="--bands",
                              value=f"{band[0]:g}-{band[1]:g}")
         o, d = (int(x) for x in rng.choice(idx, 2, replace=False))
         dist = math.dist(mid[o], mid[d])

@@ -98,3 +98,27 @@ def test_ban_and_alpha_take_one_value_a_flag_and_never_swallow_the_net(tmp_path)
     legs = [leg for line in out.read_text().splitlines()
             for leg in json.loads(line).get("legs", [])]
     assert legs and all(leg["mode"] == "walk" for leg in legs)  # every vehicle banned
+
+
+def test_od_sample_fits_its_default_bands_to_the_net_and_says_how_far_it_reaches(tmp_path,
+                                                                                capsys):
+    """The default bands were Dublin's on any net (a cryptic failure on a smaller one); now a
+    net that does not span them gets five bands over its own extent, and a band no net can
+    fill names the net's longest walkable straight line."""
+    from ehubsim.errors import InputError
+
+    out = tmp_path / "od.csv"
+    assert main(["od", "sample", str(NET), "-n", "25", "--seed", "3", "-o", str(out)]) == 0
+    assert "bands 50-200,200-350,350-500,500-650,650-800 m" in capsys.readouterr().out
+    with out.open() as fh:
+        assert len(list(csv.DictReader(fh))) == 25
+    from ehubsim.tools import DEFAULT_BANDS, fitted_bands, longest_walk_line, sample_od
+
+    grid = Network(NET)
+    assert 900 < longest_walk_line(grid) < 1100  # the 5 x 5 grid of 200 m blocks: 800 m x 2
+    with pytest.raises(InputError) as err:
+        import numpy as np
+
+        sample_od(grid, 10, np.random.default_rng(0), DEFAULT_BANDS, max_tries=5)
+    assert "longest straight line between walkable edges of the net is 1,0" in str(err.value)
+    assert fitted_bands(grid) != DEFAULT_BANDS

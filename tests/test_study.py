@@ -121,6 +121,20 @@ def test_paired_confidence_intervals_match_a_hand_computation(tmp_path):
     assert math.isnan(ci95([5.0])[1]) and ci95([5.0])[0] == 5.0
 
 
+def test_confidence_intervals_stay_within_what_the_metric_can_be(tmp_path):
+    """A completion rate of 0.95, 1.0, 1.0 over three seeds has a t interval past 1 (here
+    [0.88, 1.05]); the summary clips it to [0, 1], and a count's to >= 0."""
+    study = load_study(write_study(tmp_path, {**static_doc(tmp_path), "seeds": 3}))
+    cell = study.cells[0]
+    vals = {"miss_rate": [0.95, 1.0, 1.0], "cost_mean": [1.0, 0.0, 0.0]}
+    records = [{"cell": cell.label, "cell_index": 0, "seed": s, "status": "ok", "error": "",
+                "metrics": {m: v[s] for m, v in vals.items()}} for s in range(3)]
+    rows = {r["metric"]: r for r in summary_rows(study, records) if r["cell"] == cell.label}
+    assert ci95(vals["miss_rate"])[2] > 1 and ci95(vals["cost_mean"])[1] < 0
+    assert rows["miss_rate"]["ci_high"] == 1.0 and rows["miss_rate"]["ci_low"] < 1.0
+    assert rows["cost_mean"]["ci_low"] == 0.0 and rows["cost_mean"]["ci_high"] > 0
+
+
 BAD = [
     ("unknown factor", lambda d: d["factors"].update(colour=["red"]), "factors.colour",
      "colour"),

@@ -57,6 +57,14 @@ def _rows(study: Study, records: list[dict], part: str) -> tuple[list[str], list
     return ["cell", *study.factors, "seed", "status", "error", *names], rows
 
 
+def metric_range(metric: str) -> tuple[float, float]:
+    """The values a metric can take: shares and rates in [0, 1], everything else (counts,
+    times, costs, ratios) at least 0."""
+    if metric.endswith(("_rate", "_share")) or metric.startswith(("share_", "use_")):
+        return 0.0, 1.0
+    return 0.0, math.inf
+
+
 def summary_rows(study: Study, records: list[dict]) -> list[dict]:
     ok = [r for r in records if r["status"] == "ok"]
     metrics: list[str] = []
@@ -75,6 +83,8 @@ def summary_rows(study: Study, records: list[dict]) -> list[dict]:
         for m in metrics:
             vals = [seeds[s].get(m) for s in sorted(seeds)]
             mean, lo, hi = ci95([v for v in vals if v is not None])
+            floor, ceil = metric_range(m)  # a t interval knows no bounds: [0.909, 1.06]
+            lo, hi = (min(max(x, floor), ceil) if math.isfinite(x) else x for x in (lo, hi))
             row = {"cell": cell.label, **{f: cell.level_text(f) for f in study.factors},
                    "metric": m, "seeds": sum(v is not None for v in vals),
                    "mean": _f(mean), "ci_low": _f(lo), "ci_high": _f(hi)}

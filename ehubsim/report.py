@@ -159,6 +159,8 @@ def write_report(folder: str | Path) -> tuple[list[Path], str]:
         ax.set_title(f"{mode}: stock / docks", fontsize=9)
         ax.set_xlabel("simulated time (min)")
         ax.set_ylabel("hub")
+        ticks, labels = hub_ticks(hub_order)
+        ax.set_yticks(ticks, labels, fontsize=6 if len(hub_order) > 20 else 8)
     fig.colorbar(im, ax=axes[0, -1], fraction=0.05)
     save(fig, "stock_heatmap.png")
 
@@ -244,6 +246,14 @@ def write_report(folder: str | Path) -> tuple[list[Path], str]:
     else:
         note = "the network has no geo projection: plots only, no map"
     return files, note
+
+
+def hub_ticks(hubs: list[str], most: int = 40) -> tuple[list[float], list[str]]:
+    """Row centres and labels of a hub x time heat map: the hubs' ids, every one up to
+    ``most`` hubs, else evenly spaced ones."""
+    step = max(1, -(-len(hubs) // most))
+    rows = list(range(0, len(hubs), step))
+    return [r + 0.5 for r in rows], [hubs[r] for r in rows]
 
 
 def _van_plot(moves: list[dict], figure):

@@ -70,3 +70,15 @@ def test_the_dublin_map_shows_one_marker_per_hub_in_headless_chromium(tmp_path):
     assert "<title>ehubsim: 100 hubs</title>" in dom
     errors = [ln for ln in done.stderr.splitlines() if "CONSOLE" in ln]
     assert not errors, errors[:3]
+
+
+def test_the_heat_map_names_hubs_by_their_ids():
+    """Rows were labelled 0..k-1 by index; now by id, every hub up to 40, else spread."""
+    from ehubsim.report import hub_ticks
+
+    ticks, labels = hub_ticks(["west", "middle", "east"])
+    assert labels == ["west", "middle", "east"] and ticks == [0.5, 1.5, 2.5]
+    many = [f"db{n:03d}" for n in range(100)]
+    ticks, labels = hub_ticks(many)
+    assert len(labels) <= 40 and labels[0] == "db000" and set(labels) <= set(many)
+    assert all(many[int(t - 0.5)] == lab for t, lab in zip(ticks, labels, strict=True))

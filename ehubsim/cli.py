@@ -1,4 +1,8 @@
-"""Command line: ``ehubsim route`` (and the subcommands later issues add)."""
+"""ehubsim: multi-modal trips through shared e-mobility hubs in SUMO.
+
+Route O-D pairs through a hub layout, run the closed loop in SUMO, run studies on Dask, place
+hubs and size fleets, bring in a GBFS feed, and report on a run. "ehubsim COMMAND --help"
+gives each command's options."""
 
 from __future__ import annotations
 
@@ -88,7 +92,8 @@ def _parser() -> argparse.ArgumentParser:
     cal.add_argument("outputs", nargs="+", metavar="OUTPUT", help="run output folders")
     cal.add_argument("-o", "--out", required=True, help="the calibration file to write (YAML)")
     st = sub.add_parser("study", help="run a study: cells x seeds, on Dask, with a report")
-    st.add_argument("study", help="study YAML (see ehubsim.study.spec)")
+    st.add_argument("study", help="study YAML: kind (static | closed-loop), base, factors "
+                    "(or cells), seeds, baseline, metrics, plots, output")
     st.add_argument("--scheduler", metavar="ADDRESS",
                     help="an existing Dask scheduler (default: a LocalCluster started here)")
     st.add_argument("--workers", type=int, metavar="N",

@@ -122,3 +122,15 @@ def test_od_sample_fits_its_default_bands_to_the_net_and_says_how_far_it_reaches
         sample_od(grid, 10, np.random.default_rng(0), DEFAULT_BANDS, max_tries=5)
     assert "longest straight line between walkable edges of the net is 1,0" in str(err.value)
     assert fitted_bands(grid) != DEFAULT_BANDS
+
+
+def test_the_help_says_what_ehubsim_is_and_points_at_no_source_module(capsys):
+    for argv in (["--help"], ["study", "--help"]):
+        with pytest.raises(SystemExit):
+            main(argv)
+        text = capsys.readouterr().out
+        assert "later issues" not in text and "ehubsim.study.spec" not in text
+    with pytest.raises(SystemExit):
+        main(["--help"])
+    text = capsys.readouterr().out
+    assert "closed loop in SUMO" in text and "report" in text

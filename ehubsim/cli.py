@@ -151,6 +151,9 @@ def _parser() -> argparse.ArgumentParser:
     pl.add_argument("--method", default="auto", help="greedy (greedy + swaps), milp (the "
                     "one-rental MILP's optimum), auto (greedy, with the MILP bound where it is "
                     "small enough; the better of the two)")
+    pl.add_argument("--time-limit", type=_finite_positive, default=None, metavar="S",
+                    help="the MILP bound's time limit in seconds (default 120 with auto, 600 "
+                    "with milp); its gap to the chosen sites is printed either way")
     pl.add_argument("--seed", type=int, default=0, help="seed of sites:N (default 0)")
     pl.add_argument("--site-fleet", default=None, metavar="MODE=VEH/DOCKS,...",
                     help="modes and fleet of a drawn site (default ebike=10/20,escooter=8/15)")
@@ -435,13 +438,20 @@ def cmd_place(args) -> int:
                           fixed=fixed)
     problem = problem_for(net, cands, args.od, prefs, weights=args.weights, fixed=fixed,
                           objective=args.objective)
-    progress = (lambda text: log.info("%s", text)) if args.verbose else None
-    chosen = choose(problem, args.k, args.out, method=args.method, progress=progress)
+    import time
+
+    def progress(text: str) -> None:  # each step on stderr, so a long bound is not silence
+        print(f"  {text}", file=sys.stderr, flush=True)
+
+    started = time.perf_counter()
+    chosen = choose(problem, args.k, args.out, method=args.method, progress=progress,
+                    time_limit_s=args.time_limit)
+    total = time.perf_counter() - started
     p = chosen.placement
     s = problem.summary(problem.labels(p.open))
     print(f"chose {len(p.chosen)} of {int(problem.candidate.sum())} sites ({chosen.method}) "
-          f"for {len(problem.pairs)} O-D pairs in {p.seconds:.1f} s -> {chosen.layout}, "
-          f"{chosen.csv}")
+          f"for {len(problem.pairs)} O-D pairs in {total:.1f} s (the sites' search "
+          f"{p.seconds:.1f} s) -> {chosen.layout}, {chosen.csv}")
     print(f"  {problem.objective}: {s['objective']:.4g} per traveller; vehicle share "
           f"{s['vehicle_share']:.1%}; mean generalised cost {s['mean_cost_s'] / 60:.1f} min")
     if chosen.bound is not None:

@@ -159,8 +159,8 @@ def write_report(folder: str | Path) -> tuple[list[Path], str]:
         ax.set_title(f"{mode}: stock / docks", fontsize=9)
         ax.set_xlabel("simulated time (min)")
         ax.set_ylabel("hub")
-        ticks, labels = hub_ticks(hub_order)
-        ax.set_yticks(ticks, labels, fontsize=6 if len(hub_order) > 20 else 8)
+        ticks, names = hub_ticks(hub_order)
+        ax.set_yticks(ticks, names, fontsize=6 if len(hub_order) > 20 else 8)
     fig.colorbar(im, ax=axes[0, -1], fraction=0.05)
     save(fig, "stock_heatmap.png")
 

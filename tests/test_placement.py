@@ -195,8 +195,17 @@ def test_the_command_writes_a_runnable_layout_and_chosen_csv(grid_net, tmp_path,
     assert main(["place", str(GRID), "--candidates", str(cands), "--od", str(od), "--k", "3",
                  "--weights", "trips", "--fixed", str(fixed), "--alpha", "walk=2",
                  "-o", str(out)]) == 0
-    text = capsys.readouterr().out
+    captured = capsys.readouterr()
+    text = captured.out
     assert "gap" in text and "chose 3 of 7 sites" in text
+    # the total time (the bound's included) and the search's own, and every step on stderr
+    assert re.search(r"in \d+\.\d s \(the sites' search \d+\.\d s\)", text)
+    assert "greedy 1/3" in captured.err and "bound: the one-rental MILP" in captured.err
+    assert "time limit 120 s" in captured.err
+    assert main(["place", str(GRID), "--candidates", str(cands), "--od", str(od), "--k", "3",
+                 "--method", "milp", "--time-limit", "7.5", "-o",
+                 str(tmp_path / "milp" / "chosen.yaml")]) == 0
+    assert "time limit 7.5 s" in capsys.readouterr().err
     layout = load_layout(out, grid_net)
     assert next(h.id for h in layout) == hubs[0].id and len(layout) == 4
     by_id = {h.id: h for h in hubs}

@@ -67,8 +67,9 @@ def problem_for(net: Network, candidates: list[Hub], od: str | Path, prefs: Pref
 
 
 def choose(problem: PlacementProblem, k: int, out: str | Path, *, method: str = "auto",
-           progress=None) -> Chosen:
-    """Choose ``k`` sites, write the layout ``out`` and ``chosen.csv`` beside it."""
+           progress=None, time_limit_s: float | None = None) -> Chosen:
+    """Choose ``k`` sites, write the layout ``out`` and ``chosen.csv`` beside it; the MILP
+    bound stops at ``time_limit_s`` (default: AUTO_MILP_SECONDS with auto, 600 s with milp)."""
     if method not in METHODS:
         raise PlacementError(f"unknown method; expected one of {list(METHODS)}",
                              field="--method", value=method)
@@ -77,9 +78,12 @@ def choose(problem: PlacementProblem, k: int, out: str | Path, *, method: str = 
     options = one_rental_options(one)
     bound = None
     if method != "greedy":
-        bound = solve_bound(one, k, options=options, **(
-            {"max_options": 10**8} if method == "milp" else
-            {"max_options": AUTO_MILP_OPTIONS, "time_limit_s": AUTO_MILP_SECONDS}))
+        limit = time_limit_s or (600.0 if method == "milp" else AUTO_MILP_SECONDS)
+        if progress:
+            progress(f"bound: the one-rental MILP on {options[0].size:,} journey columns "
+                     f"(time limit {limit:g} s)")
+        bound = solve_bound(one, k, options=options, time_limit_s=limit,
+                            max_options=10**8 if method == "milp" else AUTO_MILP_OPTIONS)
         if bound is None:
             log.info("bound skipped: %d journey columns > %d", options[0].size,
                      AUTO_MILP_OPTIONS)

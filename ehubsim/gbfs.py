@@ -460,7 +460,7 @@ class FeedWriter:
     ``history/vehicle_status.jsonl``). Simulated time 0 is ``start`` (UTC)."""
 
     def __init__(self, folder: Path, state, network: Network, *, start, ttl_s: float,
-                 system_id: str = "ehubsim"):
+                 system_id: str = "ehubsim", base_url: str | None = None):
         import datetime as dt
 
         self.folder = Path(folder)
@@ -477,7 +477,8 @@ class FeedWriter:
         feeds = ["system_information", "vehicle_types", "station_information",
                  "station_status", "vehicle_status"]
         self._write("gbfs", stamp, {"feeds": [
-            {"name": f, "url": (self.folder / f"{f}.json").resolve().as_uri()} for f in feeds]})
+            {"name": f, "url": f"{base_url.rstrip('/')}/{f}.json" if base_url else f"{f}.json"}
+            for f in feeds]})
         self._write("system_information", stamp, {
             "system_id": system_id, "languages": ["en"],
             "name": [{"text": "ehubsim closed loop", "language": "en"}],

@@ -54,6 +54,9 @@ FIELDS: tuple[Field, ...] = (
     Field("gbfs_interval_s", "s",
           "write a GBFS 3.0 feed of the hubs under output/gbfs/ this often (none: no feed)"),
     Field("gbfs_start", "ISO 8601 time", "the feed's clock at 0 s"),
+    Field("gbfs_base_url", "http(s) URL, or none",
+          "where the feed will be served: gbfs.json lists its files under it (none: by file "
+          "name, relative to gbfs.json, so the folder can be moved or served as it is)"),
     Field("speed_lag_s", "s",
           "speeds read at t reach the router at t + this (or at the next reading, if sooner): "
           "the ride tables grow meanwhile beside SUMO, and a fixed lag keeps runs "
@@ -104,7 +107,7 @@ FIELDS: tuple[Field, ...] = (
 NAMES = tuple(f.name for f in FIELDS)
 #: the policies a study may vary as factors of their own (numbers)
 NUMERIC = tuple(f.name for f in FIELDS
-                if f.name not in ("reservation", "gbfs_start", "rebalancing"))
+                if f.name not in ("reservation", "gbfs_start", "gbfs_base_url", "rebalancing"))
 
 
 @dataclass(frozen=True)
@@ -117,6 +120,7 @@ class Policies:
     series_interval_s: float = 60.0
     gbfs_interval_s: float | None = None
     gbfs_start: str = "2026-01-01T00:00:00Z"
+    gbfs_base_url: str | None = None
     speed_lag_s: float = 30.0
     hub_departure_gap_s: float = 3.0
     reroute_gain_s: float = 60.0
@@ -154,6 +158,16 @@ def check_value(name: str, value, path=None, where: str | None = None):
         return _reservation(value, path, where)
     if name == "gbfs_start":
         return _start(value, path, where)
+    if name == "gbfs_base_url":
+        if value is None:
+            return None
+        from urllib.parse import urlparse
+
+        url = urlparse(str(value)) if isinstance(value, str) else None
+        if url is None or url.scheme not in ("http", "https") or not url.netloc:
+            raise _err("must be an http(s) URL, e.g. https://example.org/gbfs/", path, where,
+                       value)
+        return str(value)
     if name == "gbfs_interval_s" and value is None:
         return None
     if name == "rebalancing":

@@ -167,6 +167,11 @@ def test_the_closed_loop_writes_a_valid_gbfs_3_feed_that_imports_back(tmp_path, 
              "station_status", "vehicle_status"]
     for name in names:
         _validate(json.loads((feed / f"{name}.json").read_text()), name)
+    # the index lists its files by name, relative to itself: the folder moves or is served
+    # as it is (it gave absolute file:// URLs)
+    urls = {f["name"]: f["url"] for f in json.loads((feed / "gbfs.json").read_text())
+            ["data"]["feeds"]}
+    assert urls == {n: f"{n}.json" for n in names[1:]}
     snapshots = 0
     for name in ("station_status", "vehicle_status"):
         lines = (feed / "history" / f"{name}.jsonl").read_text().splitlines()
@@ -185,3 +190,22 @@ def test_the_closed_loop_writes_a_valid_gbfs_3_feed_that_imports_back(tmp_path, 
             assert got["vehicles"] == state.stock(i, m) and got["docks"] == state.docks(i, m)
             socs = sorted(round(state.soc[v], 4) for v in state.docked(i, m))
             assert sorted(got["soc"] if isinstance(got["soc"], list) else []) == socs
+
+
+def test_a_feed_served_from_a_base_url_lists_its_files_under_it(tmp_path, grid_net):
+    from ehubsim.errors import ScenarioError
+    from ehubsim.policies import parse_policies
+    from ehubsim.runner import run
+
+    from .helpers import scenario
+
+    sc = scenario(tmp_path, policies={"reservation": "none", "gbfs_interval_s": 300,
+                                      "gbfs_base_url": "https://hubs.example.org/gbfs/"})
+    run(sc)
+    feeds = json.loads((sc.output / "gbfs" / "gbfs.json").read_text())["data"]["feeds"]
+    assert {f["url"] for f in feeds} >= {"https://hubs.example.org/gbfs/station_status.json"}
+    _validate(json.loads((sc.output / "gbfs" / "gbfs.json").read_text()), "gbfs")
+    for bad in ("file:///tmp/x", "hubs.example.org", 3):
+        with pytest.raises(ScenarioError) as err:
+            parse_policies({"gbfs_base_url": bad})
+        assert err.value.field == "policies.gbfs_base_url"

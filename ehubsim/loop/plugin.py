@@ -109,7 +109,8 @@ class EhubPlugin(Bookkeeping, HubExits, Rides, Unjamming, traci.step.StepListene
             from ..gbfs import FeedWriter
 
             self.gbfs = FeedWriter(scenario.output / "gbfs", self.state, self.net,
-                                   start=self.policy.gbfs_start, ttl_s=every)
+                                   start=self.policy.gbfs_start, ttl_s=every,
+                                   base_url=self.policy.gbfs_base_url)
         self.notes = dict(notes or {})
         self.active: dict[str, Traveller] = {}
         self.rentals: dict[str, Traveller] = {}  # SUMO vehicle id -> rider

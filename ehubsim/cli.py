@@ -132,6 +132,10 @@ def _parser() -> argparse.ArgumentParser:
     gi.add_argument("-o", "--out", required=True, help="layout YAML to write")
     gi.add_argument("--snap-limit", type=_finite_positive, default=50.0, metavar="M",
                     help="farthest a station may lie from a usable edge (default 50 m)")
+    gi.add_argument("--map-type", action="append", default=[], metavar="KEY=MODE",
+                    help="import a vehicle type as a mode: KEY is a vehicle_type_id, a form "
+                    "factor (bicycle) or form/propulsion (bicycle/human); a feed without "
+                    "vehicle types takes bicycle (repeatable)")
     pl = sub.add_parser("place", help="choose k hub sites for an O-D set (--candidates), or "
                         "value each hub of a layout (--value)")
     pl.add_argument("net", help="SUMO network")
@@ -372,8 +376,11 @@ def cmd_gbfs_import(args) -> int:
     feed = Path(args.feed)
     # a feed's files lie beside its gbfs.json: all of them are inputs
     _outputs([args.net, feed, feed.parent if feed.is_file() else None], [(args.out, "--out")])
+    from .gbfs import parse_type_map
+
+    type_map = parse_type_map(args.map_type)
     net = Network(args.net)
-    imported = import_feed(args.feed, net, snap_limit_m=args.snap_limit)
+    imported = import_feed(args.feed, net, snap_limit_m=args.snap_limit, type_map=type_map)
     if not imported.hubs:
         print(f"ehubsim: error: {imported.diagnosis()}", file=sys.stderr)
         return 1

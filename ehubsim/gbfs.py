@@ -20,6 +20,7 @@ from __future__ import annotations
 import json
 import math
 from collections import Counter, defaultdict
+from collections.abc import Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, TypeGuard
@@ -165,9 +166,42 @@ def read_feed(feed: str | Path) -> tuple[str, dict[str, Path]]:
     return version, files
 
 
-def import_feed(feed: str | Path, network: Network, *,
-                snap_limit_m: float = SNAP_LIMIT_M) -> Imported:
-    """The hubs of a GBFS feed (or a plain station list) snapped onto ``network``."""
+def parse_type_map(items) -> dict[str, Mode]:
+    """``gbfs-import --map-type`` values (``KEY=MODE``; KEY a vehicle_type_id, a form factor
+    such as ``bicycle``, or ``form_factor/propulsion_type`` such as ``bicycle/human``) as
+    {KEY: vehicle mode}."""
+    out: dict[str, Mode] = {}
+    for item in items:
+        key, sep, mode = str(item).partition("=")
+        if not sep or not key.strip():
+            raise GBFSError("must be KEY=MODE (a vehicle type id, a form factor, or "
+                            "form_factor/propulsion_type)", field="--map-type", value=item)
+        m = Mode.parse(mode.strip(), field="--map-type", error=GBFSError)
+        if not m.is_vehicle:
+            raise GBFSError("must map to a vehicle mode", field="--map-type", value=item)
+        out[key.strip()] = m
+    return out
+
+
+def _mapped(type_map: Mapping[str, Mode], tid: str, form, prop) -> Mode | None:
+    """A vehicle type's mode: the user's map first (type id, form/propulsion, form), then the
+    feed's own form factor and propulsion (:data:`MODES`)."""
+    for key in (tid, f"{form}/{prop}", str(form)):
+        if key in type_map:
+            return type_map[key]
+    return MODES.get((form, prop))
+
+
+CLASSIC = "(classic)"  #: the one vehicle type of a feed without vehicle_types.json
+
+
+def import_feed(feed: str | Path, network: Network, *, snap_limit_m: float = SNAP_LIMIT_M,
+                type_map: Mapping[str, Mode] | None = None) -> Imported:
+    """The hubs of a GBFS feed (or a plain station list) snapped onto ``network``.
+    ``type_map`` maps vehicle types to modes beyond the e-bikes, e-scooters and e-cars the
+    feed says (:func:`parse_type_map`); a feed without vehicle types (a classic bike system)
+    imports its bikes as the mode its ``bicycle`` key names."""
+    type_map = dict(type_map or {})
     path = Path(feed)
     if path.is_file() and path.name != "gbfs.json":
         doc = _json(path)
@@ -181,16 +215,21 @@ def import_feed(feed: str | Path, network: Network, *,
         for t in _objects(_data(_json(vt), vt, "vehicle_types"), vt, "data.vehicle_types"):
             tid = str(t.get("vehicle_type_id", ""))
             key = (t.get("form_factor"), t.get("propulsion_type"))
-            if key in MODES:
+            mode = _mapped(type_map, tid, *key)
+            if mode is not None:
                 rng = t.get("max_range_meters")
-                types[tid] = (MODES[key], float(rng) if isinstance(rng, (int, float))
+                types[tid] = (mode, float(rng) if isinstance(rng, (int, float))
                               and not isinstance(rng, bool) and math.isfinite(rng)
                               and rng > 0 else None)
                 if types[tid][1]:
-                    out.ranges[MODES[key].value] = types[tid][1]
+                    out.ranges[mode.value] = types[tid][1]
             else:
                 out.skipped_types.append((tid, f"{key[0]} / {key[1]} is not an e-bike, "
                                                "e-scooter or e-car"))
+    else:  # a classic feed: every vehicle is a bike (GBFS's default type); mapped, it counts
+        classic = _mapped(type_map, CLASSIC, "bicycle", "human")
+        if classic is not None:
+            types[CLASSIC] = (classic, None)
     status = {}
     if "station_status" in files:
         sf = files["station_status"]
@@ -272,6 +311,11 @@ def _station_modes(st, status, types, socs, sid, where, sfile) -> tuple[dict, li
     """({mode: {vehicles, docks, soc}}, shared docks) of one station; see :func:`station_docks`."""
     info, at = where
     available: Counter = Counter()
+    if CLASSIC in types:  # no types: the station's bikes (2.x) or vehicles (3.0) available
+        n = status.get("num_bikes_available", status.get("num_vehicles_available"))
+        if n is not None:
+            available[types[CLASSIC][0]] = _count(n, sfile, f"station {sid}: "
+                                                  "num_bikes_available")
     for k, v in enumerate(status.get("vehicle_types_available") or []):
         if isinstance(v, dict) and str(v.get("vehicle_type_id")) in types:
             available[types[str(v["vehicle_type_id"])][0]] += _count(

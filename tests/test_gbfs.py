@@ -209,3 +209,41 @@ def test_a_feed_served_from_a_base_url_lists_its_files_under_it(tmp_path, grid_n
         with pytest.raises(ScenarioError) as err:
             parse_policies({"gbfs_base_url": bad})
         assert err.value.field == "policies.gbfs_base_url"
+
+
+def test_map_type_imports_pedal_bikes_as_a_mode_in_typed_and_classic_feeds(tmp_path):
+    """A human-powered bike was skipped with no way round it; ``--map-type`` maps it (by type
+    id, form/propulsion or form), and a feed without vehicle types (a classic bike system)
+    imports its stations' bikes under the ``bicycle`` key."""
+    from ehubsim.errors import GBFSError
+    from ehubsim.gbfs import parse_type_map
+
+    net = net_through(stations("v2.3"), tmp_path / "t.net.xml")
+    for key in ("TST:VehicleType:CityBike", "bicycle/human", "bicycle"):
+        imported = import_feed(FEEDS / "v2.3", net, type_map=parse_type_map([f"{key}=ebike"]))
+        assert not imported.skipped_types
+        by_id = {h["id"]: h for h in imported.hubs}
+        assert "ebike" in by_id["TST:Station:1"]["modes"]
+    # the same feed with no vehicle_types.json: its stations' bikes, all of one kind
+    classic = tmp_path / "classic"
+    classic.mkdir()
+    for f in (FEEDS / "v2.3").glob("*.json"):
+        if f.name not in ("vehicle_types.json", "free_bike_status.json"):
+            doc = json.loads(f.read_text())
+            for st in doc.get("data", {}).get("stations", []):
+                for k in ("vehicle_types_available", "vehicle_docks_available",
+                          "vehicle_type_capacity", "vehicle_capacity"):
+                    st.pop(k, None)
+            (classic / f.name).write_text(json.dumps(doc))
+    assert not import_feed(classic, net).hubs  # nothing says what a bike is
+    out = tmp_path / "classic.yaml"
+    assert main(["gbfs-import", str(classic), "--net", str(net.path), "--map-type",
+                 "bicycle=ebike", "-o", str(out)]) == 0
+    status = json.loads((classic / "station_status.json").read_text())["data"]["stations"]
+    layout = yaml.safe_load(out.read_text())["hubs"]
+    bikes = {h["id"]: h["modes"]["ebike"]["vehicles"] for h in layout}
+    assert bikes and all(bikes[s["station_id"]] == s["num_bikes_available"] for s in status
+                         if s["station_id"] in bikes)
+    for bad in ("bicycle", "bicycle=walk", "=ebike"):
+        with pytest.raises(GBFSError):
+            parse_type_map([bad])

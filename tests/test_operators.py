@@ -350,3 +350,25 @@ def test_a_van_sumo_removes_on_the_way_loses_its_load_and_nothing_else(tmp_path)
     assert removed
     assert result.summary.vehicles_lost == {"ebike": {"aboard a van SUMO removed": 2}}
     assert result.summary.rebalancing.vehicles_moved["ebike"] == 0
+
+
+def test_a_hub_on_a_street_vans_may_not_drive_is_served_from_the_nearest_one(tmp_path):
+    """x12 takes bikes, scooters and walkers only: the van stops on the nearest street it may
+    (and its handling adds the walk to the docks and back), and still moves A's e-bikes."""
+    hubs = [{"id": "A", "edge": "x12", "pos": 100, "modes": {"ebike": {"vehicles": 5,
+                                                                      "docks": 5}}},
+            FULL_AND_EMPTY[1]]
+    sc = scenario(tmp_path, hubs=hubs, trips=[("r1", 900, "x00", "x30", 55, 120)],
+                  policies={"reservation": "none", "rebalancing": VAN})
+    seen = {}
+
+    def on_step(plugin, conn):
+        plugin.check_invariants()
+        seen.setdefault("stops", plugin.vans.stops)
+
+    result = run(sc, on_step=on_step)
+    stop = seen["stops"][0]
+    assert stop is not None and stop[0] != "x12" and stop[2] > 0
+    rows = _rows(sc.output / "rebalancing.csv")
+    assert (rows[0]["from"], rows[0]["to"], rows[0]["count"]) == ("A", "B", "2")
+    assert result.summary.rebalancing.hubs_vans_cannot_reach == []

@@ -51,8 +51,6 @@ class Vans:
     def __init__(self, reb: Rebalancing, plugin):
         self.reb, self.p = reb, plugin
         st = plugin.state
-        depot = st.index[reb.depot] if reb.depot is not None else 0
-        self.vans = [Van(f"van{n}", depot) for n in range(reb.vans)]
         self.slots = [(h, m) for h, m in st.slots() if m in reb.modes]
         net = plugin.net
         self.xy = [net.point_xy(net.edge_index[h.edge], h.pos_m) for h in st.hubs]
@@ -71,6 +69,13 @@ class Vans:
             self.stops.append((snap.edge, snap.pos_m, snap.offset_m) if ok else None)
         self._stop_edge = np.array([-1 if s is None else net.edge_index[s[0]]
                                     for s in self.stops])
+        depot = st.index[reb.depot] if reb.depot is not None else 0
+        if self.stops[depot] is None:  # no street a van may stop in: the nearest hub that has
+            x, y = self.xy[depot]
+            served = [i for i, stop in enumerate(self.stops) if stop is not None]
+            depot = min(served, key=lambda i: (math.dist((x, y), self.xy[i]), i)) \
+                if served else depot
+        self.vans = [Van(f"van{n}", depot) for n in range(reb.vans)]
         self.queue: list[Move] = []
         self._rows: dict[int, np.ndarray] = {}  # hub -> driving times to every edge, now
         self._next_plan = plugin.now

@@ -97,6 +97,9 @@ def _check_value(text, kind, path, where) -> None:
 
 def write_report(folder: str | Path) -> tuple[list[Path], str]:
     """(files written, a note) for the run whose ledger is in ``folder``."""
+    from ._extras import need
+
+    need("plots", "the run report")
     from matplotlib.figure import Figure  # no pyplot: no backend or global state is set
 
     from .outputs import atomic

@@ -134,3 +134,31 @@ def test_the_help_says_what_ehubsim_is_and_points_at_no_source_module(capsys):
         main(["--help"])
     text = capsys.readouterr().out
     assert "closed loop in SUMO" in text and "report" in text
+
+
+def test_each_command_names_the_extra_it_needs_when_it_is_missing(tmp_path, monkeypatch,
+                                                                 capsys):
+    """The install is a small core and extras (studies, plots, cbc): a command that needs a
+    missing one says which, and how to install it, before it starts any work."""
+    import importlib.util
+
+    from ehubsim._extras import MissingExtra, need
+
+    real = importlib.util.find_spec
+    gone = {"pandas", "matplotlib"}
+    monkeypatch.setattr(importlib.util, "find_spec",
+                        lambda name, *a: None if name in gone else real(name, *a))
+    with pytest.raises(MissingExtra, match=r"needs the 'studies' extra \(pandas not installed\)"
+                       r": pip install 'ehubsim\[studies\]'"):
+        need("studies", "a study")
+    need("cbc", "the CBC solver")  # installed: nothing said
+    folder = tmp_path / "run"
+    folder.mkdir()
+    assert main(["report", str(folder)]) == 1
+    assert "the run report needs the 'plots' extra" in capsys.readouterr().err
+    from .helpers import SCEN
+
+    study = tmp_path / "s.yaml"
+    study.write_text(f"kind: closed-loop\nbase: {SCEN / 'grid.yaml'}\nfactors: {{dismount_s: [120]}}\n")
+    assert main(["study", str(study)]) == 1
+    assert "a study needs the 'studies' extra" in capsys.readouterr().err

@@ -340,7 +340,7 @@ def _solve_cbc(h: highspy.Highs, n_cols: int, time_limit_s: float):
     try:  # the CBC binary PuLP installs with its "cbc" extra
         import cbcbox
     except ImportError:
-        raise SolverError("CBC needs pulp[cbc] (pip install 'pulp[cbc]')") from None
+        raise SolverError("CBC needs the 'cbc' extra (pip install 'ehubsim[cbc]')") from None
     cbc = cbcbox.cbc_bin_path()
     with tempfile.TemporaryDirectory() as tmp:
         mps, sol = os.path.join(tmp, "model.mps"), os.path.join(tmp, "model.sol")

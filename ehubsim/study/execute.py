@@ -189,8 +189,11 @@ def run_study(study: Study, *, scheduler: str | None = None, workers: int | None
               serial: bool = False, progress: bool = False, fresh: bool = False) -> StudyRun:
     """Check every input, then run what is not done yet (under an exclusive lock on the
     output folder), then write the report (see :mod:`.report`)."""
+    from .._extras import need
     from ..outputs import FolderLock
 
+    need("studies", "a study")  # its results as parquet, its cells on Dask
+    need("plots", "a study's report")
     scheduler = check_scheduler(scheduler)
     validate(study)
     with FolderLock(study.output, "ehubsim study", field="output", file=study.path,

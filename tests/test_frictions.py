@@ -159,6 +159,7 @@ def test_each_command_names_the_extra_it_needs_when_it_is_missing(tmp_path, monk
     from .helpers import SCEN
 
     study = tmp_path / "s.yaml"
-    study.write_text(f"kind: closed-loop\nbase: {SCEN / 'grid.yaml'}\nfactors: {{dismount_s: [120]}}\n")
+    study.write_text(f"kind: closed-loop\nbase: {SCEN / 'grid.yaml'}\n"
+                     "factors: {dismount_s: [120]}\n")
     assert main(["study", str(study)]) == 1
     assert "a study needs the 'studies' extra" in capsys.readouterr().err

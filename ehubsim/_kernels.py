@@ -162,10 +162,12 @@ def _expand(ready, x, m, bound, lb, out, arg, scale, end, drop, use_end, cols, n
 
 
 @njit(cache=True, nogil=True)
-def layered_query(wo_c, wd_c, rides, walk_s, pick, drop, alpha, aw, change, tmax, best,
-                  par_hub, par_mode):  # pragma: no cover - compiled
+def layered_query(wo_c, wd_c, rides, ride_of, walk_s, pick, drop, alpha, aw, change, tmax,
+                  best, par_hub, par_mode):  # pragma: no cover - compiled
     """The exact router's layered programme for one query (``routing/exact.py`` documents
-    it). Mode 0 is walking, 1..S the vehicle modes of ``rides`` (their R tables); ``change``
+    it). Mode 0 is walking, 1..S the vehicle modes whose R tables are ``rides[ride_of[s - 1]]``
+    (one (modes, k, k) array and the query's modes in it, so that every mix of modes is one
+    compiled function, not one per number of modes); ``change``
     (S+1, S+1) the change times. Parents go to ``par_hub``/``par_mode`` (layer, mode, hub).
     Returns (best cost, layer, hub, arrival mode) of the best hub journey, layer -1 if none
     beats ``best`` (the walk-only bound). Arithmetic and tie-breaking are those of the plain
@@ -174,7 +176,7 @@ def layered_query(wo_c, wd_c, rides, walk_s, pick, drop, alpha, aw, change, tmax
     it can still beat ``bound``, the best journey known (raised by SLACK) or found while the
     ride products run; every journey ends with a change to walking and a walk, at least
     ``lb``; the last ride goes only to hubs from which the walk left can beat the bound."""
-    n_modes = len(rides) + 1
+    n_modes = len(ride_of) + 1
     k = wo_c.shape[0]
     arr = np.full((n_modes, k), INF)
     have = np.zeros(n_modes, dtype=np.bool_)
@@ -247,7 +249,7 @@ def layered_query(wo_c, wd_c, rides, walk_s, pick, drop, alpha, aw, change, tmax
                     if n_cols == 0:
                         continue
                     lb_s = max(0.0, lb_s - SLACK)
-                bound = _expand(ready, x, rides[s - 1], bound, lb_s, val, arg, a_s, end,
+                bound = _expand(ready, x, rides[ride_of[s - 1]], bound, lb_s, val, arg, a_s, end,
                                 drop[s - 1], True, cols, n_cols)
                 useful = False
                 for b in range(k):

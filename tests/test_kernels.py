@@ -142,7 +142,11 @@ def test_the_bounded_layered_query_is_the_plain_programme_ties_and_all():
         args = (wo_c, wd_c, rides, walk_s, pick, drop, alpha, aw, change, tmax, best)
         par = (np.full((tmax + 1, n_rides + 1, k), -7, dtype=np.int64),
                np.full((tmax + 1, n_rides + 1, k), -7, dtype=np.int64))
-        cost, layer, hub, mode = layered_query(*args, *par)
+        # the kernel takes every table in one array and the query's modes in it (a spare
+        # table first, so that the indices are not 0..S-1)
+        stacked = np.stack([np.zeros((k, k)), *rides])
+        cost, layer, hub, mode = layered_query(
+            wo_c, wd_c, stacked, np.arange(1, n_rides + 1, dtype=np.int64), *args[3:], *par)
         want_cost, want_steps = _plain_layered(*args)
         assert cost == want_cost
         if want_steps is None:

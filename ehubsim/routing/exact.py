@@ -87,8 +87,9 @@ class ExactRouter(HoldsTables):
             if change is None:  # the change times of these modes (the net's, fixed)
                 change = self._changes[every] = np.array(
                     [[change_time_s(net, a, b) for b in every] for a in every])
-            args = (aw * wo / ws, aw * wd / ws, tuple(t.ride[m].R for m in modes),
-                    t._W_s, np.stack([self.state.pickable(m) for m in modes]),
+            args = (aw * wo / ws, aw * wd / ws, t.R_all,
+                    np.array([VEHICLE_MODES.index(m) for m in modes], dtype=np.int64), t._W_s,
+                    np.stack([self.state.pickable(m) for m in modes]),
                     np.stack([self.state.droppable(m) for m in modes]),
                     np.array([prefs.factor(m) for m in modes]), aw, change, tmax, best, *par)
             while True:  # rides still at their range's lower bound are checked, then re-solved

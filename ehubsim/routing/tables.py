@@ -79,6 +79,9 @@ class HubTables(WalkTables):
         self._ride_legs: dict[Mode, dict[int, dict[int, Leg]]] = {}  # mode -> a -> b -> leg
         self._min_len_rows: dict[tuple[Mode, int], np.ndarray] = {}
         self._prefetch = Prefetch()
+        #: every mode's R in one (modes, k, k) array (in VEHICLE_MODES order): each table's R is
+        #: a view of it, so the query kernel takes any mix of modes as one type
+        self.R_all = np.full((len(VEHICLE_MODES), self.k, self.k), INF)
         for mode in VEHICLE_MODES:
             rows = np.array([i for i in range(self.k) if state.offers(i, mode)], dtype=np.int64)
             if rows.size:
@@ -107,7 +110,9 @@ class HubTables(WalkTables):
         T, side, loops, tpred = grown or self._grow(mode, rows, graph.data,
                                                     net.edge_time_s(mode))
         self._ride_legs[mode] = {}
-        table = _RideTable(mode, rows, src_of_hub, loops, tpred, T, side, T.copy(),
+        R = self.R_all[VEHICLE_MODES.index(mode)]
+        R[:] = T
+        table = _RideTable(mode, rows, src_of_hub, loops, tpred, T, side, R,
                            np.zeros((self.k, self.k), dtype=bool), net.speed_version,
                            net.top_speed_mps(mode))
         for a in rows:

@@ -22,10 +22,19 @@ class MissingExtra(EhubsimError, ImportError):
     """A command needs an optional part of the install that is not there."""
 
 
+def missing(extra: str) -> list[str]:
+    """The modules of ``extra`` that cannot be imported."""
+    return [m for m in EXTRAS[extra] if importlib.util.find_spec(m) is None]
+
+
+def advice(extra: str, what: str) -> str:
+    """What to say when ``what`` needs ``extra`` and it is missing."""
+    return (f"{what} needs the {extra!r} extra ({', '.join(missing(extra))} not installed): "
+            f"pip install 'ehubsim[{extra}]'")
+
+
 def need(extra: str, what: str) -> None:
     """Raise :class:`MissingExtra` naming ``extra`` and how to install it unless its modules
     are importable; ``what`` is the command or feature that needs it."""
-    missing = [m for m in EXTRAS[extra] if importlib.util.find_spec(m) is None]
-    if missing:
-        raise MissingExtra(f"{what} needs the {extra!r} extra ({', '.join(missing)} not "
-                           f"installed): pip install 'ehubsim[{extra}]'")
+    if missing(extra):
+        raise MissingExtra(advice(extra, what))

@@ -623,47 +623,48 @@ class HubState:
                 self.no_pick[m][:] = False
                 self.no_drop[m][:] = False
 
+    def _on_charge(self, slot: _Slot) -> tuple[list[str], int]:
+        """(the vehicles charging, how many wait for a charger): of the docked vehicles not
+        yet full, the first ``chargers`` to arrive (all without a limit)."""
+        if slot.power_w <= 0:
+            return [], 0
+        low = [v for v in slot.docked if self.soc[v] < 1.0]
+        n = len(low) if slot.chargers is None else min(len(low), slot.chargers)
+        return low[:n], len(low) - n
+
     def charging(self, hub: int, mode: Mode) -> tuple[int, int]:
         """(vehicles charging, vehicles waiting for a charger) at a hub mode now."""
         slot = self._slots.get((hub, mode))
-        if slot is None or slot.power_w <= 0:
+        if slot is None:
             return 0, 0
-        low = sum(self.soc[v] < 1.0 for v in slot.docked)
-        on = low if slot.chargers is None else min(low, slot.chargers)
-        return on, low - on
+        on, waiting = self._on_charge(slot)
+        return len(on), waiting
 
     def charge(self, seconds: float) -> None:
-        """Recharge docked vehicles for ``seconds`` at their hub's power, up to full: every
-        one, or where the hub mode has ``chargers``, the first that many not yet full in the
-        order they arrived (the rest wait)."""
+        """Recharge the vehicles charging (:meth:`_on_charge`) for ``seconds`` at their hub's
+        power, up to full."""
         for (hub, mode), slot in self._slots.items():
-            if not slot.docked or slot.power_w <= 0:
+            on, _ = self._on_charge(slot)
+            if not on:
                 continue
             gain = slot.power_w * seconds / 3600.0 / self.params[mode].battery_wh
-            free = math.inf if slot.chargers is None else slot.chargers
-            changed = False
-            for v in slot.docked:
-                if free <= 0:
-                    break
-                if self.soc[v] < 1.0:
-                    self.soc[v] = min(1.0, self.soc[v] + gain)
-                    changed = True
-                    free -= 1
-            if changed:
-                self._refresh(hub, mode)
+            for v in on:
+                self.soc[v] = min(1.0, self.soc[v] + gain)
+            self._refresh(hub, mode)
+
+    def swappable(self, hub: int, mode: Mode, below: float) -> list[str]:
+        """The free docked vehicles charged below ``below`` (a van swaps their batteries)."""
+        slot = self._slot(hub, mode)
+        return [v for v in slot.docked if v not in slot.held and self.soc[v] < below]
 
     def swap(self, hub: int, mode: Mode, below: float) -> int:
-        """Full batteries for the free docked vehicles charged below ``below`` (a van's
-        swap); how many were swapped."""
-        slot = self._slot(hub, mode)
-        n = 0
-        for v in slot.docked:
-            if v not in slot.held and self.soc[v] < below:
-                self.soc[v] = 1.0
-                n += 1
-        if n:
+        """Full batteries for :meth:`swappable` vehicles; how many were swapped."""
+        low = self.swappable(hub, mode, below)
+        for v in low:
+            self.soc[v] = 1.0
+        if low:
             self._refresh(hub, mode)
-        return n
+        return len(low)
 
 
 class HubCounters:

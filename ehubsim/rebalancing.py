@@ -100,12 +100,11 @@ def parse_rebalancing(doc, path=None, where: str = "policies.rebalancing"
             raise ScenarioError("must be a hub id", file=path, field=f"{where}.depot",
                                 value=doc["depot"])
         out["depot"] = None if doc["depot"] is None else str(doc["depot"])
-    for key in ("swap",):
-        if key in doc:
-            if not isinstance(doc[key], bool):
-                raise ScenarioError("must be true or false", file=path, field=f"{where}.{key}",
-                                    value=doc[key])
-            out[key] = doc[key]
+    if "swap" in doc:
+        if not isinstance(doc["swap"], bool):
+            raise ScenarioError("must be true or false", file=path, field=f"{where}.swap",
+                                value=doc["swap"])
+        out["swap"] = doc["swap"]
     if "modes" in doc:
         names = doc["modes"]
         if not isinstance(names, list) or not names:

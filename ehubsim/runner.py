@@ -71,11 +71,11 @@ class Prepared:
 def prepare(scenario: Scenario, *, gui: bool = False) -> Prepared:
     """Everything a run needs that can be checked before SUMO starts (typed errors)."""
     if scenario.solver.value == "cbc" and scenario.algorithm.value == "milp":
-        import importlib.util
+        from ._extras import advice, missing
 
-        if importlib.util.find_spec("cbcbox") is None:
-            raise ScenarioError("CBC needs the 'cbc' extra (pip install 'ehubsim[cbc]')",
-                                file=scenario.path, field="router.solver", value="cbc")
+        if missing("cbc"):
+            raise ScenarioError(advice("cbc", "the CBC solver"), file=scenario.path,
+                                field="router.solver", value="cbc")
     if gui and not bridge.has_display():
         raise ScenarioError("sumo-gui needs a display: DISPLAY is not set (run headless, or "
                             "under xvfb-run)", file=scenario.path, field="sumo.gui", value=True)

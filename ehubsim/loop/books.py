@@ -18,7 +18,6 @@ from ..summary import (
     RouterTiming,
     RunSummary,
     Timing,
-    VanTotals,
     summarise,
 )
 from .state import LoopState
@@ -172,7 +171,7 @@ class Bookkeeping(LoopState):
             spawned=self.spawned, not_spawned=LeftOut(sum(skipped.values()), skipped),
             invalid_od=InvalidOD(**notes.get("invalid_od", {})),
             warnings=list(notes.get("warnings", [])),
-            rebalancing=VanTotals(**self.vans.summary()) if self.vans is not None else None)
+            rebalancing=self.vans.summary() if self.vans is not None else None)
         return self.ledger.close(summary)
 
     def check_invariants(self) -> None:

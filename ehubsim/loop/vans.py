@@ -22,6 +22,7 @@ import numpy as np
 from ..modes import Mode
 from ..rebalancing import Move, Rebalancing, imbalance, plan_moves
 from ..routing.shortest import shortest_rows
+from ..summary import VanTotals
 from .outlook import Planned
 
 COLUMNS = ["time_s", "van", "from", "to", "mode", "count", "distance_m", "drive_s", "swapped"]
@@ -124,14 +125,11 @@ class Vans:
         return Counter({m: n for m in self.reb.modes
                         if (n := sum(len(v.load) for v in self.vans if v.mode is m))})
 
-    def summary(self) -> dict:
-        return {"vans": self.reb.vans, "strategy": self.reb.strategy,
-                "van_km": round(self.km / 1e3, 3), "drives": self.drives,
-                "vehicles_moved": {m.value: self.moved[m] for m in self.reb.modes},
-                "batteries_swapped": self.swaps,
-                "vehicles_in_vans_at_end": {m.value: n for m, n in self.carried().items()},
-                "hubs_vans_cannot_reach": sorted(self.p.state.hubs[h].id
-                                                 for h in self.unserved)}
+    def summary(self) -> VanTotals:
+        return VanTotals(self.reb.vans, self.reb.strategy, round(self.km / 1e3, 3), self.drives,
+                         {m.value: self.moved[m] for m in self.reb.modes}, self.swaps,
+                         {m.value: n for m, n in self.carried().items()},
+                         sorted(self.p.state.hubs[h].id for h in self.unserved))
 
     # -------------------------------------------------------------- planning
     def drive_s(self, a: int, b: int) -> float:
@@ -259,10 +257,8 @@ class Vans:
             min(job.count, st.available(van.hub, job.mode)) if job else 0
         swaps = 0
         if self.reb.swap:
-            swaps = sum(self.p.state.soc[v] < self.reb.swap_below
-                        for m in self.reb.modes if st.offers(van.hub, m)
-                        for v in st.docked(van.hub, m)
-                        if v not in st.held_vehicles(van.hub, m))
+            swaps = sum(len(st.swappable(van.hub, m, self.reb.swap_below))
+                        for m in self.reb.modes if st.offers(van.hub, m))
         van.phase = phase
         stop = self.stops[van.hub]
         walk = 2 * stop[2] / self.p.net.params[Mode.WALK].speed_mps if stop else 0.0

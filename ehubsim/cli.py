@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import argparse
 import contextlib
+import dataclasses
 import json
 import logging
 import statistics
@@ -31,8 +32,14 @@ from .routing import Algorithm, Solver, make_router, option_problem
 from .summary import RunSummary
 
 log = logging.getLogger("ehubsim")
-DEFAULT_SCENARIO = Path(__file__).resolve().parent.parent / "sumo_scenarios" / "dublin_cc" / \
-    "scenario.yaml"
+_PACKAGED = Path(__file__).resolve().parent  # a wheel ships the default scenario inside
+#: one hour of Dublin City Centre: the wheel's copy, else the source tree's
+DEFAULT_SCENARIO = next((root / "sumo_scenarios" / "dublin_cc" / "scenario.yaml"
+                         for root in (_PACKAGED, _PACKAGED.parent)
+                         if (root / "sumo_scenarios" / "dublin_cc" / "scenario.yaml").is_file()),
+                        _PACKAGED.parent / "sumo_scenarios" / "dublin_cc" / "scenario.yaml")
+#: where the default scenario's ledger goes: out/dublin_cc in the current folder
+DEFAULT_OUTPUT = Path("out") / "dublin_cc"
 
 
 def _alpha(text: str) -> tuple[str, float]:
@@ -82,8 +89,13 @@ def _parser() -> argparse.ArgumentParser:
     _profile_options(r)
     r.add_argument("--out", help="write JSON lines here instead of standard output")
     run = sub.add_parser("run", help="run a closed-loop scenario in SUMO")
-    run.add_argument("scenario", nargs="?", default=str(DEFAULT_SCENARIO),
-                     help="scenario YAML (default: Dublin City Centre, one hour)")
+    run.add_argument("scenario", nargs="?",
+                     help="scenario YAML (default: Dublin City Centre, one hour, written to "
+                     "out/dublin_cc here)")
+    run.add_argument("-o", "--out", metavar="FOLDER",
+                     help="the ledger's folder (default: the scenario's output)")
+    run.add_argument("--end-s", type=_finite_positive, metavar="S",
+                     help="stop the run at S seconds (default: the scenario's sumo.end_s)")
     run.add_argument("--gui", action="store_true", help="run sumo-gui, hubs shown with stock")
     run.add_argument("--no-progress", action="store_true", help="no progress bar")
     run.add_argument("--report", action="store_true", help="write the report (plots, map)")
@@ -283,7 +295,12 @@ def cmd_run(args) -> int:
     from .runner import run
     from .scenario import load_scenario
 
-    scenario = load_scenario(args.scenario)
+    scenario = load_scenario(args.scenario or DEFAULT_SCENARIO)
+    out = args.out or (None if args.scenario else DEFAULT_OUTPUT)
+    if out is not None:
+        scenario = dataclasses.replace(scenario, output=Path(out).resolve())
+    if args.end_s is not None:
+        scenario = dataclasses.replace(scenario, end_s=args.end_s)
     try:
         result = run(scenario, gui=args.gui or None, progress=not args.no_progress)
     except (RunInterrupted, SimulationError, OutputError) as exc:
@@ -507,8 +524,9 @@ def cmd_study(args) -> int:
 
 
 def _print_summary(scenario, s: RunSummary) -> None:
-    print(f"{scenario.path.name} (run {s.outcome}): {s.travellers} travellers, {s.completed} "
-          f"completed ({(s.completion_rate or 0):.1%}), {s.failed} failed, "
+    name = f"{scenario.path.parent.name}/{scenario.path.name}"
+    print(f"{name} (run {s.outcome}): {s.travellers} travellers, {s.completed} completed"
+          f" ({(s.completion_rate or 0):.1%}), {s.failed} failed, "
           f"{s.teleported} teleported; {s.replans} replans, "
           f"{s.stockouts} stock-outs, {s.full_dock_events} full docks")
     if s.reason:

@@ -190,6 +190,21 @@ def _parser() -> argparse.ArgumentParser:
     fl.add_argument("--scheduler", metavar="ADDRESS", help="an existing Dask scheduler")
     fl.add_argument("--workers", type=int, metavar="N", help="LocalCluster worker processes")
     fl.add_argument("-o", "--out", required=True, help="output folder")
+    it = sub.add_parser("init", help="a working scenario for your own city: SUMO config, "
+                        "background traffic, O-D pairs, hub sites, a scenario and a study")
+    it.add_argument("net", help="SUMO network (.net.xml or .net.xml.gz)")
+    it.add_argument("-o", "--out", required=True, metavar="FOLDER",
+                    help="a new (or empty) folder for the scenario")
+    it.add_argument("--hubs", type=int, default=10, metavar="K",
+                    help="hub sites to choose (the study compares K and K/2; default 10)")
+    it.add_argument("--demand", type=float, default=600.0, metavar="PER_HOUR",
+                    help="travellers an hour (default 600)")
+    it.add_argument("--background", type=float, default=300.0, metavar="PER_HOUR",
+                    help="background cars an hour from SUMO's randomTrips (default 300; 0: "
+                    "none)")
+    it.add_argument("--pairs", type=int, default=200, metavar="N",
+                    help="O-D pairs to draw (default 200)")
+    it.add_argument("--seed", type=_natural, default=0, help="seed of every draw (default 0)")
     b = sub.add_parser("build-net", help="convert an osmnx edge-list CSV into a SUMO network")
     b.add_argument("csv", help="edge list (u, v, key, highway, lanes, maxspeed, geometry, ...)")
     b.add_argument("out", help="output .net.xml or .net.xml.gz")
@@ -387,6 +402,22 @@ def cmd_sites(args) -> int:
     return 0
 
 
+def cmd_init(args) -> int:
+    from .scaffold import init
+
+    _outputs([args.net], trees=[(args.out, "--out")])
+    done = init(args.net, args.out, hubs=args.hubs, demand_per_hour=args.demand,
+                background_per_hour=args.background, seed=args.seed, pairs=args.pairs,
+                progress=lambda msg: print(f"  {msg}", file=sys.stderr))
+    print(f"wrote {len(done.files)} files to {done.folder}: pedestrian model "
+          f"{done.pedestrian_model}, {done.background} background cars, layouts of "
+          f"{', '.join(str(n) for n in done.hubs.values())} hubs")
+    for note in done.notes:
+        print(f"  note: {note}")
+    print(f"next: ehubsim run {Path(args.out) / 'scenario.yaml'}")
+    return 0
+
+
 def cmd_gbfs_import(args) -> int:
     from .gbfs import import_feed, write_layout
 
@@ -578,6 +609,8 @@ def main(argv: list[str] | None = None) -> int:
             return cmd_gbfs_import(args)
         if args.command == "report":
             return cmd_report(args.folder)
+        if args.command == "init":
+            return cmd_init(args)
         if args.command == "build-net":
             from .osm_edges import build_net
 

@@ -44,32 +44,54 @@ def parse_bands(text: str) -> tuple[tuple[float, float], ...]:
     return tuple(out)
 
 
-def longest_walk_line(net: Network, sample: int = 2000) -> float:
-    """The longest straight line (m) between the midpoints of two edges of the walking
-    network's connected part (over at most ``sample`` edges spread evenly over the net's
-    edge order: a lower bound within a few metres)."""
+def _walk_line_lengths(net: Network, sample: int = 2000) -> np.ndarray:
+    """Straight lines (m) between the midpoints of distinct edges of the walking network's
+    connected part, over at most ``sample`` edges spread evenly over the net's edge order."""
     idx = np.flatnonzero(net.main_component[Mode.WALK])
     if idx.size < 2:
-        return 0.0
+        return np.zeros(0)
     idx = idx[np.linspace(0, idx.size - 1, min(sample, idx.size)).astype(np.int64)]
     a, b = net.edge_endpoints_xy()
     mid = ((a + b) / 2)[idx]
     d2 = ((mid[:, None, :] - mid[None, :, :]) ** 2).sum(axis=2)
-    return float(math.sqrt(d2.max()))
+    return np.sqrt(d2[np.triu_indices(idx.size, 1)])
+
+
+def longest_walk_line(net: Network, sample: int = 2000) -> float:
+    """The longest straight line (m) between the midpoints of two edges of the walking
+    network's connected part (over at most ``sample`` edges: a lower bound within a few
+    metres)."""
+    d = _walk_line_lengths(net, sample)
+    return float(d.max()) if d.size else 0.0
 
 
 def fitted_bands(net: Network) -> tuple[tuple[float, float], ...]:
     """The default O-D bands for ``net``: the Dublin study's (:data:`DEFAULT_BANDS`) where the
     net spans them (its longest walkable line is at least 1.25 x their last start), else five
     bands over the net's own extent, from 5 % to 80 % of its longest walkable line (the
-    farthest pairs are too few to fill a band)."""
-    longest = longest_walk_line(net)
+    farthest pairs are too few to fill a band); where one of those holds almost no pair (a
+    regular grid's edges lie at a few fixed distances), five bands between quantiles of the
+    net's own pair distances, which each hold a fifth of them."""
+    d = _walk_line_lengths(net)
+    longest = float(d.max()) if d.size else 0.0
     if longest >= 1.25 * DEFAULT_BANDS[-1][0]:
         return DEFAULT_BANDS
-    cuts = [round(longest * f, -1) for f in (0.05, 0.2, 0.35, 0.5, 0.65, 0.8)]
-    if len(set(cuts)) < len(cuts):  # a net of a few streets: metres, not tens
-        cuts = [round(longest * f, 1) for f in (0.05, 0.2, 0.35, 0.5, 0.65, 0.8)]
-    return tuple(itertools.pairwise(cuts))
+    bands = _cut(longest * np.array([0.05, 0.2, 0.35, 0.5, 0.65, 0.8]))
+    positive = d[d > 0]
+    if positive.size and all(((lo <= positive) & (positive < hi)).mean() >= 0.01
+                             for lo, hi in bands):
+        return bands
+    if not positive.size:
+        return bands
+    return _cut(np.quantile(positive, [0.0, 0.2, 0.4, 0.6, 0.8, 0.97]))
+
+
+def _cut(cuts: np.ndarray) -> tuple[tuple[float, float], ...]:
+    rounded = [round(float(c), -1) for c in cuts]
+    if len(set(rounded)) < len(rounded):  # a net of a few streets: metres, not tens
+        rounded = [round(float(c), 1) for c in cuts]
+    rounded = sorted(set(rounded))
+    return tuple(itertools.pairwise(rounded))
 
 
 def sample_od(net: Network, n: int, rng, bands: Sequence[tuple[float, float]] = DEFAULT_BANDS,

@@ -41,6 +41,9 @@ def test_serial_and_a_two_worker_local_cluster_give_the_same_results(tmp_path, k
     for name in ("summary.csv", "timings.csv", "report.md", "results.parquet"):
         assert (serial.output / name).is_file(), name
     assert list(serial.output.glob("*.png"))
+    if kind == "static":  # categorical factors drawn as bars with their CIs
+        assert {"cost_mean_by_algorithm.png", "cost_mean_by_layout.png"} <= {
+            p.name for p in serial.output.glob("*.png")}
 
 
 def test_a_killed_study_resumes_without_running_a_cell_twice(tmp_path, monkeypatch):

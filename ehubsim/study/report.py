@@ -7,7 +7,8 @@
 * ``summary.csv``: per cell and metric: seeds, mean and 95 % confidence interval (Student t
   over seeds), and against the baseline the paired difference (same seeds) with its CI;
 * PNG plots: each metric against each numeric factor with CI bands (one line per level of
-  the other factors), and stacked mode-combination shares per cell;
+  the other factors), each metric by each categorical factor as bars with CI error bars, and
+  stacked mode-combination shares per cell;
 * ``report.md``: the tables and the plots together.
 """
 
@@ -171,13 +172,16 @@ def _plots(study: Study, summ: list[dict], records: list[dict]) -> list[Path]:
     if not specs:
         metrics = [m for m in dict.fromkeys(r["metric"] for r in summ)
                    if m in KEY_METRICS or (study.metrics and m in study.metrics)]
-        for f in study.factors:
-            if _numeric(study, f) is not None and len({c.level_text(f) for c in study.cells}) > 1:
+        for f in study.factors:  # numeric factors as lines, categorical ones as bars
+            if len({c.level_text(f) for c in study.cells}) > 1:
                 specs += [{"x": f, "y": m} for m in metrics]
     for spec in specs:
         x, y = spec.get("x"), spec["y"]
         xs = _numeric(study, x) if x else None
         if xs is None:
+            if x in study.factors:
+                path = _bars(study, summ, x, y)
+                files += [path] if path else []
             continue
         others = [f for f in study.factors if f != x]
         groups: dict[str, list] = {}
@@ -194,7 +198,8 @@ def _plots(study: Study, summ: list[dict], records: list[dict]) -> list[Path]:
             pts.sort()
             ax.plot([p[0] for p in pts], [p[1] for p in pts], marker="o", label=g)
             if all(p[2] is not None for p in pts):
-                ax.fill_between(xv, [p[2] for p in pts], [p[3] for p in pts], alpha=0.2)
+                ax.fill_between([p[0] for p in pts], [p[2] for p in pts], [p[3] for p in pts],
+                                alpha=0.2)
         ax.set_xlabel(x if x != "layout" else "hubs (layout)")
         ax.set_ylabel(y)
         ax.grid(alpha=0.3)
@@ -232,6 +237,52 @@ def _plots(study: Study, summ: list[dict], records: list[dict]) -> list[Path]:
         _save(fig, path)
         files.append(path)
     return files
+
+
+def _bars(study: Study, summ: list[dict], factor: str, metric: str) -> Path | None:
+    """``metric`` by the levels of a categorical ``factor``: one bar per level and per level of
+    the other factors, its 95 % CI as an error bar (clipped, as in summary.csv)."""
+    from matplotlib.figure import Figure
+
+    from ..report import subplots as _subplots
+
+    levels = list(dict.fromkeys(c.level_text(factor) for c in study.cells))
+    others = [f for f in study.factors if f != factor
+              and len({c.level_text(f) for c in study.cells}) > 1]
+    groups: dict[str, dict[str, tuple]] = {}
+    for cell in study.cells:
+        row = next((r for r in summ if r["cell"] == cell.label and r["metric"] == metric), None)
+        if row is None or row["mean"] is None or not math.isfinite(row["mean"]):
+            continue
+        g = " ".join(f"{f}={cell.level_text(f)}" for f in others) or metric
+        groups.setdefault(g, {})[cell.level_text(factor)] = (
+            row["mean"], row["ci_low"], row["ci_high"])
+    if not groups:
+        return None
+    fig, ax = _subplots(Figure, figsize=(max(6.4, 0.6 * len(levels) * len(groups) + 2), 4.0),
+                        dpi=110)
+    width = 0.8 / len(groups)
+    for i, (g, by_level) in enumerate(groups.items()):
+        xs = [j + (i - (len(groups) - 1) / 2) * width for j, lv in enumerate(levels)
+              if lv in by_level]
+        vals = [by_level[lv] for lv in levels if lv in by_level]
+        means = np.array([v[0] for v in vals])
+        low = np.array([v[0] - v[1] if v[1] is not None and math.isfinite(v[1]) else 0.0
+                        for v in vals])
+        high = np.array([v[2] - v[0] if v[2] is not None and math.isfinite(v[2]) else 0.0
+                         for v in vals])
+        ax.bar(xs, means, width=width, yerr=[low, high], capsize=3, label=g)
+    ax.set_xticks(range(len(levels)), levels, fontsize=7, rotation=30 if len(levels) > 4 else 0)
+    ax.set_xlabel(factor)
+    ax.set_ylabel(metric)
+    ax.grid(alpha=0.3, axis="y")
+    if len(groups) > 1:
+        ax.legend(fontsize=7)
+    ax.set_title(f"{study.name}: {metric} by {factor} (95 % CI)", fontsize=9)
+    fig.tight_layout()
+    path = study.output / f"{metric}_by_{factor}.png"
+    _save(fig, path)
+    return path
 
 
 def _markdown(study: Study, records, summ, plots) -> Path:

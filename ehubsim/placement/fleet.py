@@ -83,10 +83,10 @@ def _with_fleet(hub: Hub, mode: Mode, soc: list[float]) -> Hub:
     return dataclasses.replace(hub, modes=modes)
 
 
-def rebalance(hubs: list[Hub], stockouts: Mapping[tuple[str, str], tuple[int, float]],
+def rebalance(hubs: list[Hub], stockouts: Mapping[tuple[str, str], tuple[float, float]],
               spare: Mapping[tuple[str, str], int], move_share: float) -> tuple[list[Hub], int]:
-    """``stockouts``: (hub, mode) -> (travellers turned away, minutes without a vehicle)."""
-    """The fleet after one round's moves, and how many vehicles moved."""
+    """The fleet after one round's moves, and how many vehicles moved. ``stockouts``: (hub,
+    mode) -> (travellers turned away, minutes without a vehicle), means over seeds."""
     hubs = list(hubs)
     index = {h.id: i for i, h in enumerate(hubs)}
     moved = 0

@@ -8,12 +8,12 @@ map, stock-outs and full docks by hub, journeys by mode combination, planned aga
 travel time (CDFs), realised against planned time per leg and mode (the legs that kept their
 plan, waits at hubs included as :func:`ehubsim.summary.leg_times` pairs them) with its table
 ``fidelity.csv`` (per mode and per journey: legs, median and p90 realised / planned), the
-vans' deliveries where the run had them (``rebalancing.csv``); and
-``map.html``: the hubs on a
-Leaflet map (Leaflet 1.9.4, BSD-2, inlined so the page works offline; OpenStreetMap tiles load
-when online), sized by pickups and coloured by stock-out minutes, with rides between hubs as
-lines weighted by their number and a popup per hub with its stock per mode. A net without a
-projection gets the plots and no map.
+vans' deliveries where the run had them (``rebalancing.csv``); and ``map.html``: a Leaflet
+map (Leaflet 1.9.4, BSD-2, inlined; OpenStreetMap tiles laid under it when online) of the
+run's net (summary.json's ``net``), every edge drawn from the SUMO net so the page needs no
+tiles, the rides along the streets of their routes (width: rides per edge), the hubs sized by
+pickups and coloured by stock-out minutes, with a popup per hub with its stock per mode. A net
+without a projection gets the same map in its own x/y metres.
 """
 
 from __future__ import annotations
@@ -27,7 +27,7 @@ from pathlib import Path
 import numpy as np
 
 from ._files import read_csv
-from .errors import InputError
+from .errors import EhubsimError, InputError
 from .ledger import FinalRecord, hub_stockouts, mode_combination
 from .modes import Mode, mode_params
 from .summary import Ratio, leg_times, planned_with
@@ -205,11 +205,6 @@ def write_report(folder: str | Path) -> tuple[list[Path], str]:
     ax.set_title("planned and realised travel time", fontsize=9)
     save(fig, "travel_time_cdf.png")
 
-    flows: Counter = Counter()
-    for t in done:
-        for r in json.loads(t["realised_legs"]):
-            if r["mode"] != "walk" and r.get("from_hub") and r.get("to_hub"):
-                flows[(r["from_hub"], r["to_hub"])] += 1
     records = []
     for n, t in enumerate(trips, start=2):
         try:
@@ -244,11 +239,32 @@ def write_report(folder: str | Path) -> tuple[list[Path], str]:
         save(_van_plot(_rows(folder / "rebalancing.csv"), Figure), "rebalancing.png")
 
     note = ""
-    if hubs and all(h["lon"] not in ("", None) for h in hubs):
-        files.append(write_map(out / "map.html", hubs, series, pickups, stockout_min, flows))
+    net = _run_net(folder)
+    if net is not None:
+        files.append(write_map(out / "map.html", hubs, series, pickups, stockout_min, net,
+                               edge_rides(trips, net)))
+    elif hubs and all(h["lon"] not in ("", None) for h in hubs):
+        files.append(write_map(out / "map.html", hubs, series, pickups, stockout_min))
+        note = "the run's net was not found: the map has hubs and no streets"
     else:
-        note = "the network has no geo projection: plots only, no map"
+        note = "the run's net was not found and the hubs have no lon/lat: plots only, no map"
     return files, note
+
+
+def _run_net(folder: Path):
+    """The net the run ran on (summary.json's ``net``), or None where it is gone."""
+    try:
+        path = json.loads((folder / "summary.json").read_text()).get("net") or ""
+    except (OSError, ValueError, AttributeError):
+        return None
+    if not path or not Path(path).is_file():
+        return None
+    from .network import Network
+
+    try:
+        return Network(path)
+    except EhubsimError:
+        return None
 
 
 def hub_ticks(hubs: list[str], most: int = 40) -> tuple[list[float], list[str]]:
@@ -296,9 +312,15 @@ def _ratio(pairs: list[tuple[float, float]]) -> dict:
     return {"median_realised_over_planned": r.median, "p90_realised_over_planned": r.p90}
 
 
-def write_map(path: Path, hubs, series, pickups, stockout_min, flows) -> Path:
-    """A self-contained Leaflet page of a run: one circle marker per hub (size: pickups,
-    colour: stock-out minutes), lines for rides."""
+def write_map(path: Path, hubs, series, pickups, stockout_min, net=None,
+              street_rides=None) -> Path:
+    """A self-contained Leaflet page of a run: the net's streets (one line per edge, from the
+    SUMO net: no tiles needed), the rides along the streets of their routes (width: rides on
+    that edge), one circle marker per hub (size: pickups, colour: stock-out minutes). A net
+    without a projection is drawn in its own x/y metres."""
+    geo = net.has_geo if net is not None else all(h["lon"] not in ("", None) for h in hubs)
+    place = map_point(net) if net is not None else None
+
     last = {}
     for r in series:
         last[(r["hub"], r["mode"])] = r
@@ -309,20 +331,67 @@ def write_map(path: Path, hubs, series, pickups, stockout_min, flows) -> Path:
         stock = [html.escape(f"{m}: {r['stock']}/{r['docks']}")
                  for (hid, m), r in sorted(last.items()) if hid == h["hub"]]
         out_min = round(stockout_min.get(h["hub"], 0.0), 1)
-        points.append({"id": h["hub"], "lat": float(h["lat"]), "lon": float(h["lon"]),
+        if place is not None:
+            lat, lon = place(float(h["x"]), float(h["y"]))
+        else:
+            lat, lon = float(h["lat"]), float(h["lon"])
+        points.append({"id": h["hub"], "lat": lat, "lon": lon,
                        "r": 4 + 14 * (pickups.get(h["hub"], 0) / top) ** 0.5,
                        "color": _ramp(stockout_min.get(h["hub"], 0.0) / worst),
                        "popup": "<br>".join([f"<b>{html.escape(h['name'] or h['hub'])}</b> "
                                              f"({html.escape(h['hub'])})",
                                              f"pickups: {pickups.get(h['hub'], 0)}",
                                              f"stock-out minutes: {out_min}", *stock])})
-    where = {p["id"]: (p["lat"], p["lon"]) for p in points}
-    most = max(flows.values(), default=1)
-    lines = [{"a": where[a], "b": where[b], "n": n, "w": 1 + 7 * n / most}
-             for (a, b), n in flows.most_common(400) if a in where and b in where and a != b]
-    return leaflet_page(path, "hubs and rides", points, lines,
-                        "circle size: pickups<br>colour: blue none &rarr; red most stock-out "
-                        "minutes<br>lines: rides between hubs")
+    streets, rides = [], []
+    if net is not None:
+        streets = shapes = street_lines(net)
+        counts = street_rides or Counter()
+        most = max(counts.values(), default=1)
+        rides = [{"c": shapes[e], "n": n, "w": 1.5 + 7 * (n / most) ** 0.5,
+                  "id": net.edge_ids[e]} for e, n in sorted(counts.items())]
+    legend = ("circle size: pickups<br>colour: blue none &rarr; red most stock-out minutes"
+              + ("<br>orange: rides on each street (width: how many)" if net is not None
+                 else ""))
+    return leaflet_page(path, "hubs and rides", points, legend, streets=streets, rides=rides,
+                        geo=geo)
+
+
+def map_point(net):
+    """Net x/y -> Leaflet's [lat, lng]: lon/lat on a net with a projection, else the net's own
+    metres (a map in ``L.CRS.Simple``)."""
+    if net.has_geo:
+        def geo(x: float, y: float) -> list[float]:
+            lon, lat = net.xy_to_lonlat(x, y)
+            return [round(lat, 6), round(lon, 6)]
+        return geo
+    return lambda x, y: [round(float(y), 1), round(float(x), 1)]
+
+
+def street_lines(net) -> list[list[list[float]]]:
+    """Every edge's shape as a map line (see :func:`map_point`)."""
+    place = map_point(net)
+    return [[place(float(x), float(y)) for x, y in net.edge_shape(e)]
+            for e in range(net.n_edges)]
+
+
+def edge_rides(trips: list[dict], net) -> Counter:
+    """Rides per edge of ``net``: the streets of the vehicle legs that completed journeys
+    rode (each planned ride leg that the realised journey rode, same mode and hubs)."""
+    counts: Counter = Counter()
+    for t in trips:
+        if t["status"] != "completed":
+            continue
+        ridden = {(r["mode"], r.get("from_hub"), r.get("to_hub"))
+                  for r in json.loads(t["realised_legs"]) if r["mode"] != "walk"}
+        for leg in json.loads(t["planned_legs"]):
+            if leg["mode"] == "walk" or (leg["mode"], leg.get("from_hub"),
+                                         leg.get("to_hub")) not in ridden:
+                continue
+            for eid in leg.get("edges") or ():
+                e = net.edge_index.get(eid)
+                if e is not None:
+                    counts[e] += 1
+    return counts
 
 
 def _ramp(share: float) -> str:
@@ -331,29 +400,47 @@ def _ramp(share: float) -> str:
     return f"rgb({int(40 + 215 * share)},{int(160 - 120 * share)},{int(220 - 200 * share)})"
 
 
-def leaflet_page(path: Path, title: str, points, lines, legend: str) -> Path:
-    """A self-contained Leaflet page (the library inlined, works offline but for the tiles):
-    circle markers ``points`` (lat, lon, r, color, popup HTML), polylines ``lines`` (a, b, n,
-    w); the page sets its title to the number of markers drawn."""
-    data = script_json({"hubs": points, "flows": lines})
+def leaflet_page(path: Path, title: str, points, legend: str, *, streets=(), rides=(),
+                 geo: bool = True) -> Path:
+    """A self-contained Leaflet page (the library inlined, works offline): circle markers
+    ``points`` (lat, lon, r, color, popup HTML) over the net's ``streets`` (one polyline each,
+    [lat, lon] points) and ``rides`` (c: points, n: rides, w: width, id: edge). With ``geo``
+    the OSM tiles are laid under it when online; without, the map is in x/y metres
+    (lat = y, lng = x). The page sets its title to the number of markers drawn, and its
+    body's data-streets / data-rides to the street and ride lines drawn."""
+    data = script_json({"hubs": points, "streets": list(streets), "rides": list(rides)})
     css = (LEAFLET / "leaflet.css").read_text()
     js = (LEAFLET / "leaflet.js").read_text()
+    crs = "" if geo else "crs: L.CRS.Simple, minZoom: -8, "
+    tiles = """L.tileLayer("https://tile.openstreetmap.org/{z}/{x}/{y}.png", {maxZoom: 19,
+  attribution: "&copy; OpenStreetMap contributors"}).addTo(map);""" if geo else ""
     page = f"""<!DOCTYPE html>
 <html><head><meta charset="utf-8"><title>ehubsim: {html.escape(title)}</title>
 <style>{css}</style>
 <style>html, body, #map {{ height: 100%; margin: 0; }}
+#map {{ background: #f4f4f1; }}
 .legend {{ background: white; padding: 6px 8px; font: 12px sans-serif; }}</style>
 </head><body><div id="map"></div>
 <script>{js}</script>
 <script>
 const DATA = {data};
-const map = L.map("map");
-L.tileLayer("https://tile.openstreetmap.org/{{z}}/{{x}}/{{y}}.png", {{maxZoom: 19,
-  attribution: "&copy; OpenStreetMap contributors"}}).addTo(map);
-for (const f of DATA.flows) {{
-  L.polyline([f.a, f.b], {{color: "#555", weight: f.w, opacity: 0.35}})
-    .bindTooltip(f.n + " rides").addTo(map);
+const map = L.map("map", {{{crs}preferCanvas: false}});
+{tiles}
+// the view first: a polyline added to a map without one cannot be clipped (Leaflet 1.9)
+const bounds = L.latLngBounds(DATA.hubs.map((h) => [h.lat, h.lon]).concat(...DATA.streets));
+map.fitBounds(bounds.pad(0.05));
+const streets = L.featureGroup();
+for (const c of DATA.streets) {{
+  L.polyline(c, {{color: "#8a8a8a", weight: 1, opacity: 0.8, className: "ehub-street",
+    interactive: false}}).addTo(streets);
 }}
+streets.addTo(map);
+const rides = L.featureGroup();
+for (const f of DATA.rides) {{
+  L.polyline(f.c, {{color: "#e8730c", weight: f.w, opacity: 0.75, className: "ehub-ride"}})
+    .bindTooltip(f.n + " rides on " + f.id).addTo(rides);
+}}
+rides.addTo(map);
 const markers = [];
 for (const h of DATA.hubs) {{
   const m = L.circleMarker([h.lat, h.lon], {{radius: h.r, color: "#222", weight: 1,
@@ -362,7 +449,6 @@ for (const h of DATA.hubs) {{
   m.addTo(map);
   markers.push(m);
 }}
-map.fitBounds(L.featureGroup(markers).getBounds().pad(0.05));
 const legend = L.control({{position: "bottomright"}});
 legend.onAdd = () => {{
   const d = L.DomUtil.create("div", "legend");
@@ -370,6 +456,8 @@ legend.onAdd = () => {{
   return d;
 }};
 legend.addTo(map);
+document.body.dataset.streets = streets.getLayers().length;
+document.body.dataset.rides = rides.getLayers().length;
 document.title = "ehubsim: " + markers.length + " hubs";
 </script></body></html>
 """

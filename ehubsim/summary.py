@@ -185,6 +185,7 @@ class RunSummary:
     timing: Timing = Timing()
     #: the parameters of every mode the run planned with (``modes:`` overrides form)
     mode_params: dict[str, dict] = field(default_factory=dict)
+    net: str = ""  #: the SUMO net the run ran on (the report draws its streets)
     spawned: int = 0
     not_spawned: LeftOut = LeftOut()
     invalid_od: InvalidOD = InvalidOD()
@@ -240,6 +241,7 @@ class RunSummary:
         return cls(outcome=data.get("outcome", "error"), reason=data.get("reason", ""),
                    trips=trips, hubs=hubs, timing=part(Timing, data),
                    mode_params=dict(data.get("mode_params", {})),
+                   net=str(data.get("net", "")),
                    spawned=data.get("spawned", 0),
                    not_spawned=LeftOut(**data.get("not_spawned", {})),
                    invalid_od=InvalidOD(**data.get("invalid_od", {})),

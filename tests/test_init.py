@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import csv
 import json
+import re
 import subprocess
 import xml.etree.ElementTree as ET
 
@@ -14,7 +15,10 @@ import sumolib
 import yaml
 
 from ehubsim.cli import main
+from ehubsim.network import Network
 from ehubsim.study import load_study
+
+from .helpers import CHROMIUM, render
 
 NETS = {  # name: (netgenerate arguments, the pedestrian model init must choose)
     "grid": (["--grid", "--grid.number", "4", "--grid.length", "180"], "nonInteracting"),
@@ -77,3 +81,23 @@ def test_init_refuses_a_folder_that_holds_anything(tmp_path, capsys):
     assert [p.name for p in folder.iterdir()] == ["notes.txt"]
     assert main(["init", str(net), "-o", str(tmp_path / "x"), "--hubs", "1"]) == 2
     assert "--hubs" in capsys.readouterr().err
+
+
+@pytest.mark.skipif(CHROMIUM is None, reason="Debian's chromium is not installed (apt-get "
+                    "install chromium; .ci/run installs it)")
+def test_the_map_of_a_net_without_projection_draws_its_streets_in_x_y(tmp_path):
+    """netgenerate's nets have no projection: the map is drawn in the net's metres, every
+    edge a street, the rides along the streets of their routes."""
+    net = netgenerate(tmp_path, "signals")
+    folder = tmp_path / "city"
+    assert main(["init", str(net), "-o", str(folder), "--hubs", "4", "--demand", "300",
+                 "--background", "60", "--pairs", "60"]) == 0
+    assert main(["run", str(folder / "scenario.yaml"), "--end-s", "900", "--no-progress",
+                 "--report"]) == 0
+    done = render(folder / "out" / "run" / "report" / "map.html", tmp_path / "profile")
+    dom = done.stdout
+    assert "<title>ehubsim: 4 hubs</title>" in dom  # the page's script ran to its end
+    assert len(re.findall(r'class="ehub-street"', dom)) == Network(net).n_edges
+    assert len(re.findall(r'class="ehub-ride leaflet-interactive"', dom)) > 0
+    assert "L.CRS.Simple" in (folder / "out" / "run" / "report" / "map.html").read_text()
+    assert not [ln for ln in done.stderr.splitlines() if "CONSOLE" in ln]

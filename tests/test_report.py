@@ -5,10 +5,12 @@ from __future__ import annotations
 import csv
 import json
 import re
+from pathlib import Path
 
 import pytest
 
 from ehubsim.cli import main
+from ehubsim.network import Network
 from ehubsim.report import write_report
 from ehubsim.runner import run
 
@@ -36,18 +38,17 @@ def test_run_report_writes_the_plots_and_a_map(tmp_path):
     assert summary["fidelity"]["walk"]["legs"] > 0 and summary["fidelity"]["journey"]["legs"] > 0
 
 
-def test_a_net_without_a_projection_gets_the_plots_and_no_map(tmp_path):
+def test_a_run_whose_net_is_gone_gets_the_plots_and_a_map_of_its_hubs(tmp_path):
     sc = scenario(tmp_path)
     run(sc)
-    hubs = sc.output / "hubs.csv"
-    with hubs.open() as fh:
-        rows = list(csv.DictReader(fh))
-    with hubs.open("w", newline="") as fh:  # as a run on a net without projection writes it
-        w = csv.DictWriter(fh, list(rows[0]))
-        w.writeheader()
-        w.writerows([{**r, "lon": "", "lat": ""} for r in rows])
+    summary = sc.output / "summary.json"
+    doc = json.loads(summary.read_text())
+    assert Path(doc["net"]).is_file()  # the report finds the net's streets here
+    summary.write_text(json.dumps({**doc, "net": str(tmp_path / "moved.net.xml")}))
     files, note = write_report(sc.output)
-    assert {f.name for f in files} == PLOTS | {"fidelity.csv"} and "no geo projection" in note
+    assert {f.name for f in files} == PLOTS | {"fidelity.csv", "map.html"}
+    assert "net was not found" in note
+    assert '"streets": []' in (sc.output / "report" / "map.html").read_text()
 
 
 def test_report_of_a_folder_that_is_no_run_is_a_typed_error(tmp_path, capsys):
@@ -68,6 +69,12 @@ def test_the_dublin_map_shows_one_marker_per_hub_in_headless_chromium(tmp_path):
     dom = done.stdout
     assert len(re.findall(r'class="ehub-hub leaflet-interactive"', dom)) == 100
     assert "<title>ehubsim: 100 hubs</title>" in dom
+    # every edge of the net drawn as a street (offline: no tiles needed), rides along them
+    streets = len(re.findall(r'class="ehub-street"', dom))
+    assert streets == Network(sc.net_file).n_edges == int(
+        re.search(r'data-streets="(\d+)"', dom).group(1))
+    assert int(re.search(r'data-rides="(\d+)"', dom).group(1)) == len(
+        re.findall(r'class="ehub-ride leaflet-interactive"', dom)) > 50
     errors = [ln for ln in done.stderr.splitlines() if "CONSOLE" in ln]
     assert not errors, errors[:3]
 

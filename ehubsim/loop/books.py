@@ -7,6 +7,7 @@ import contextlib
 import dataclasses
 import logging
 import math
+from pathlib import Path
 
 import numpy as np
 
@@ -168,6 +169,7 @@ class Bookkeeping(LoopState):
             trips=summarise(self.ledger.final.values(), self.net.params), hubs=counters,
             timing=timing or Timing(),
             mode_params={m.value: dataclasses.asdict(p) for m, p in self.net.params.items()},
+            net=str(Path(self.net.path).resolve()),
             spawned=self.spawned, not_spawned=LeftOut(sum(skipped.values()), skipped),
             invalid_od=InvalidOD(**notes.get("invalid_od", {})),
             warnings=list(notes.get("warnings", [])),

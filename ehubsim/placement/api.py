@@ -139,11 +139,11 @@ def chosen_csv(out: Path) -> Path:
 def value_layout(problem: PlacementProblem, out: str | Path, map_path: str | Path | None = None
                  ) -> list[dict]:
     """Leave-one-out value of every hub of the problem's fixed layout: a CSV sorted by value
-    (least valuable first), and a map where the net has a projection."""
+    (least valuable first), and a map of them on the net's streets."""
     rows = leave_one_out(problem, problem.fixed)
     write_csv(out, rows)
-    if map_path is not None and problem.net.has_geo:
-        from ..report import _ramp, leaflet_page
+    if map_path is not None:
+        from ..report import _ramp, leaflet_page, map_point, street_lines
 
         net = problem.net
         top = max((abs(r["value"]) for r in rows), default=0) or 1.0
@@ -151,15 +151,15 @@ def value_layout(problem: PlacementProblem, out: str | Path, map_path: str | Pat
         by_id = {h.id: h for h in problem.hubs}
         for r in rows:
             hub = by_id[r["hub"]]
-            x, y = net.point_xy(net.edge_index[hub.edge], hub.pos_m)
-            lon, lat = net.xy_to_lonlat(x, y)
+            lat, lon = map_point(net)(*net.point_xy(net.edge_index[hub.edge], hub.pos_m))
             share = max(r["value"], 0.0) / top
             points.append({"id": hub.id, "lat": lat, "lon": lon, "r": 4 + 12 * share ** 0.5,
                            "color": _ramp(1.0 - share),
                            "popup": f"<b>{html.escape(hub.name or hub.id)}</b> "
                                     f"({html.escape(hub.id)})<br>value: "
                                     f"{r['value']:.4g} ({problem.objective})"})
-        leaflet_page(Path(map_path), "hub values", points, [],
+        leaflet_page(Path(map_path), "hub values", points,
                      f"leave-one-out value ({problem.objective}):<br>large blue: most "
-                     "valuable<br>small red: least")
+                     "valuable<br>small red: least", streets=street_lines(net),
+                     geo=net.has_geo)
     return rows

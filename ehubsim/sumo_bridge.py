@@ -439,8 +439,15 @@ class SumoBridge:
         plan = self._plans.get(pid, [])
         if plan and plan[-1].kind == "wait":  # it was the last stage added
             plan.pop()
+        # SUMO starts an appended walk where the plan last arrived (libsumo 1.28
+        # Person::appendWalkingStage: the ride's edge's end), warning "Invalid departPos" when
+        # that edge is longer than the walk's first; a placeholder ride to the walk's first
+        # edge makes it that edge's end. It goes before the rider gets off (who then walks
+        # from where the vehicle stands, as before).
+        person.appendDrivingStage(pid, edges[0], f"{self.prefix}_placeholder")
         walk = self.append_walk(pid, edges, arrival_pos)
         wait = self.append_wait(pid, description)
+        person.removeStage(pid, 1)  # the placeholder
         person.removeStage(pid, 0)  # off the vehicle, where it stands
         self.conn.vehicle.remove(vid)
         return walk, wait

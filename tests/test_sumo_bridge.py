@@ -51,3 +51,36 @@ def test_the_walking_speed_factor_is_the_one_set(sumo):
     sumo.simulationStep()
     assert sumo.person.getSpeedFactor("p") == pytest.approx(0.87)
     assert sumo.person.getSpeed("p") == pytest.approx(0.87 * 5 / 3.6, rel=1e-3)
+
+
+def test_a_rider_who_gets_off_walks_on_from_the_vehicle_without_invalid_depart_pos(capfd):
+    """A rider got off on an edge shorter than the ride's last: SUMO built the walk from the
+    ride's end and warned "Invalid departPos 292.80 given for person 'p' walking from edge 'ce'"
+    (then walked the rider from the vehicle all the same). Now no warning, the same walk."""
+    net = ROOT / "tests" / "nets" / "signal.net.xml"
+    libsumo.start(["sumo", "-n", str(net), "--seed", "1", "--no-step-log"])
+    try:
+        bridge = SumoBridge(libsumo, mode_params())
+        bridge.add_person("p", "wc", 10.0, 1.0)
+        bridge.add_vehicle("bike", Mode.EBIKE, ["wc", "ce", "ef"], 10.0, 290.0)
+        bridge.append_ride("p", "ef", "bike")
+        bridge.append_wait("p", "docking")
+        for _ in range(400):
+            libsumo.simulationStep()
+            if libsumo.vehicle.getRoadID("bike") == "ce" and \
+                    libsumo.vehicle.getLanePosition("bike") > 60:
+                break
+        at = libsumo.vehicle.getLanePosition("bike")
+        walk, wait = bridge.dismount("p", "bike", ["ce", "ef"], 100.0, "docking on foot")
+        libsumo.simulationStep()
+        assert bridge.is_current("p", walk) and libsumo.person.getRoadID("p") == "ce"
+        assert abs(libsumo.person.getLanePosition("p") - at) < 10  # walks on from the bike
+        for _ in range(600):
+            libsumo.simulationStep()
+            if bridge.is_current("p", wait):
+                break
+        assert bridge.is_current("p", wait) and libsumo.person.getRoadID("p") == "ef"
+    finally:
+        libsumo.close()
+    err = capfd.readouterr().err
+    assert "Invalid departPos" not in err, err

@@ -10,6 +10,15 @@
    (T_max = 2): greedy + swaps against the HiGHS MILP optimum (target: within 2 %).
 3. ``--closed-loop``: the default Dublin scenario (same demand, same seed) run in SUMO with the
    shipped 50 and with the chosen 50, side by side.
+
+    python benchmarks/bench_place.py --city [--sites 1000] [--k 100] [--pairs 2000]
+                                            [--time-limit 300]
+
+``--city`` instead: bench_scale.py's netgenerate city (57,120 edges) with its 1,000 seeded
+mixed-mode hubs as candidate sites and 2,000 O-D pairs in bands fitted to the net; choose 100
+by greedy + swaps (exact objective values, as on Dublin), then the one-rental MILP bound under
+the time limit and the gap to it. Prints each step's seconds and the peak memory (the
+process's maximum resident set). Targets: <= 10 min, <= 6 GB, the gap printed.
 """
 
 from __future__ import annotations
@@ -63,11 +72,87 @@ def _walk_share(s) -> float:
     return walk.share if walk else 0.0
 
 
+def _rss_gb() -> float:
+    import resource
+
+    return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024 ** 2  # Linux: KiB
+
+
+def city(n_sites: int, k: int, n_pairs: int, time_limit_s: float, swap_s: float) -> None:
+    import bench_scale
+
+    from ehubsim.placement.bound import one_rental_options, one_rental_score
+    from ehubsim.tools import fitted_bands, sample_od, write_od
+
+    t0 = time.perf_counter()
+    net = Network(bench_scale.city_net())
+    candidates = bench_scale.city_hubs(net, n_sites)
+    with tempfile.TemporaryDirectory() as tmp:
+        bands = fitted_bands(net)
+        od = write_od(Path(tmp) / "od.csv",
+                      sample_od(net, n_pairs, np.random.default_rng(0), bands))
+        pairs = read_od(od, net)
+    t_in = time.perf_counter() - t0
+    print(f"city: {net.n_edges:,} edges, {len(candidates)} candidate sites, {len(pairs)} O-D "
+          f"pairs (bands {', '.join(f'{a:g}-{b:g}' for a, b in bands)} m): net, sites and "
+          f"pairs in {t_in:.1f} s")
+    t = time.perf_counter()
+    problem = PlacementProblem(net, candidates, pairs, Preferences())
+    t_setup = time.perf_counter() - t
+    print(f"  set-up (tables, labels' legs) {t_setup:.1f} s, peak memory {_rss_gb():.2f} GB")
+    from ehubsim.placement.search import improve
+
+    t = time.perf_counter()
+    found = greedy(problem, k, swap=False)
+    t_greedy = time.perf_counter() - t
+    s = problem.summary(problem.labels(found.open))
+    print(f"  greedy: {k} of {len(candidates)} in {t_greedy:.1f} s: cost saved "
+          f"{s['objective']:.3f} s per traveller (exact), vehicle share "
+          f"{s['vehicle_share']:.1%}; peak memory {_rss_gb():.2f} GB", flush=True)
+    t = time.perf_counter()
+    if swap_s > 0:
+        found = improve(found, deadline_s=swap_s)
+    t_swap = time.perf_counter() - t
+    s = problem.summary(problem.labels(found.open))
+    swaps = sum(st.action == "swap" for st in found.steps)
+    print(f"  swaps: {swaps} in {t_swap:.1f} s (at most {swap_s:g} s): cost saved "
+          f"{s['objective']:.3f} s per traveller (exact), vehicle share "
+          f"{s['vehicle_share']:.1%}", flush=True)
+    t = time.perf_counter()
+    one = problem.restricted(2)
+    options = one_rental_options(one)
+    t_opt = time.perf_counter() - t
+    score = one_rental_score(one, found.open, options)
+    print(f"  one-rental journeys: {options[0].size:,} columns in {t_opt:.1f} s; the chosen "
+          f"sites' one-rental objective {score:.3f}")
+    t = time.perf_counter()
+    b = solve_bound(one, k, options=options, time_limit_s=time_limit_s, max_options=10 ** 9)
+    t_bound = time.perf_counter() - t
+    gap = (b.bound - score) / b.bound if b.bound > 0 else 0.0
+    print(f"  bound: HiGHS on the one-rental MILP, {'optimal' if b.optimal else 'time limit'}"
+          f" after {t_bound:.1f} s (limit {time_limit_s:g} s): bound {b.bound:.3f}, its best "
+          f"sites {b.objective:.3f}; gap of greedy + swaps to the bound {gap:.2%}")
+    total = time.perf_counter() - t0
+    print(f"  total {total / 60:.1f} min (target <= 10), peak memory {_rss_gb():.2f} GB "
+          "(target <= 6)")
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--repeat", type=int, default=3, help="searches for the median (3)")
     ap.add_argument("--closed-loop", action="store_true", help="also run both layouts in SUMO")
+    ap.add_argument("--city", action="store_true", help="placement on the netgenerate city")
+    ap.add_argument("--sites", type=int, default=1000, help="--city: candidate sites (1000)")
+    ap.add_argument("--k", type=int, default=100, help="--city: sites to choose (100)")
+    ap.add_argument("--pairs", type=int, default=2000, help="--city: O-D pairs (2000)")
+    ap.add_argument("--time-limit", type=float, default=300.0,
+                    help="--city: the bound's time limit, s (300)")
+    ap.add_argument("--swap-time", type=float, default=180.0,
+                    help="--city: the swaps' time budget, s (180; 0: none)")
     args = ap.parse_args(argv)
+    if args.city:
+        city(args.sites, args.k, args.pairs, args.time_limit, args.swap_time)
+        return 0
     t = time.perf_counter()
     net = Network(DUBLIN / "dcc.net.xml.gz")
     t_net = time.perf_counter() - t

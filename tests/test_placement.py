@@ -119,6 +119,34 @@ def test_the_one_rental_milp_equals_brute_force(grid_net, seed):
         assert int(bound.open.sum()) <= k
 
 
+def test_a_bound_cut_short_is_still_a_bound_and_no_larger_than_every_site_open(grid_net):
+    """HiGHS stopped before its root LP reported a dual bound with no meaning (338,892 for an
+    objective of 617 on Dublin); the bound is now never above every site open."""
+    from ehubsim.placement.bound import one_rental_score
+
+    hubs, pairs = instance(grid_net, 20)
+    problem = PlacementProblem(grid_net, hubs, pairs,
+                               Preferences({Mode.WALK: 2.0}, max_transitions=2))
+    every = one_rental_score(problem, np.ones(problem.k, dtype=bool))
+    best = max(problem.evaluate(np.isin(np.arange(8), s)) for s in itertools.combinations(
+        range(8), 2))
+    cut = solve_bound(problem, 2, time_limit_s=1e-9)
+    assert not cut.optimal and best - 1e-7 <= cut.bound <= every + 1e-9
+
+
+def test_swaps_stop_at_their_time_budget_with_a_placement_no_worse(grid_net):
+    from ehubsim.placement.search import improve
+
+    hubs, pairs = instance(grid_net, 21)
+    problem = PlacementProblem(grid_net, hubs, pairs, Preferences({Mode.WALK: 2.0}))
+    found = greedy(problem, 3, swap=False)
+    before = found.objective
+    done = improve(found, deadline_s=0.0)  # one site looked at, the best swap so far made
+    assert done.objective >= before - 1e-12 and "budget" in done.note
+    assert sum(s.action == "swap" for s in done.steps) <= 1
+    assert math.isclose(problem.evaluate(done.open), done.objective, abs_tol=1e-9)
+
+
 def test_swaps_never_worsen_and_reach_a_local_optimum(grid_net):
     hubs, pairs = instance(grid_net, 31, n_hubs=10)
     problem = PlacementProblem(grid_net, hubs, pairs, PREFS[0])

@@ -3,7 +3,7 @@ its optimum is the best set of sites for that case, and a bound for the greedy r
 
     max  sum_q sum_(a,b) v_qab x_qab
     s.t. sum_(a,b) x_qab <= 1                 for every pair q (one journey each)
-         x_qab <= y_a,  x_qab <= y_b          (both ends open)
+         sum_b x_qab <= y_a,  sum_a x_qab <= y_b   for every pair q and hub (both ends open)
          sum_h y_h <= k + |fixed|,  y_h = 1 for the fixed hubs,  y binary,  0 <= x <= 1
 
 with an option (a, b) only where riding from a to b (the cheapest mode) is cheaper than walking.
@@ -93,14 +93,23 @@ def solve_bound(problem: PlacementProblem, k: int, *, time_limit_s: float = 600.
     n_x, n_y, n_q = q.size, problem.k, len(problem.pairs)
     if n_x > max_options:
         return None
-    # columns: x (n_x) then y (n_y); rows: one per pair, two per option, the budget
+    # columns: x (n_x) then y (n_y); rows: one per pair, one per (pair, pickup hub) and per
+    # (pair, drop-off hub) that has an option (sum_b x_qab <= y_a, sum_a x_qab <= y_b: with one
+    # journey a pair these hold exactly where x_qab <= y_a, y_b do, and their LP relaxation is
+    # far tighter, facility location's strong form), the budget
     xi = np.arange(n_x)
-    rows = np.concatenate([q, n_q + 2 * xi, n_q + 2 * xi, n_q + 2 * xi + 1, n_q + 2 * xi + 1,
-                           np.full(n_y, n_q + 2 * n_x)])
-    cols = np.concatenate([xi, xi, n_x + a, xi, n_x + b, n_x + np.arange(n_y)])
-    vals = np.concatenate([np.ones(n_x), np.ones(n_x), -np.ones(n_x), np.ones(n_x),
-                           -np.ones(n_x), problem.candidate.astype(float)])
-    n_rows = n_q + 2 * n_x + 1
+    pick_row, pick_of = np.unique(q.astype(np.int64) * n_y + a, return_inverse=True)
+    drop_row, drop_of = np.unique(q.astype(np.int64) * n_y + b, return_inverse=True)
+    n_pick, n_drop = pick_row.size, drop_row.size
+    base_drop = n_q + n_pick
+    rows = np.concatenate([q, n_q + pick_of, base_drop + drop_of, n_q + np.arange(n_pick),
+                           base_drop + np.arange(n_drop),
+                           np.full(n_y, base_drop + n_drop)])
+    cols = np.concatenate([xi, xi, xi, n_x + pick_row % n_y, n_x + drop_row % n_y,
+                           n_x + np.arange(n_y)])
+    vals = np.concatenate([np.ones(3 * n_x), -np.ones(n_pick + n_drop),
+                           problem.candidate.astype(float)])
+    n_rows = base_drop + n_drop + 1
     A = sp.csc_matrix((vals, (rows, cols)), shape=(n_rows, n_x + n_y))
     lp = highspy.HighsLp()
     lp.num_col_, lp.num_row_ = n_x + n_y, n_rows
@@ -109,7 +118,7 @@ def solve_bound(problem: PlacementProblem, k: int, *, time_limit_s: float = 600.
     lp.col_lower_ = np.concatenate([np.zeros(n_x), problem.fixed.astype(float)])
     lp.col_upper_ = np.ones(n_x + n_y)
     lp.row_lower_ = np.full(n_rows, -INF)
-    lp.row_upper_ = np.concatenate([np.ones(n_q), np.zeros(2 * n_x), [float(k)]])
+    lp.row_upper_ = np.concatenate([np.ones(n_q), np.zeros(n_pick + n_drop), [float(k)]])
     lp.a_matrix_.format_ = highspy.MatrixFormat.kColwise
     lp.a_matrix_.start_ = A.indptr
     lp.a_matrix_.index_ = A.indices
@@ -125,5 +134,10 @@ def solve_bound(problem: PlacementProblem, k: int, *, time_limit_s: float = 600.
         raise SolverError(f"HiGHS: {h.modelStatusToString(status)}")
     y = np.asarray(h.getSolution().col_value)[n_x:] > 0.5
     info = h.getInfo()
-    return Bound(y, one_rental_score(problem, y, options), float(info.mip_dual_bound),
+    # every site open bounds any k of them; HiGHS stopped before its root LP reports a dual
+    # bound that means nothing (seen: 338,892 for an objective of 617)
+    every = one_rental_score(problem, np.ones(problem.k, dtype=bool), options)
+    dual = float(info.mip_dual_bound)
+    return Bound(y, one_rental_score(problem, y, options),
+                 min(dual, every) if np.isfinite(dual) else every,
                  status == highspy.HighsModelStatus.kOptimal, n_x, time.perf_counter() - t0)

@@ -120,14 +120,20 @@ def greedy(problem: PlacementProblem, k: int, *, swap: bool = True,
     return placement
 
 
-def improve(placement: Placement, progress: Callable[[str], None] | None = None) -> Placement:
+def improve(placement: Placement, progress: Callable[[str], None] | None = None, *,
+            deadline_s: float | None = None) -> Placement:
     """Best-improvement 1-swaps (one chosen site out, one closed candidate in) until none
-    improves the objective; each swap is a ``swap`` step. Fixed hubs never leave."""
+    improves the objective; each swap is a ``swap`` step. Fixed hubs never leave. With
+    ``deadline_s``, the swaps stop once that many seconds have passed (the best swap found so
+    far is made if it improves): a better placement, not always a local optimum (a city's
+    round of swaps relabels every pair once per chosen site)."""
     problem = placement.problem
     hubs = problem.hubs
     open_, chosen, steps = placement.open, placement.chosen, placement.steps
     labels = problem.labels(open_)
-    while True:
+    t0 = time.perf_counter()
+    late = False
+    while not late:
         base = problem.score(labels)
         best: tuple[float, int | None, int | None] = (_TOL * max(1.0, abs(base)), None, None)
         for i in chosen:
@@ -141,10 +147,14 @@ def improve(placement: Placement, progress: Callable[[str], None] | None = None)
             delta = problem.score(lab) + gains[j] - base
             if delta > best[0]:
                 best = (delta, i, j)
+            if deadline_s is not None and time.perf_counter() - t0 > deadline_s:
+                late = True
+                placement.note = (placement.note + "; " if placement.note else "") + \
+                    f"swaps stopped at their {deadline_s:g} s budget"
+                break
         _, out, into = best
         if out is None or into is None:
-            placement.objective = problem.score(labels)
-            return placement
+            break
         i, j = out, into
         open_[i], open_[j] = False, True
         chosen[chosen.index(i)] = j
@@ -153,6 +163,8 @@ def improve(placement: Placement, progress: Callable[[str], None] | None = None)
                 problem.score(labels) - base)
         if progress:
             progress(f"swap {hubs[i].id} -> {hubs[j].id} +{problem.score(labels) - base:.4g}")
+    placement.objective = problem.score(labels)
+    return placement
 
 
 def best_pair(problem: PlacementProblem, labels) -> tuple[tuple[int, int] | None, float]:

@@ -12,12 +12,14 @@
    shipped 50 and with the chosen 50, side by side.
 
     python benchmarks/bench_place.py --city [--sites 1000] [--k 100] [--pairs 2000]
-                                            [--time-limit 300]
+                                            [--time-limit 180] [--swap-time 120]
 
 ``--city`` instead: bench_scale.py's netgenerate city (57,120 edges) with its 1,000 seeded
 mixed-mode hubs as candidate sites and 2,000 O-D pairs in bands fitted to the net; choose 100
-by greedy + swaps (exact objective values, as on Dublin), then the one-rental MILP bound under
-the time limit and the gap to it. Prints each step's seconds and the peak memory (the
+by greedy, then swaps under a time budget (exact objective values, as on Dublin), then the
+bound under the time limit and the gap to it: the one-rental MILP's LP relaxation (its 25
+million journey columns are too many for the MILP: out of memory at 24 GB), by column
+generation. Prints each step's seconds and the peak memory (the
 process's maximum resident set). Targets: <= 10 min, <= 6 GB, the gap printed.
 """
 
@@ -81,7 +83,7 @@ def _rss_gb() -> float:
 def city(n_sites: int, k: int, n_pairs: int, time_limit_s: float, swap_s: float) -> None:
     import bench_scale
 
-    from ehubsim.placement.bound import one_rental_options, one_rental_score
+    from ehubsim.placement.bound import lp_bound, one_rental_options, one_rental_score
     from ehubsim.tools import fitted_bands, sample_od, write_od
 
     t0 = time.perf_counter()
@@ -126,12 +128,14 @@ def city(n_sites: int, k: int, n_pairs: int, time_limit_s: float, swap_s: float)
     print(f"  one-rental journeys: {options[0].size:,} columns in {t_opt:.1f} s; the chosen "
           f"sites' one-rental objective {score:.3f}")
     t = time.perf_counter()
-    b = solve_bound(one, k, options=options, time_limit_s=time_limit_s, max_options=10 ** 9)
+    # the MILP over 25 million journey columns ran out of memory at 24 GB: its LP relaxation
+    b = lp_bound(one, k, options=options, time_limit_s=time_limit_s)
     t_bound = time.perf_counter() - t
     gap = (b.bound - score) / b.bound if b.bound > 0 else 0.0
-    print(f"  bound: HiGHS on the one-rental MILP, {'optimal' if b.optimal else 'time limit'}"
-          f" after {t_bound:.1f} s (limit {time_limit_s:g} s): bound {b.bound:.3f}, its best "
-          f"sites {b.objective:.3f}; gap of greedy + swaps to the bound {gap:.2%}")
+    print(f"  bound: the one-rental MILP's LP relaxation by column generation, "
+          f"{'solved' if b.optimal else 'time limit'} after {t_bound:.1f} s (limit "
+          f"{time_limit_s:g} s, {b.options:,} columns entered): bound {b.bound:.3f}, its "
+          f"rounded sites {b.objective:.3f}; gap of greedy + swaps to the bound {gap:.2%}")
     total = time.perf_counter() - t0
     print(f"  total {total / 60:.1f} min (target <= 10), peak memory {_rss_gb():.2f} GB "
           "(target <= 6)")
@@ -145,10 +149,10 @@ def main(argv=None) -> int:
     ap.add_argument("--sites", type=int, default=1000, help="--city: candidate sites (1000)")
     ap.add_argument("--k", type=int, default=100, help="--city: sites to choose (100)")
     ap.add_argument("--pairs", type=int, default=2000, help="--city: O-D pairs (2000)")
-    ap.add_argument("--time-limit", type=float, default=300.0,
-                    help="--city: the bound's time limit, s (300)")
-    ap.add_argument("--swap-time", type=float, default=180.0,
-                    help="--city: the swaps' time budget, s (180; 0: none)")
+    ap.add_argument("--time-limit", type=float, default=180.0,
+                    help="--city: the bound's time limit, s (180)")
+    ap.add_argument("--swap-time", type=float, default=120.0,
+                    help="--city: the swaps' time budget, s (120; 0: none)")
     args = ap.parse_args(argv)
     if args.city:
         city(args.sites, args.k, args.pairs, args.time_limit, args.swap_time)

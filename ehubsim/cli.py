@@ -166,9 +166,10 @@ def _parser() -> argparse.ArgumentParser:
     pl.add_argument("--fixed", metavar="LAYOUT", help="hubs kept whatever is chosen")
     pl.add_argument("--method", default="auto", help="greedy (greedy + swaps), milp (the "
                     "one-rental MILP's optimum), auto (greedy, with the MILP bound where it is "
-                    "small enough; the better of the two)")
+                    "small enough, else its LP relaxation's by column generation; the better "
+                    "sites of the two)")
     pl.add_argument("--time-limit", type=_finite_positive, default=None, metavar="S",
-                    help="the MILP bound's time limit in seconds (default 120 with auto, 600 "
+                    help="the bound's time limit in seconds (default 120 with auto, 600 "
                     "with milp); its gap to the chosen sites is printed either way")
     pl.add_argument("--seed", type=int, default=0, help="seed of sites:N (default 0)")
     pl.add_argument("--site-fleet", default=None, metavar="MODE=VEH/DOCKS,...",
@@ -510,7 +511,8 @@ def cmd_place(args) -> int:
     print(f"  {problem.objective}: {s['objective']:.4g} per traveller; vehicle share "
           f"{s['vehicle_share']:.1%}; mean generalised cost {s['mean_cost_s'] / 60:.1f} min")
     if chosen.bound is not None:
-        print(f"  one rental: {chosen.one_rental:.4g}, MILP bound {chosen.bound.bound:.4g} "
+        print(f"  one rental: {chosen.one_rental:.4g}, {chosen.bound.kind} bound "
+              f"{chosen.bound.bound:.4g} "
               f"({'optimal' if chosen.bound.optimal else 'time limit'}), gap "
               + (f"{chosen.gap:.2%}" if chosen.gap is not None else "none (no ride beats "
                  "walking)"))

@@ -134,6 +134,51 @@ def test_a_bound_cut_short_is_still_a_bound_and_no_larger_than_every_site_open(g
     assert not cut.optimal and best - 1e-7 <= cut.bound <= every + 1e-9
 
 
+@pytest.mark.parametrize("seed", range(4))
+def test_the_column_generation_lp_bound_is_the_full_lp_and_above_the_milp(grid_net, seed):
+    """Too many journey columns for the MILP (the city: 25 million, out of memory at 24 GB):
+    the LP relaxation of its strong form by column generation, with fewer columns, gives the
+    LP over all of them (no column left with a positive reduced cost), a bound on the MILP."""
+    from ehubsim.placement.bound import _column_lp, lp_bound, one_rental_options
+
+    hubs, pairs = instance(grid_net, 20 + seed)
+    problem = PlacementProblem(grid_net, hubs, pairs,
+                               Preferences({Mode.WALK: 2.0}, max_transitions=2))
+    options = one_rental_options(problem)
+    q, a, b, v = options
+    for k in (2, 3):
+        milp = solve_bound(problem, k)
+        lam_q, lam_a, lam_b, full, _ = _column_lp(problem, k, options, np.arange(q.size), 60)
+        rc = v - lam_q[q] - lam_a[q * problem.k + a] - lam_b[q * problem.k + b]
+        assert rc.max() <= 1e-9  # the LP over every column is optimal at these prices
+        got = lp_bound(problem, k, options=options, batch=3)
+        assert got.optimal and got.options < q.size and got.kind == "LP"
+        assert math.isclose(got.bound, full, rel_tol=1e-7)
+        assert got.bound >= milp.objective - 1e-7
+        assert int(got.open.sum()) <= k
+        cut = lp_bound(problem, k, options=options, batch=1, time_limit_s=1e-9)
+        assert cut.bound >= milp.objective - 1e-7  # a round cut short still bounds
+
+
+def test_auto_bounds_a_placement_too_large_for_the_milp_by_its_lp(grid_net, tmp_path,
+                                                                  capsys, monkeypatch):
+    """auto skipped the bound above 50,000 journey columns and printed no gap (a city)."""
+    from ehubsim.placement import api
+    from ehubsim.placement.files import write_layout
+
+    monkeypatch.setattr(api, "AUTO_MILP_OPTIONS", 1)  # every instance here is "too large"
+    hubs, pairs = instance(grid_net, 61)
+    od = write_od(tmp_path / "od.csv", pairs)
+    cands = write_layout(tmp_path / "cands.yaml", hubs, grid_net, "candidates")
+    out = tmp_path / "chosen.yaml"
+    assert main(["place", str(GRID), "--candidates", str(cands), "--od", str(od), "--k", "3",
+                 "--alpha", "walk=2", "-o", str(out)]) == 0
+    captured = capsys.readouterr()
+    assert "LP bound" in captured.out and "gap" in captured.out
+    assert "LP relaxation by column generation" in captured.err
+    assert "LP bound" in out.read_text()  # the layout's header says it too
+
+
 def test_swaps_stop_at_their_time_budget_with_a_placement_no_worse(grid_net):
     from ehubsim.placement.search import improve
 

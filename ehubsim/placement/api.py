@@ -15,7 +15,7 @@ from ..demand import read_od
 from ..hubs import Hub, load_layout
 from ..network import Network
 from ..preferences import Preferences
-from .bound import Bound, one_rental_options, one_rental_score, solve_bound
+from .bound import Bound, lp_bound, one_rental_options, one_rental_score, solve_bound
 from .files import DEFAULT_SITE_FLEET, parse_fleet, read_weights, site_candidates, write_layout
 from .problem import Objective, PlacementError, PlacementProblem
 from .search import Placement, greedy, leave_one_out, record_step
@@ -84,22 +84,23 @@ def choose(problem: PlacementProblem, k: int, out: str | Path, *, method: str = 
                      f"(time limit {limit:g} s)")
         bound = solve_bound(one, k, options=options, time_limit_s=limit,
                             max_options=10**8 if method == "milp" else AUTO_MILP_OPTIONS)
-        if bound is None:
-            log.info("bound skipped: %d journey columns > %d", options[0].size,
-                     AUTO_MILP_OPTIONS)
-    used = "greedy" if method == "greedy" else \
-        "auto: greedy" + ("" if bound is not None else " (no bound)")
+        if bound is None and method == "auto":  # too large a MILP: its LP relaxation
+            if progress:
+                progress(f"bound: {options[0].size:,} journey columns, too many for the "
+                         "MILP: its LP relaxation by column generation")
+            bound = lp_bound(one, k, options=options, time_limit_s=limit)
+    used = "greedy" if method == "greedy" else "auto: greedy"
     if bound is not None and (placement is None or problem.evaluate(bound.open)
                               > placement.objective + 1e-9):
         chosen = [int(i) for i in np.flatnonzero(bound.open & problem.candidate)]
         placement = Placement(problem, chosen, [], problem.evaluate(bound.open), bound.seconds,
-                              "the one-rental MILP's sites")
+                              f"the one-rental {bound.kind}'s sites")
         labels = problem.labels(bound.open)
         for i in np.flatnonzero(problem.fixed).tolist():
             record_step(problem, placement.steps, "fixed", problem.hubs[i].id, "", labels, 0.0)
         for i in chosen:
             record_step(problem, placement.steps, "milp", problem.hubs[i].id, "", labels, 0.0)
-        used = "milp"
+        used = bound.kind.lower()
     if placement is None:
         raise PlacementError(f"the one-rental MILP has {options[0].size:,} journey columns, too "
                              "many to build; use --method greedy", field="--method",
@@ -119,7 +120,7 @@ def choose(problem: PlacementProblem, k: int, out: str | Path, *, method: str = 
               f"vehicle share {summary['vehicle_share']:.1%}, mean generalised cost "
               f"{summary['mean_cost_s']:.1f} s"]
     if bound is not None:
-        header.append(f"one-rental objective {result.one_rental:.6g}, MILP bound "
+        header.append(f"one-rental objective {result.one_rental:.6g}, {bound.kind} bound "
                       f"{bound.bound:.6g} ({'optimal' if bound.optimal else 'time limit'}), "
                       f"gap {result.gap or 0.0:.2%}")
     from ..outputs import write_together

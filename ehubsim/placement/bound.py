@@ -38,6 +38,7 @@ class Bound:
     optimal: bool
     options: int          # x columns
     seconds: float
+    kind: str = "MILP"    # or "LP": lp_bound's relaxation (its open sites: y rounded)
 
 
 def one_rental_options(problem: PlacementProblem):
@@ -141,3 +142,100 @@ def solve_bound(problem: PlacementProblem, k: int, *, time_limit_s: float = 600.
     return Bound(y, one_rental_score(problem, y, options),
                  min(dual, every) if np.isfinite(dual) else every,
                  status == highspy.HighsModelStatus.kOptimal, n_x, time.perf_counter() - t0)
+
+
+def lp_bound(problem: PlacementProblem, k: int, *, time_limit_s: float = 600.0,
+             options=None, batch: int = 400_000) -> Bound:
+    """A bound for placements too large for the MILP: the LP relaxation of its strong form,
+    solved by column generation (the journey columns enter as their reduced costs turn
+    positive), so the LP holds a small part of the columns. At every round the LP's value
+    plus, per pair, its best positive reduced cost bounds the full LP (each pair takes at
+    most one journey), so a round cut short by ``time_limit_s`` still gives a bound; the
+    smallest is kept, and never above every site open. ``open``: the k sites the LP opens
+    most (y rounded), ``optimal``: the full LP was solved (its bound, not a MILP optimum)."""
+    t0 = time.perf_counter()
+    options = one_rental_options(problem) if options is None else options
+    q, a, b, v = options
+    n_y = problem.k
+    every = one_rental_score(problem, np.ones(n_y, dtype=bool), options)
+    if q.size == 0:
+        return Bound(problem.fixed.copy(), 0.0, 0.0, True, 0, time.perf_counter() - t0)
+    starts = np.flatnonzero(np.r_[True, q[1:] != q[:-1]])  # options come grouped by pair
+    # start with each pair's three best journeys
+    order = np.lexsort((-v, q))
+    rank = np.arange(q.size) - np.repeat(starts, np.diff(np.r_[starts, q.size]))
+    cols = np.sort(order[rank < 3])
+    best_bound, solved, y = every, False, np.zeros(n_y)
+    while True:
+        lam_q, lam_pick, lam_drop, value, y = _column_lp(problem, k, options, cols,
+                                                         time_limit_s - (time.perf_counter()
+                                                                         - t0))
+        rc = v - lam_q[q] - lam_pick[q * n_y + a] - lam_drop[q * n_y + b]
+        per_pair = np.maximum.reduceat(rc, starts)
+        best_bound = min(best_bound, value + float(np.maximum(per_pair, 0.0).sum()))
+        rc[cols] = -INF
+        new = np.flatnonzero(rc > 1e-9)
+        if new.size == 0:
+            solved = True
+            break
+        if time.perf_counter() - t0 > time_limit_s:
+            break
+        if new.size > batch:
+            new = new[np.argpartition(-rc[new], batch)[:batch]]
+        cols = np.union1d(cols, new)
+    pick = problem.fixed.copy()
+    free = np.flatnonzero(problem.candidate)
+    pick[free[np.argsort(-y[free], kind="stable")[:k]]] = True
+    return Bound(pick, one_rental_score(problem, pick, options), best_bound, solved,
+                 int(cols.size), time.perf_counter() - t0, kind="LP")
+
+
+def _column_lp(problem: PlacementProblem, k: int, options, cols: np.ndarray,
+               time_limit_s: float):
+    """The strong form's LP over the journey columns ``cols``: duals per pair row, and per
+    (pair, hub) pickup and drop-off row as dense (pairs x hubs) arrays (0 where a row is
+    absent: it would be slack), the LP's value and its y."""
+    q, a, b, v = (x[cols] for x in options)
+    n_x, n_y, n_q = q.size, problem.k, len(problem.pairs)
+    xi = np.arange(n_x)
+    pick_row, pick_of = np.unique(q * n_y + a, return_inverse=True)
+    drop_row, drop_of = np.unique(q * n_y + b, return_inverse=True)
+    n_pick, n_drop = pick_row.size, drop_row.size
+    base_drop = n_q + n_pick
+    rows = np.concatenate([q, n_q + pick_of, base_drop + drop_of, n_q + np.arange(n_pick),
+                           base_drop + np.arange(n_drop), np.full(n_y, base_drop + n_drop)])
+    cc = np.concatenate([xi, xi, xi, n_x + pick_row % n_y, n_x + drop_row % n_y,
+                         n_x + np.arange(n_y)])
+    vals = np.concatenate([np.ones(3 * n_x), -np.ones(n_pick + n_drop),
+                           problem.candidate.astype(float)])
+    n_rows = base_drop + n_drop + 1
+    A = sp.csc_matrix((vals, (rows, cc)), shape=(n_rows, n_x + n_y))
+    lp = highspy.HighsLp()
+    lp.num_col_, lp.num_row_ = n_x + n_y, n_rows
+    lp.sense_ = highspy.ObjSense.kMaximize
+    lp.col_cost_ = np.concatenate([v, np.zeros(n_y)])
+    lp.col_lower_ = np.concatenate([np.zeros(n_x), problem.fixed.astype(float)])
+    lp.col_upper_ = np.ones(n_x + n_y)
+    lp.row_lower_ = np.full(n_rows, -INF)
+    lp.row_upper_ = np.concatenate([np.ones(n_q), np.zeros(n_pick + n_drop), [float(k)]])
+    lp.a_matrix_.format_ = highspy.MatrixFormat.kColwise
+    lp.a_matrix_.start_ = A.indptr
+    lp.a_matrix_.index_ = A.indices
+    lp.a_matrix_.value_ = A.data
+    h = new_highs(max(time_limit_s, 1.0), 1e-7)
+    if h.passModel(lp) != highspy.HighsStatus.kOk:
+        raise SolverError("HiGHS rejected the placement LP")
+    h.run()
+    if h.getModelStatus() != highspy.HighsModelStatus.kOptimal:
+        raise SolverError(f"HiGHS, placement LP: {h.modelStatusToString(h.getModelStatus())}")
+    sol = h.getSolution()
+    # HiGHS's row duals: a column's reduced cost is its cost minus A' times them (checked:
+    # 0 at most over every column once the LP over all of them is solved, tests)
+    dual = np.asarray(sol.row_dual)
+    lam_q = dual[:n_q]
+    lam_pick = np.zeros(n_q * n_y)
+    lam_pick[pick_row] = dual[n_q:base_drop]
+    lam_drop = np.zeros(n_q * n_y)
+    lam_drop[drop_row] = dual[base_drop:base_drop + n_drop]
+    return lam_q, lam_pick, lam_drop, float(h.getInfo().objective_function_value), \
+        np.asarray(sol.col_value)[n_x:]

@@ -139,7 +139,7 @@ def test_the_column_generation_lp_bound_is_the_full_lp_and_above_the_milp(grid_n
     """Too many journey columns for the MILP (the city: 25 million, out of memory at 24 GB):
     the LP relaxation of its strong form by column generation, with fewer columns, gives the
     LP over all of them (no column left with a positive reduced cost), a bound on the MILP."""
-    from ehubsim.placement.bound import _column_lp, lp_bound, one_rental_options
+    from ehubsim.placement.bound import _ColumnLP, lp_bound, one_rental_options
 
     hubs, pairs = instance(grid_net, 20 + seed)
     problem = PlacementProblem(grid_net, hubs, pairs,
@@ -148,15 +148,18 @@ def test_the_column_generation_lp_bound_is_the_full_lp_and_above_the_milp(grid_n
     q, a, b, v = options
     for k in (2, 3):
         milp = solve_bound(problem, k)
-        lam_q, lam_a, lam_b, full, _ = _column_lp(problem, k, options, np.arange(q.size), 60)
-        rc = v - lam_q[q] - lam_a[q * problem.k + a] - lam_b[q * problem.k + b]
+        full = _ColumnLP(problem, k, 60.0)
+        full.add(q, a, b, v)
+        assert full.solve(60.0)
+        rc = v - full.lam_q[q] - full.lam_pick[q * problem.k + a] - \
+            full.lam_drop[q * problem.k + b]
         assert rc.max() <= 1e-9  # the LP over every column is optimal at these prices
-        got = lp_bound(problem, k, options=options, batch=3)
+        got = lp_bound(problem, k, options=options, per_pair=1)
         assert got.optimal and got.options < q.size and got.kind == "LP"
-        assert math.isclose(got.bound, full, rel_tol=1e-7)
+        assert math.isclose(got.bound, full.value, rel_tol=1e-7)
         assert got.bound >= milp.objective - 1e-7
         assert int(got.open.sum()) <= k
-        cut = lp_bound(problem, k, options=options, batch=1, time_limit_s=1e-9)
+        cut = lp_bound(problem, k, options=options, per_pair=1, time_limit_s=1e-9)
         assert cut.bound >= milp.objective - 1e-7  # a round cut short still bounds
 
 

@@ -145,97 +145,121 @@ def solve_bound(problem: PlacementProblem, k: int, *, time_limit_s: float = 600.
 
 
 def lp_bound(problem: PlacementProblem, k: int, *, time_limit_s: float = 600.0,
-             options=None, batch: int = 400_000) -> Bound:
+             options=None, per_pair: int = 5) -> Bound:
     """A bound for placements too large for the MILP: the LP relaxation of its strong form,
-    solved by column generation (the journey columns enter as their reduced costs turn
-    positive), so the LP holds a small part of the columns. At every round the LP's value
-    plus, per pair, its best positive reduced cost bounds the full LP (each pair takes at
-    most one journey), so a round cut short by ``time_limit_s`` still gives a bound; the
-    smallest is kept, and never above every site open. ``open``: the k sites the LP opens
-    most (y rounded), ``optimal``: the full LP was solved (its bound, not a MILP optimum)."""
+    solved by column generation (each round, every pair's ``per_pair`` journey columns of
+    largest positive reduced cost enter the LP, which HiGHS re-solves from its last basis), so
+    the LP holds a small part of the columns. At every round the LP's value plus, per pair,
+    its best positive reduced cost bounds the full LP (each pair takes at most one journey),
+    so a round cut short by ``time_limit_s`` still gives a bound; the smallest is kept, and
+    never above every site open. ``open``: the k sites the LP opens most (y rounded),
+    ``optimal``: the full LP was solved (its bound, not a MILP optimum)."""
     t0 = time.perf_counter()
     options = one_rental_options(problem) if options is None else options
     q, a, b, v = options
     n_y = problem.k
     every = one_rental_score(problem, np.ones(n_y, dtype=bool), options)
     if q.size == 0:
-        return Bound(problem.fixed.copy(), 0.0, 0.0, True, 0, time.perf_counter() - t0)
+        return Bound(problem.fixed.copy(), 0.0, 0.0, True, 0, time.perf_counter() - t0,
+                     kind="LP")
     starts = np.flatnonzero(np.r_[True, q[1:] != q[:-1]])  # options come grouped by pair
-    # start with each pair's three best journeys
-    order = np.lexsort((-v, q))
-    rank = np.arange(q.size) - np.repeat(starts, np.diff(np.r_[starts, q.size]))
-    cols = np.sort(order[rank < 3])
-    best_bound, solved, y = every, False, np.zeros(n_y)
+    lp = _ColumnLP(problem, k, max(time_limit_s, 1.0))
+    best_bound, solved, entered = every, False, 0
+    new = _best_per_pair(q, v, np.ones(q.size, dtype=bool), per_pair)
     while True:
-        lam_q, lam_pick, lam_drop, value, y = _column_lp(problem, k, options, cols,
-                                                         time_limit_s - (time.perf_counter()
-                                                                         - t0))
-        rc = v - lam_q[q] - lam_pick[q * n_y + a] - lam_drop[q * n_y + b]
-        per_pair = np.maximum.reduceat(rc, starts)
-        best_bound = min(best_bound, value + float(np.maximum(per_pair, 0.0).sum()))
-        rc[cols] = -INF
-        new = np.flatnonzero(rc > 1e-9)
-        if new.size == 0:
+        lp.add(q[new], a[new], b[new], v[new])
+        entered += new.size
+        if not lp.solve(max(time_limit_s - (time.perf_counter() - t0), 1e-3)):
+            break  # the time limit fell inside HiGHS: the last round's bound stands
+        rc = v - lp.lam_q[q] - lp.lam_pick[q * n_y + a] - lp.lam_drop[q * n_y + b]
+        best = np.maximum.reduceat(rc, starts)
+        best_bound = min(best_bound, lp.value + float(np.maximum(best, 0.0).sum()))
+        positive = rc > 1e-9
+        if not positive.any():
             solved = True
             break
         if time.perf_counter() - t0 > time_limit_s:
             break
-        if new.size > batch:
-            new = new[np.argpartition(-rc[new], batch)[:batch]]
-        cols = np.union1d(cols, new)
+        new = _best_per_pair(q, rc, positive, per_pair)
     pick = problem.fixed.copy()
     free = np.flatnonzero(problem.candidate)
-    pick[free[np.argsort(-y[free], kind="stable")[:k]]] = True
-    return Bound(pick, one_rental_score(problem, pick, options), best_bound, solved,
-                 int(cols.size), time.perf_counter() - t0, kind="LP")
+    pick[free[np.argsort(-lp.y[free], kind="stable")[:k]]] = True
+    return Bound(pick, one_rental_score(problem, pick, options), best_bound, solved, entered,
+                 time.perf_counter() - t0, kind="LP")
 
 
-def _column_lp(problem: PlacementProblem, k: int, options, cols: np.ndarray,
-               time_limit_s: float):
-    """The strong form's LP over the journey columns ``cols``: duals per pair row, and per
-    (pair, hub) pickup and drop-off row as dense (pairs x hubs) arrays (0 where a row is
-    absent: it would be slack), the LP's value and its y."""
-    q, a, b, v = (x[cols] for x in options)
-    n_x, n_y, n_q = q.size, problem.k, len(problem.pairs)
-    xi = np.arange(n_x)
-    pick_row, pick_of = np.unique(q * n_y + a, return_inverse=True)
-    drop_row, drop_of = np.unique(q * n_y + b, return_inverse=True)
-    n_pick, n_drop = pick_row.size, drop_row.size
-    base_drop = n_q + n_pick
-    rows = np.concatenate([q, n_q + pick_of, base_drop + drop_of, n_q + np.arange(n_pick),
-                           base_drop + np.arange(n_drop), np.full(n_y, base_drop + n_drop)])
-    cc = np.concatenate([xi, xi, xi, n_x + pick_row % n_y, n_x + drop_row % n_y,
-                         n_x + np.arange(n_y)])
-    vals = np.concatenate([np.ones(3 * n_x), -np.ones(n_pick + n_drop),
-                           problem.candidate.astype(float)])
-    n_rows = base_drop + n_drop + 1
-    A = sp.csc_matrix((vals, (rows, cc)), shape=(n_rows, n_x + n_y))
-    lp = highspy.HighsLp()
-    lp.num_col_, lp.num_row_ = n_x + n_y, n_rows
-    lp.sense_ = highspy.ObjSense.kMaximize
-    lp.col_cost_ = np.concatenate([v, np.zeros(n_y)])
-    lp.col_lower_ = np.concatenate([np.zeros(n_x), problem.fixed.astype(float)])
-    lp.col_upper_ = np.ones(n_x + n_y)
-    lp.row_lower_ = np.full(n_rows, -INF)
-    lp.row_upper_ = np.concatenate([np.ones(n_q), np.zeros(n_pick + n_drop), [float(k)]])
-    lp.a_matrix_.format_ = highspy.MatrixFormat.kColwise
-    lp.a_matrix_.start_ = A.indptr
-    lp.a_matrix_.index_ = A.indices
-    lp.a_matrix_.value_ = A.data
-    h = new_highs(max(time_limit_s, 1.0), 1e-7)
-    if h.passModel(lp) != highspy.HighsStatus.kOk:
-        raise SolverError("HiGHS rejected the placement LP")
-    h.run()
-    if h.getModelStatus() != highspy.HighsModelStatus.kOptimal:
-        raise SolverError(f"HiGHS, placement LP: {h.modelStatusToString(h.getModelStatus())}")
-    sol = h.getSolution()
-    # HiGHS's row duals: a column's reduced cost is its cost minus A' times them (checked:
-    # 0 at most over every column once the LP over all of them is solved, tests)
-    dual = np.asarray(sol.row_dual)
-    lam_q = dual[:n_q]
-    lam_pick = np.zeros(n_q * n_y)
-    lam_pick[pick_row] = dual[n_q:base_drop]
-    lam_drop = np.zeros(n_q * n_y)
-    lam_drop[drop_row] = dual[base_drop:base_drop + n_drop]
-    return lam_q, lam_pick, lam_drop, float(h.getInfo().objective_function_value), \
-        np.asarray(sol.col_value)[n_x:]
+def _best_per_pair(q: np.ndarray, score: np.ndarray, mask: np.ndarray, m: int) -> np.ndarray:
+    """Indices of the ``m`` options of largest ``score`` of each pair, among ``mask``."""
+    idx = np.flatnonzero(mask)
+    order = idx[np.lexsort((-score[idx], q[idx]))]
+    qs = q[order]
+    first = np.flatnonzero(np.r_[True, qs[1:] != qs[:-1]])
+    rank = np.arange(qs.size) - np.repeat(first, np.diff(np.r_[first, qs.size]))
+    return order[rank < m]
+
+
+class _ColumnLP:
+    """The strong form's LP, grown a batch of journey columns at a time: a pair row each
+    (sum x <= 1), a (pair, hub) pickup and drop-off row where a column needs one
+    (sum x - y <= 0), the budget (sum y <= k); duals as dense (pairs x hubs) arrays, 0 where
+    a row is absent (it would be slack)."""
+
+    def __init__(self, problem: PlacementProblem, k: int, time_limit_s: float):
+        self.n_q, self.n_y = len(problem.pairs), problem.k
+        self.h = h = new_highs(time_limit_s, 1e-7)
+        h.changeObjectiveSense(highspy.ObjSense.kMaximize)
+        n_y = self.n_y
+        h.addCols(n_y, np.zeros(n_y), problem.fixed.astype(float), np.ones(n_y), 0,
+                  np.zeros(n_y + 1, dtype=np.int32), np.zeros(0, dtype=np.int32),
+                  np.zeros(0))
+        cand = np.flatnonzero(problem.candidate).astype(np.int32)
+        h.addRow(-INF, float(k), cand.size, cand, np.ones(cand.size))  # row 0: the budget
+        h.addRows(self.n_q, np.full(self.n_q, -INF), np.ones(self.n_q), 0,
+                  np.zeros(self.n_q + 1, dtype=np.int32), np.zeros(0, dtype=np.int32),
+                  np.zeros(0))  # rows 1..n_q: the pairs
+        self.rows = 1 + self.n_q
+        self.pick_row = np.full(self.n_q * n_y, -1, dtype=np.int64)
+        self.drop_row = np.full(self.n_q * n_y, -1, dtype=np.int64)
+        self.value = 0.0
+
+    def _rows_for(self, keys: np.ndarray, table: np.ndarray) -> np.ndarray:
+        fresh = np.unique(keys[table[keys] < 0])
+        if fresh.size:
+            n = fresh.size
+            table[fresh] = self.rows + np.arange(n)
+            self.h.addRows(n, np.full(n, -INF), np.zeros(n), n,
+                           np.arange(n, dtype=np.int32), (fresh % self.n_y).astype(np.int32),
+                           -np.ones(n))
+            self.rows += n
+        return table[keys]
+
+    def add(self, q, a, b, v) -> None:
+        n = q.size
+        if n == 0:
+            return
+        pick = self._rows_for(q * self.n_y + a, self.pick_row)
+        drop = self._rows_for(q * self.n_y + b, self.drop_row)
+        index = np.stack([1 + q, pick, drop], axis=1).ravel().astype(np.int32)
+        self.h.addCols(n, v.astype(float), np.zeros(n), np.ones(n), 3 * n,
+                       (3 * np.arange(n)).astype(np.int32), index, np.ones(3 * n))
+
+    def solve(self, time_limit_s: float) -> bool:
+        """Re-solve from the last basis; False if HiGHS stopped at the time limit."""
+        h = self.h
+        h.setOptionValue("time_limit", float(time_limit_s))
+        h.run()
+        status = h.getModelStatus()
+        if status == highspy.HighsModelStatus.kTimeLimit:
+            return False
+        if status != highspy.HighsModelStatus.kOptimal:
+            raise SolverError(f"HiGHS, placement LP: {h.modelStatusToString(status)}")
+        sol = h.getSolution()
+        # a column's reduced cost is its cost minus A' times HiGHS's row duals (checked in
+        # the tests: none positive once the LP over every column is solved)
+        dual = np.asarray(sol.row_dual)
+        self.lam_q = dual[1:1 + self.n_q]
+        self.lam_pick = np.where(self.pick_row >= 0, dual[np.maximum(self.pick_row, 0)], 0.0)
+        self.lam_drop = np.where(self.drop_row >= 0, dual[np.maximum(self.drop_row, 0)], 0.0)
+        self.value = float(h.getInfo().objective_function_value)
+        self.y = np.asarray(sol.col_value)[:self.n_y]
+        return True

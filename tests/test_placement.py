@@ -139,7 +139,7 @@ def test_the_column_generation_lp_bound_is_the_full_lp_and_above_the_milp(grid_n
     """Too many journey columns for the MILP (the city: 25 million, out of memory at 24 GB):
     the LP relaxation of its strong form by column generation, with fewer columns, gives the
     LP over all of them (no column left with a positive reduced cost), a bound on the MILP."""
-    from ehubsim.placement.bound import _ColumnLP, lp_bound, one_rental_options
+    from ehubsim.placement.bound import _StrongForm, lp_bound, one_rental_options
 
     hubs, pairs = instance(grid_net, 20 + seed)
     problem = PlacementProblem(grid_net, hubs, pairs,
@@ -148,7 +148,7 @@ def test_the_column_generation_lp_bound_is_the_full_lp_and_above_the_milp(grid_n
     q, a, b, v = options
     for k in (2, 3):
         milp = solve_bound(problem, k)
-        full = _ColumnLP(problem, k, 60.0)
+        full = _StrongForm(problem, k, 60.0)
         full.add(q, a, b, v)
         assert full.solve(60.0)
         rc = v - full.lam_q[q] - full.lam_pick[q * problem.k + a] - \

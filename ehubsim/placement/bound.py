@@ -20,7 +20,6 @@ from dataclasses import dataclass
 
 import highspy
 import numpy as np
-import scipy.sparse as sp
 
 from ..errors import SolverError
 from ..modes import Mode
@@ -91,57 +90,26 @@ def solve_bound(problem: PlacementProblem, k: int, *, time_limit_s: float = 600.
     t0 = time.perf_counter()
     options = one_rental_options(problem) if options is None else options
     q, a, b, v = options
-    n_x, n_y, n_q = q.size, problem.k, len(problem.pairs)
-    if n_x > max_options:
+    if q.size > max_options:
         return None
-    # columns: x (n_x) then y (n_y); rows: one per pair, one per (pair, pickup hub) and per
-    # (pair, drop-off hub) that has an option (sum_b x_qab <= y_a, sum_a x_qab <= y_b: with one
-    # journey a pair these hold exactly where x_qab <= y_a, y_b do, and their LP relaxation is
-    # far tighter, facility location's strong form), the budget
-    xi = np.arange(n_x)
-    pick_row, pick_of = np.unique(q.astype(np.int64) * n_y + a, return_inverse=True)
-    drop_row, drop_of = np.unique(q.astype(np.int64) * n_y + b, return_inverse=True)
-    n_pick, n_drop = pick_row.size, drop_row.size
-    base_drop = n_q + n_pick
-    rows = np.concatenate([q, n_q + pick_of, base_drop + drop_of, n_q + np.arange(n_pick),
-                           base_drop + np.arange(n_drop),
-                           np.full(n_y, base_drop + n_drop)])
-    cols = np.concatenate([xi, xi, xi, n_x + pick_row % n_y, n_x + drop_row % n_y,
-                           n_x + np.arange(n_y)])
-    vals = np.concatenate([np.ones(3 * n_x), -np.ones(n_pick + n_drop),
-                           problem.candidate.astype(float)])
-    n_rows = base_drop + n_drop + 1
-    A = sp.csc_matrix((vals, (rows, cols)), shape=(n_rows, n_x + n_y))
-    lp = highspy.HighsLp()
-    lp.num_col_, lp.num_row_ = n_x + n_y, n_rows
-    lp.sense_ = highspy.ObjSense.kMaximize
-    lp.col_cost_ = np.concatenate([v, np.zeros(n_y)])
-    lp.col_lower_ = np.concatenate([np.zeros(n_x), problem.fixed.astype(float)])
-    lp.col_upper_ = np.ones(n_x + n_y)
-    lp.row_lower_ = np.full(n_rows, -INF)
-    lp.row_upper_ = np.concatenate([np.ones(n_q), np.zeros(n_pick + n_drop), [float(k)]])
-    lp.a_matrix_.format_ = highspy.MatrixFormat.kColwise
-    lp.a_matrix_.start_ = A.indptr
-    lp.a_matrix_.index_ = A.indices
-    lp.a_matrix_.value_ = A.data
-    lp.integrality_ = [highspy.HighsVarType.kContinuous] * n_x + \
-        [highspy.HighsVarType.kInteger] * n_y
-    h = new_highs(time_limit_s, 1e-7)
-    if h.passModel(lp) != highspy.HighsStatus.kOk:
-        raise SolverError("HiGHS rejected the placement model")
+    form = _StrongForm(problem, k, time_limit_s)
+    form.add(q, a, b, v)
+    h, n_y = form.h, problem.k
+    h.changeColsIntegrality(n_y, np.arange(n_y, dtype=np.int32),
+                            np.full(n_y, highspy.HighsVarType.kInteger))
     h.run()
     status = h.getModelStatus()
     if status not in (highspy.HighsModelStatus.kOptimal, highspy.HighsModelStatus.kTimeLimit):
         raise SolverError(f"HiGHS: {h.modelStatusToString(status)}")
-    y = np.asarray(h.getSolution().col_value)[n_x:] > 0.5
-    info = h.getInfo()
+    y = np.asarray(h.getSolution().col_value)[:n_y] > 0.5
     # every site open bounds any k of them; HiGHS stopped before its root LP reports a dual
     # bound that means nothing (seen: 338,892 for an objective of 617)
-    every = one_rental_score(problem, np.ones(problem.k, dtype=bool), options)
-    dual = float(info.mip_dual_bound)
+    every = one_rental_score(problem, np.ones(n_y, dtype=bool), options)
+    dual = float(h.getInfo().mip_dual_bound)
     return Bound(y, one_rental_score(problem, y, options),
                  min(dual, every) if np.isfinite(dual) else every,
-                 status == highspy.HighsModelStatus.kOptimal, n_x, time.perf_counter() - t0)
+                 status == highspy.HighsModelStatus.kOptimal, int(q.size),
+                 time.perf_counter() - t0)
 
 
 def lp_bound(problem: PlacementProblem, k: int, *, time_limit_s: float = 600.0,
@@ -163,7 +131,7 @@ def lp_bound(problem: PlacementProblem, k: int, *, time_limit_s: float = 600.0,
         return Bound(problem.fixed.copy(), 0.0, 0.0, True, 0, time.perf_counter() - t0,
                      kind="LP")
     starts = np.flatnonzero(np.r_[True, q[1:] != q[:-1]])  # options come grouped by pair
-    lp = _ColumnLP(problem, k, max(time_limit_s, 1.0))
+    lp = _StrongForm(problem, k, max(time_limit_s, 1.0))
     best_bound, solved, entered = every, False, 0
     new = _best_per_pair(q, v, np.ones(q.size, dtype=bool), per_pair)
     while True:
@@ -198,11 +166,15 @@ def _best_per_pair(q: np.ndarray, score: np.ndarray, mask: np.ndarray, m: int) -
     return order[rank < m]
 
 
-class _ColumnLP:
-    """The strong form's LP, grown a batch of journey columns at a time: a pair row each
+class _StrongForm:
+    """The one-rental model's strong form in HiGHS (the module's text), y (the sites) its
+    first columns, grown a batch of journey columns at a time: a pair row each
     (sum x <= 1), a (pair, hub) pickup and drop-off row where a column needs one
-    (sum x - y <= 0), the budget (sum y <= k); duals as dense (pairs x hubs) arrays, 0 where
-    a row is absent (it would be slack)."""
+    (sum_b x_qab - y_a <= 0, sum_a x_qab - y_b <= 0: with one journey a pair these hold
+    exactly where x_qab <= y_a, y_b do, and their LP relaxation is far tighter), the budget
+    (sum y <= k). :func:`solve_bound` makes the y integer; :meth:`solve` solves the LP and
+    gives its duals as dense (pairs x hubs) arrays, 0 where a row is absent (it would be
+    slack)."""
 
     def __init__(self, problem: PlacementProblem, k: int, time_limit_s: float):
         self.n_q, self.n_y = len(problem.pairs), problem.k

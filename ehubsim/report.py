@@ -344,11 +344,11 @@ def write_map(path: Path, hubs, series, pickups, stockout_min, net=None,
                                              f"stock-out minutes: {out_min}", *stock])})
     streets, rides = [], []
     if net is not None:
-        streets = shapes = street_lines(net)
+        streets = street_lines(net)
         counts = street_rides or Counter()
         most = max(counts.values(), default=1)
-        rides = [{"c": shapes[e], "n": n, "w": 1.5 + 7 * (n / most) ** 0.5,
-                  "id": net.edge_ids[e]} for e, n in sorted(counts.items())]
+        rides = [{"e": e, "n": n, "w": 1.5 + 7 * (n / most) ** 0.5, "id": net.edge_ids[e]}
+                 for e, n in sorted(counts.items())]
     legend = ("circle size: pickups<br>colour: blue none &rarr; red most stock-out minutes"
               + ("<br>orange: rides on each street (width: how many)" if net is not None
                  else ""))
@@ -404,14 +404,15 @@ def leaflet_page(path: Path, title: str, points, legend: str, *, streets=(), rid
                  geo: bool = True) -> Path:
     """A self-contained Leaflet page (the library inlined, works offline): circle markers
     ``points`` (lat, lon, r, color, popup HTML) over the net's ``streets`` (one polyline each,
-    [lat, lon] points) and ``rides`` (c: points, n: rides, w: width, id: edge). With ``geo``
+    [lat, lon] points) and ``rides`` (e: its street's index, n: rides, w: width, id: edge,
+    drawn on that street's points). With ``geo``
     the OSM tiles are laid under it when online; without, the map is in x/y metres
     (lat = y, lng = x). The page sets its title to the number of markers drawn, and its
     body's data-streets / data-rides to the street and ride lines drawn."""
     data = script_json({"hubs": points, "streets": list(streets), "rides": list(rides)})
     css = (LEAFLET / "leaflet.css").read_text()
     js = (LEAFLET / "leaflet.js").read_text()
-    crs = "" if geo else "crs: L.CRS.Simple, minZoom: -8, "
+    crs = "" if geo else "crs: L.CRS.Simple, minZoom: -8"
     tiles = """L.tileLayer("https://tile.openstreetmap.org/{z}/{x}/{y}.png", {maxZoom: 19,
   attribution: "&copy; OpenStreetMap contributors"}).addTo(map);""" if geo else ""
     page = f"""<!DOCTYPE html>
@@ -424,7 +425,7 @@ def leaflet_page(path: Path, title: str, points, legend: str, *, streets=(), rid
 <script>{js}</script>
 <script>
 const DATA = {data};
-const map = L.map("map", {{{crs}preferCanvas: false}});
+const map = L.map("map", {{{crs}}});
 {tiles}
 // the view first: a polyline added to a map without one cannot be clipped (Leaflet 1.9)
 const bounds = L.latLngBounds(DATA.hubs.map((h) => [h.lat, h.lon]).concat(...DATA.streets));
@@ -437,7 +438,8 @@ for (const c of DATA.streets) {{
 streets.addTo(map);
 const rides = L.featureGroup();
 for (const f of DATA.rides) {{
-  L.polyline(f.c, {{color: "#e8730c", weight: f.w, opacity: 0.75, className: "ehub-ride"}})
+  L.polyline(DATA.streets[f.e], {{color: "#e8730c", weight: f.w, opacity: 0.75,
+    className: "ehub-ride"}})
     .bindTooltip(f.n + " rides on " + f.id).addTo(rides);
 }}
 rides.addTo(map);

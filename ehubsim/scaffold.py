@@ -37,10 +37,6 @@ from .modes import Mode
 from .network import Network
 from .outputs import OutputConflict, write_text
 
-#: the files ``init`` writes (besides the net's copy and the hub layouts)
-FILES = ("scenario.sumocfg", "background.rou.xml", "od_pairs.csv", "scenario.yaml",
-         "study.yaml", "README.md")
-
 
 @dataclass
 class Initialised:
@@ -141,11 +137,10 @@ def init(net_path, folder, *, hubs: int = 10, demand_per_hour: float = 600.0,
             say(f"background: SUMO's randomTrips at {background_per_hour:g} cars an hour")
             done.background = _background(net_path, folder / "background.rou.xml",
                                           background_per_hour, hour_s, seed)
-            routes = "background.rou.xml" if done.background else None
-            if routes:
+            if done.background:
+                routes = "background.rou.xml"
                 done.files.append(folder / routes)
             else:
-                (folder / "background.rou.xml").unlink(missing_ok=True)
                 done.notes.append("no background traffic: randomTrips found no routable trip")
     lateral = net.shared_lane_share(Mode.ECAR) >= 0.05
     done.files.append(write_text(folder / "scenario.sumocfg",
@@ -163,25 +158,27 @@ def init(net_path, folder, *, hubs: int = 10, demand_per_hour: float = 600.0,
 
 def _background(net_path: Path, out: Path, per_hour: float, hour_s: float, seed: int) -> int:
     """Background cars by SUMO's randomTrips (fringe-weighted, routed by duarouter, only
-    trips that route): returns the vehicles written."""
+    trips that route) written to ``out`` where there are any: returns how many."""
     script = random_trips_script()
     with tempfile.TemporaryDirectory(prefix="ehubsim-init-") as tmp:
-        trips = Path(tmp) / "trips.xml"
+        trips, routes = Path(tmp) / "trips.xml", Path(tmp) / out.name  # duarouter's
+        # alternatives file lands beside the routes, in tmp, not in the scenario's folder
         cmd = [sys.executable, str(script), "-n", str(net_path.resolve()), "-o", str(trips),
-               "-r", str(out.resolve()), "-b", "0", "-e", f"{hour_s:g}",
+               "-r", str(routes), "-b", "0", "-e", f"{hour_s:g}",
                "-p", f"{3600.0 / per_hour:.6g}", "--seed", str(seed), "--validate",
                "--fringe-factor", "5", "--min-distance", "300",
                "--vehicle-class", "passenger", "--prefix", "bg"]
         proc = subprocess.run(cmd, capture_output=True, text=True, cwd=tmp)
-        if proc.returncode != 0 or not out.is_file():
+        if proc.returncode != 0 or not routes.is_file():
             tail = (proc.stderr or proc.stdout).strip().splitlines()[-3:]
             raise InputError("SUMO's randomTrips failed: " + " | ".join(tail), file=net_path,
                              field="--background", value=per_hour)
-        for extra in (out.with_suffix(".alt.xml"), Path(str(out) + ".alt.xml")):
-            extra.unlink(missing_ok=True)
-    import xml.etree.ElementTree as ET
+        import xml.etree.ElementTree as ET
 
-    return sum(1 for el in ET.parse(out).getroot() if el.tag in ("vehicle", "trip"))
+        n = sum(1 for el in ET.parse(routes).getroot() if el.tag in ("vehicle", "trip"))
+        if n:
+            shutil.move(routes, out)
+    return n
 
 
 def _sumocfg(net: str, routes: str | None, model: str, reason: str, lateral: bool,

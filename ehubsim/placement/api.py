@@ -147,12 +147,13 @@ def value_layout(problem: PlacementProblem, out: str | Path, map_path: str | Pat
         from ..report import _ramp, leaflet_page, map_point, street_lines
 
         net = problem.net
+        place = map_point(net)
         top = max((abs(r["value"]) for r in rows), default=0) or 1.0
         points = []
         by_id = {h.id: h for h in problem.hubs}
         for r in rows:
             hub = by_id[r["hub"]]
-            lat, lon = map_point(net)(*net.point_xy(net.edge_index[hub.edge], hub.pos_m))
+            lat, lon = place(*net.point_xy(net.edge_index[hub.edge], hub.pos_m))
             share = max(r["value"], 0.0) / top
             points.append({"id": hub.id, "lat": lat, "lon": lon, "r": 4 + 12 * share ** 0.5,
                            "color": _ramp(1.0 - share),

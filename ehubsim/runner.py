@@ -112,7 +112,7 @@ def prepare(scenario: Scenario, *, gui: bool = False) -> Prepared:
                              dawdling=_number(options, "pedestrian.striping.dawdling",
                                               STRIPING_DAWDLING))
     net = Network(scenario.net_file, params)
-    passing = "" if mesosim else _passing_warning(net, options)
+    passing = "" if mesosim else passing_warning(net, options)
     if passing:
         warnings.append(passing)
         log.warning("%s", passing)
@@ -143,7 +143,7 @@ def _check_rebalancing(scenario: Scenario, hubs) -> None:
                             value=[m.value for m in reb.modes])
 
 
-def _passing_warning(net: Network, options: dict[str, str]) -> str:
+def passing_warning(net: Network, options: dict[str, str]) -> str:
     """A warning where e-cars share single lanes with the bikes and scooters and SUMO runs
     without its sublane model: there a car cannot pass a bike in its lane (SUMO's lane-change
     model keeps vehicles whole in a lane) and follows it, which the plan does not price."""

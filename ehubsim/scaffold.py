@@ -119,7 +119,7 @@ def init(net_path, folder, *, hubs: int = 10, demand_per_hour: float = 600.0,
     od = tools.write_od(folder / "od_pairs.csv", tools.sample_od(net, pairs, rng, bands))
     done.files.append(od)
 
-    sizes = sorted({max(1, hubs // 2), hubs})
+    sizes = [hubs // 2, hubs]
     prefs = Preferences()
     candidates = candidates_of(net, f"sites:{min(eligible, max(4 * hubs, 40))}", seed=seed)
     problem = problem_for(net, candidates, od, prefs)
@@ -142,14 +142,15 @@ def init(net_path, folder, *, hubs: int = 10, demand_per_hour: float = 600.0,
                 done.files.append(folder / routes)
             else:
                 done.notes.append("no background traffic: randomTrips found no routable trip")
-    lateral = net.shared_lane_share(Mode.ECAR) >= 0.05
-    done.files.append(write_text(folder / "scenario.sumocfg",
-                                 _sumocfg(net_name, routes, model, reason, lateral, hour_s,
-                                          seed)))
+    from .runner import passing_warning
+
+    lateral = bool(passing_warning(net, {}))  # the runner's own test, so its warning is moot
     end_s = hour_s + 1800
-    big = max(sizes)
+    done.files.append(write_text(folder / "scenario.sumocfg",
+                                 _sumocfg(net_name, routes, model, reason, lateral, end_s,
+                                          seed)))
     done.files.append(write_text(folder / "scenario.yaml", _scenario(
-        net_name, big, demand_per_hour, hour_s, end_s, seed, pairs, bands)))
+        net_name, hubs, demand_per_hour, hour_s, end_s, seed, pairs, bands)))
     done.files.append(write_text(folder / "study.yaml", _study(sizes)))
     done.files.append(write_text(folder / "README.md", _readme(done, net_name, sizes,
                                                                demand_per_hour, hour_s)))
@@ -182,7 +183,7 @@ def _background(net_path: Path, out: Path, per_hour: float, hour_s: float, seed:
 
 
 def _sumocfg(net: str, routes: str | None, model: str, reason: str, lateral: bool,
-             hour_s: float, seed: int) -> str:
+             end_s: float, seed: int) -> str:
     import textwrap
 
     route_line = f'\n        <route-files value="{routes}"/>' if routes else ""
@@ -199,7 +200,7 @@ def _sumocfg(net: str, routes: str | None, model: str, reason: str, lateral: boo
     </input>
     <time>
         <begin value="0"/>
-        <end value="{hour_s + 1800:g}"/>
+        <end value="{end_s:g}"/>
         <step-length value="1"/>
     </time>
     <processing>

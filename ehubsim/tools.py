@@ -78,10 +78,8 @@ def fitted_bands(net: Network) -> tuple[tuple[float, float], ...]:
         return DEFAULT_BANDS
     bands = _cut(longest * np.array([0.05, 0.2, 0.35, 0.5, 0.65, 0.8]))
     positive = d[d > 0]
-    if positive.size and all(((lo <= positive) & (positive < hi)).mean() >= 0.01
-                             for lo, hi in bands):
-        return bands
-    if not positive.size:
+    if not positive.size or all(((lo <= positive) & (positive < hi)).mean() >= 0.01
+                                for lo, hi in bands):
         return bands
     return _cut(np.quantile(positive, [0.0, 0.2, 0.4, 0.6, 0.8, 0.97]))
 

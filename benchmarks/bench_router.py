@@ -68,7 +68,7 @@ def compare(net, od, sizes, prefs) -> None:
     print(f"\nall algorithms on {len(od)} pairs (median / p90 ms; heuristics: share of pairs "
           "above the MILP optimum, mean gap of those)")
     print(f"{'hubs':>5} {'exact':>15} {'milp':>17} {'milp-reduced':>30} {'paper-reduced':>30} "
-          f"{'paper':>30} {'paper/exact':>11}")
+          f"{'paper-on-foot':>30} {'paper-on-foot/exact':>11}")
     for k in sizes:
         state = HubState(load_layout(ROOT / "hub_layouts" / f"dublin_bikes_{k:03d}.yaml", net),
                          net.params)
@@ -76,7 +76,9 @@ def compare(net, od, sizes, prefs) -> None:
         routers = {"exact": exact, "milp": MilpRouter(net, state),
                    "milp-reduced": ReducedMilpRouter(net, state, tables=exact.tables),
                    "paper-reduced": ReducedPaperRouter(net, state, tables=exact.tables),
-                   "paper": PaperRouter(net, state, tables=exact.tables)}
+                   # the reading that docks every vehicle, so its misses are against the model's
+                   # optimum (the published one may leave a vehicle at D)
+                   "paper-on-foot": PaperRouter(net, state, tables=exact.tables, on_foot=True)}
         ms = {n: [] for n in routers}
         cost = {n: [] for n in routers}
         for o, d in od:
@@ -92,13 +94,13 @@ def compare(net, od, sizes, prefs) -> None:
         for name in routers:
             t = np.array(ms[name])
             cell = f"{np.median(t):.2f} / {np.percentile(t, 90):.2f}"
-            if name in ("milp-reduced", "paper-reduced", "paper"):
+            if name in ("milp-reduced", "paper-reduced", "paper-on-foot"):
                 c = np.array(cost[name])
                 miss = c > opt * (1 + 1e-6)
                 gap = float(np.mean(c[miss] / opt[miss] - 1)) if miss.any() else 0.0
                 cell += f" miss {miss.mean():.0%} gap {gap:.1%}"
             cells.append(cell)
-        ratio = np.median(ms["paper"]) / np.median(ms["exact"])
+        ratio = np.median(ms["paper-on-foot"]) / np.median(ms["exact"])
         print(f"{k:>5} {cells[0]:>15} {cells[1]:>17} {cells[2]:>30} {cells[3]:>30} "
               f"{cells[4]:>30} {ratio:>10.0f}x")
 

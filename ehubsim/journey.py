@@ -79,6 +79,8 @@ class Journey:
     ``cost`` is the objective (sum of alpha * leg time plus change times, seconds);
     ``travel_time_s`` is the same with alpha = 1, i.e. the real time including docking and
     unlocking. ``exact`` is False for heuristic algorithms, whose journeys may not be optimal.
+    ``fallback`` is True where a heuristic's own search found no journey and this one is the
+    walk-only candidate the model always has.
     """
 
     status: Status
@@ -89,6 +91,7 @@ class Journey:
     exact: bool = True
     solve_ms: float = 0.0
     reason: str = ""
+    fallback: bool = False
 
     @property
     def transitions(self) -> int:
@@ -110,5 +113,7 @@ class Journey:
                        legs=[leg.as_dict() for leg in self.legs])
         if self.reason:
             out["reason"] = self.reason
+        if self.fallback:
+            out["fallback"] = True
         out.update(algorithm=self.algorithm, exact=self.exact, solve_ms=round(self.solve_ms, 4))
         return out

@@ -19,7 +19,7 @@ Paths are relative to the scenario file. Every field (defaults in brackets)::
       # per profile also max_stockouts: [3] hubs found without a vehicle before the traveller
       #   gives up on vehicles and walks the rest of the way (null: never gives up)
     router:
-      algorithm: exact          # [exact] or milp, milp-reduced, paper, paper-reduced
+      algorithm: exact          # [exact] or milp, milp-reduced, paper-on-foot, paper-reduced
       solver: highs             # [highs] or cbc: the MILP's solver (milp only)
       prune: true               # [true] false: every arc of the MILP, as the study (milp only)
       calibration: fit.yaml     # [none] planning parameters fitted by ehubsim calibrate, laid
@@ -256,6 +256,8 @@ def load_scenario(path: str | Path) -> Scenario:
     except ValueError:
         raise _err(f"unknown algorithm; expected one of {[a.value for a in Algorithm]}", path,
                    "router.algorithm", router.get("algorithm")) from None
+    if algorithm.closed_loop_problem:
+        raise _err(algorithm.closed_loop_problem, path, "router.algorithm", algorithm.value)
     try:
         solver = Solver(router.get("solver", "highs"))
     except ValueError:

@@ -201,13 +201,19 @@ def cross_check(net, hubs, state, exact, o, d, prefs, oracle=None):
     if oracle is not None:
         oracle.recompute(want, prefs, {h.id: h for h in hubs})
     heuristics = []
-    for cls in (ReducedPaperRouter, ReducedMilpRouter, PaperRouter):
-        j = cls(net, state, tables=exact.tables).route(o, d, prefs)
+    for router in (ReducedPaperRouter(net, state, tables=exact.tables),
+                   ReducedMilpRouter(net, state, tables=exact.tables),
+                   PaperRouter(net, state, on_foot=True), PaperRouter(net, state)):
+        j = router.route(o, d, prefs)
         assert not j.exact
+        off_hub = j.ok and j.legs[-1].mode.is_vehicle
+        assert not off_hub or router.name == "paper"  # only as published
         if j.ok:
-            assert j.cost >= want.cost * (1 - REL) - ABS, (cls.name, j.cost, want.cost)
+            if not off_hub:  # a vehicle left at D is outside the model: it may cost less
+                assert j.cost >= want.cost * (1 - REL) - ABS, (router.name, j.cost, want.cost)
             if oracle is not None:
-                oracle.recompute(j, prefs, {h.id: h for h in hubs})
+                oracle.recompute(j, prefs, {h.id: h for h in hubs},
+                                 off_hub=(d.edge, d.pos_m) if off_hub else None)
         heuristics.append(j)
     return want, heuristics
 

@@ -313,12 +313,14 @@ class Oracle:
         return best
 
     # ----------------------------------------------------------- recompute
-    def recompute(self, journey, prefs, hubs_by_id, live=None):
+    def recompute(self, journey, prefs, hubs_by_id, live=None, *, off_hub=None):
         """Recompute a journey's cost, travel time, distances and energies from its legs,
-        and check its structure. Returns (cost, travel time)."""
+        and check its structure. Returns (cost, travel time). ``off_hub``: the destination
+        (edge, pos) where a last ride may leave its vehicle (the published Dijkstra's)."""
         P = self.params
         legs = journey.legs
-        assert legs[0].mode is Mode.WALK and legs[-1].mode is Mode.WALK
+        last_ride_off = off_hub is not None and legs[-1].mode is not Mode.WALK
+        assert legs[0].mode is Mode.WALK and (legs[-1].mode is Mode.WALK or last_ride_off)
         assert journey.transitions == len(legs) - 1 <= prefs.max_transitions
         cost = time = 0.0
         for n, leg in enumerate(legs):
@@ -328,10 +330,15 @@ class Oracle:
                 t = (dist + self.o * len(leg.edges)) / self.ws
                 assert leg.energy_wh == 0
             else:
-                hub_a, hub_b = hubs_by_id[leg.from_hub], hubs_by_id[leg.to_hub]
+                hub_a = hubs_by_id[leg.from_hub]
                 assert _at(leg.edges[0], leg.from_pos_m, self.sides(leg.mode, hub_a))
-                assert _at(leg.edges[-1], leg.to_pos_m, self.sides(leg.mode, hub_b))
-                assert leg.mode in hub_a.modes and leg.mode in hub_b.modes
+                if last_ride_off and n == len(legs) - 1:
+                    assert leg.to_hub is None and _at(leg.edges[-1], leg.to_pos_m, [off_hub])
+                else:
+                    hub_b = hubs_by_id[leg.to_hub]
+                    assert _at(leg.edges[-1], leg.to_pos_m, self.sides(leg.mode, hub_b))
+                    assert leg.mode in hub_b.modes
+                assert leg.mode in hub_a.modes
                 for e, f in itertools.pairwise(leg.edges):
                     assert self.connected(leg.mode, e, f), (e, f)
                 dist, t = self.ride_edges(leg.mode, leg.edges, leg.from_pos_m, leg.to_pos_m,

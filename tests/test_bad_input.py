@@ -263,7 +263,7 @@ def test_route_out_into_a_missing_folder_makes_it(tmp_path):
     assert len(out.read_text().splitlines()) == 3
 
 
-@pytest.mark.parametrize("algorithm", ["exact", "milp", "milp-reduced", "paper"])
+@pytest.mark.parametrize("algorithm", ["exact", "milp", "milp-reduced", "paper", "paper-on-foot"])
 @pytest.mark.parametrize(("origin", "why"), [
     (Place("no-such-edge", 1.0), "unknown origin edge"),
     (Place("x00", 1e6), "outside edge"),

@@ -162,7 +162,7 @@ FULL_AND_EMPTY = [("r1", 1, "x00", "x30", 55, 120), ("r2", 2, "x00", "x30", 56, 
                   ("r3", 3, "x00", "x30", 57, 120)]
 
 
-@pytest.mark.parametrize("algorithm", ["exact", "milp", "milp-reduced", "paper"])
+@pytest.mark.parametrize("algorithm", ["exact", "milp", "milp-reduced", "paper-on-foot"])
 def test_every_router_runs_the_closed_loop_through_a_full_dock_and_a_stock_out(tmp_path,
                                                                                algorithm):
     sc = scenario(tmp_path, hubs=[HUB_A, HUB_B, HUB_C], trips=FULL_AND_EMPTY,

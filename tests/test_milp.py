@@ -69,7 +69,7 @@ def test_the_range_cases_cover_the_band_where_only_the_slow_ride_fits(range_net,
 @pytest.mark.parametrize("soc", SOCS)
 def test_range_net_where_the_heuristic_reduction_fails(range_net, range_oracle, soc):
     hubs, state, exact = build(range_net, range_layout(soc))
-    want, (paper, reduced, _) = cross_check(range_net, hubs, state, exact, ORIG, DEST,
+    want, (paper, reduced, *_) = cross_check(range_net, hubs, state, exact, ORIG, DEST,
                                          Preferences(), range_oracle)
     budget = range_net.params[Mode.EBIKE].range_m(soc)
     lo, hi = only_slow_ride_fits(range_net, range_oracle)
@@ -169,10 +169,42 @@ def test_the_unpruned_model_and_cbc_find_the_same_optimum(grid_net, grid_oracle,
 
 def test_the_solver_and_pruning_are_options_of_the_milp_alone(grid_net):
     state = HubState([], grid_net.params)
-    for algorithm in ("exact", "milp-reduced", "paper"):
+    for algorithm in ("exact", "milp-reduced", "paper", "paper-on-foot"):
         with pytest.raises(ValueError, match="milp algorithm only"):
             make_router(grid_net, state, algorithm=algorithm, solver="cbc")
         with pytest.raises(ValueError, match="milp algorithm only"):
             make_router(grid_net, state, algorithm=algorithm, prune=False)
     with pytest.raises(ValueError):
         make_router(grid_net, state, algorithm="milp", solver="gurobi")
+
+
+@pytest.mark.parametrize("seed", range(12))
+def test_the_per_edge_formulation_equals_the_optimum_up_to_three_transitions(grid_net,
+                                                                             grid_oracle, seed):
+    """The study's per-edge MILP (one copy of each mode's graph, T_max as a row) is sound up to
+    T_max = 3: on the grid with binding stock, docks and charges its optimum is the exact
+    router's, its journey recomputed from its legs; beyond, it refuses the query."""
+    rng = np.random.default_rng(500 + seed)
+    hubs, state, exact = build(grid_net, random_layout(grid_net, rng, int(rng.integers(2, 7))))
+    per_edge = make_router(grid_net, state, algorithm="milp-per-edge")
+    for _ in range(4):
+        o, d = random_place(grid_net, rng), random_place(grid_net, rng)
+        prefs = Preferences({Mode.WALK: float(rng.choice([1.0, 2.0, 4.0]))},
+                            max_transitions=int(rng.choice([0, 2, 3])))
+        want, got = exact.route(o, d, prefs), per_edge.route(o, d, prefs)
+        assert got.status is want.status and got.exact
+        if want.ok:
+            assert math.isclose(got.cost, want.cost, rel_tol=REL, abs_tol=ABS)
+            grid_oracle.recompute(got, prefs, {h.id: h for h in hubs})
+    refused = per_edge.route(o, d, Preferences(max_transitions=4))
+    assert refused.status is Status.INVALID and "at most 3 transitions" in refused.reason
+
+
+@pytest.mark.parametrize("soc", SOCS)
+def test_the_per_edge_formulation_keeps_the_battery_where_it_binds(range_net, range_oracle, soc):
+    hubs, state, exact = build(range_net, range_layout(soc))
+    prefs = Preferences(max_transitions=2)
+    want = exact.route(ORIG, DEST, prefs)
+    got = make_router(range_net, state, algorithm="milp-per-edge").route(ORIG, DEST, prefs)
+    assert math.isclose(got.cost, want.cost, rel_tol=REL, abs_tol=ABS)
+    range_oracle.recompute(got, prefs, {h.id: h for h in hubs})

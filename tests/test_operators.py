@@ -290,7 +290,8 @@ def test_every_ledger_invariant_holds_with_every_operator_policy_on(tmp_path):
         assert result.summary.rebalancing is not None and result.summary.rebalancing.drives > 0
 
 
-@pytest.mark.parametrize("algorithm", ["exact", "milp", "milp-reduced", "paper", "paper-reduced"])
+@pytest.mark.parametrize("algorithm", ["exact", "milp", "milp-reduced", "paper-on-foot",
+                                       "paper-reduced"])  # not paper: it may dock nowhere
 def test_every_router_plans_around_the_hub_modes_a_query_expects_short(algorithm):
     """Under ``HubState.expecting`` no algorithm picks up where no vehicle is expected, or docks
     where no dock is; the stock, its versions and the exact router's tables stay untouched,

@@ -38,9 +38,22 @@ class Algorithm(str, enum.Enum):
 
     EXACT = "exact"
     MILP = "milp"
+    MILP_PER_EDGE = "milp-per-edge"
     MILP_REDUCED = "milp-reduced"
     PAPER = "paper"
+    PAPER_ON_FOOT = "paper-on-foot"
     PAPER_REDUCED = "paper-reduced"
+
+    @property
+    def closed_loop_problem(self) -> str:
+        """Why a simulation cannot plan with this algorithm ('' if it can)."""
+        if self is Algorithm.PAPER:
+            return ("the published Dijkstra can leave a vehicle at the destination, off a hub, "
+                    "which a simulation cannot realise; use paper-on-foot (its on-foot reading)")
+        if self is Algorithm.MILP_PER_EDGE:
+            return ("the per-edge MILP is the study's timing model, sound for at most 3 "
+                    "transitions; a simulation plans with milp (the same optimum)")
+        return ""
 
     def __str__(self) -> str:
         return self.value
@@ -59,10 +72,13 @@ class Solver(str, enum.Enum):
 def option_problem(algorithm: Algorithm | str, solver: Solver | str = Solver.HIGHS,
                    prune: bool = True) -> str:
     """Why these router options do not go together ('' if they do): the solver and pruning
-    choose how the full-network MILP is solved, and apply to ``milp`` only."""
-    if Algorithm(algorithm) is not Algorithm.MILP and (Solver(solver) is not Solver.HIGHS
-                                                        or not prune):
-        return f"solver and prune apply to the milp algorithm only, not {Algorithm(algorithm)}"
+    choose how the full-network MILP is solved and apply to ``milp`` only; the per-edge MILP
+    takes a solver, and keeps every arc."""
+    algorithm = Algorithm(algorithm)
+    if algorithm is Algorithm.MILP_PER_EDGE:
+        return "" if prune else "the per-edge MILP keeps every arc: prune does not apply"
+    if algorithm is not Algorithm.MILP and (Solver(solver) is not Solver.HIGHS or not prune):
+        return f"solver and prune apply to the milp algorithm only, not {algorithm}"
     return ""
 
 
@@ -97,11 +113,13 @@ def make_router(network: Network, state: HubState, *, algorithm: Algorithm | str
 
         return MilpRouter(network, state, incumbent=incumbent, tables=reduced.tables,
                           solver=solver.value)
+    if algorithm is Algorithm.MILP_PER_EDGE:
+        return MilpRouter(network, state, per_edge=True, solver=solver.value)
     if algorithm is Algorithm.MILP_REDUCED:
         return ReducedMilpRouter(network, state)
     if algorithm is Algorithm.PAPER_REDUCED:
         return ReducedPaperRouter(network, state)
-    return PaperRouter(network, state)
+    return PaperRouter(network, state, on_foot=algorithm is Algorithm.PAPER_ON_FOOT)
 
 __all__ = ["Algorithm", "ExactRouter", "MilpRouter", "PaperRouter", "ReducedMilpRouter",
            "ReducedPaperRouter", "Router", "Solver", "make_router", "option_problem"]

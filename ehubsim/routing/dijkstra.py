@@ -1,5 +1,4 @@
-"""The study's modified Dijkstra, as published, on the full multi-modal graph (``paper``; NOT
-exact).
+"""The study's modified Dijkstra on the full multi-modal graph, in its two readings (NOT exact).
 
 The graph is the full network the MILP layers (:class:`~.layered.FullGraphs`): walking over
 junctions, riding each vehicle mode over its SUMO edges, joined at hubs by mode changes (walk ->
@@ -9,12 +8,22 @@ cheapest; at the destination return; skip a node already visited, else mark the 
 the node alone, not node and mode, which is what makes it a heuristic: a junction first reached
 on foot is closed to the rides that would reach it later. A change is allowed at a hub that
 offers both modes, within T_max; renting sets the mode's energy to the best free vehicle's
-budget, and a ride arc is taken only if the energy left covers it. An empty heap: no journey
-of this search. As the model requires (docs/MODEL.md), walking only is always a candidate too:
-the published search can close every junction on the way to the destination to walking (the
-riders reached them first) and so find nothing, or worse than walking, where a walk exists.
-Riding edges are SUMO edges (their node is the junction they end at), so legs are routes SUMO
-accepts, and costs are the model's (:mod:`docs/MODEL.md`).
+budget, and a ride arc is taken only if the energy left covers it.
+
+Two readings of "at the destination return" (``current_node = v_d`` in the pseudo-code):
+
+* ``paper`` (as published): the destination reached in any mode. A ride that reaches the
+  destination's edge ends there, the vehicle left at the destination, off a hub: outside the
+  model (docs/MODEL.md), which returns every vehicle to a hub, so its cost can be below the
+  optimum, and the closed loop refuses it.
+* ``paper-on-foot``: only on foot, so every vehicle is docked at a hub. With one visited flag
+  per junction the ride closes the junctions round its drop-off hub while the docking time
+  passes, so the final walk is rarely possible.
+
+An empty heap: no journey of this search. As the model requires, walking only is always a
+candidate too (``Journey.fallback`` says when the search itself found nothing). Riding edges
+are SUMO edges (their node is the junction they end at), so legs are routes SUMO accepts, and
+costs are the model's (:mod:`docs/MODEL.md`).
 """
 
 from __future__ import annotations
@@ -27,11 +36,11 @@ import time
 import numpy as np
 
 from ..hubs import HubState
-from ..journey import Journey, Place, Status
+from ..journey import Journey, Leg, Place, Status
 from ..modes import VEHICLE_MODES, Mode
 from ..network import Network
 from ..preferences import Preferences
-from ._legs import change_time_s
+from ._legs import change_time_s, side_pos
 from .base import found as found_journey
 from .base import invalid_query
 from .layered import FullGraphs, LayerGraph
@@ -69,13 +78,20 @@ def _adjacency(g: LayerGraph):
         g.length_m.tolist()
 
 
-class PaperRouter(TablesOnDemand):
-    """The study's modified Dijkstra on the full graph. A heuristic: see the module."""
+ARRIVED = -2  #: the node of a ride that reached the destination (``paper`` as published)
 
-    name = "paper"
+
+class PaperRouter(TablesOnDemand):
+    """The study's modified Dijkstra on the full graph: ``paper`` as published (the destination
+    reached in any mode), ``on_foot=True`` the ``paper-on-foot`` reading. A heuristic: see the
+    module."""
+
     exact = False
 
-    def __init__(self, network: Network, state: HubState, *, tables: HubTables | None = None):
+    def __init__(self, network: Network, state: HubState, *, tables: HubTables | None = None,
+                 on_foot: bool = False):
+        self.name = "paper-on-foot" if on_foot else "paper"
+        self.on_foot = on_foot
         self.net = network
         self.state = state
         self.graphs = FullGraphs(network, state)
@@ -119,6 +135,9 @@ class PaperRouter(TablesOnDemand):
         alpha = [prefs.factor(m) for m, _, _ in graphs]
         change = [[change_time_s(net, a, b) for b, _, _ in graphs] for a, _, _ in graphs]
         tmax = prefs.max_transitions
+        ed = net.edge_index[destination.edge]
+        cut_m = float(net.length_m[ed]) - destination.pos_m  # an arc into ed rides past D by it
+        speed = {gi: net.ride_speed_mps(m)[ed] for gi, (m, _, _) in enumerate(graphs) if gi}
         counter = itertools.count()
         # entry: (cost, tie, graph, node, transitions, energy left, changed, record); records
         # hold (graph, arc or -1 for a change, parent record) for the path. A change keeps the
@@ -131,8 +150,8 @@ class PaperRouter(TablesOnDemand):
         found = None
         while heap:
             cost, _, gi, v, trans, left, changed, rec = heapq.heappop(heap)
-            if gi == 0 and v == dest:
-                found = (cost, rec)
+            if v == ARRIVED or (gi == 0 and v == dest):
+                found = (cost, rec, v == ARRIVED)
                 break
             p = phys(gi, v)
             if p in visited and not changed:
@@ -150,6 +169,12 @@ class PaperRouter(TablesOnDemand):
                     nl = left - need
                 else:
                     nl = left
+                if gi and w == ed and not self.on_foot and lengths[arc] >= cut_m - 1e-9 \
+                        and need - cut_m <= left + 1e-9:  # rides on to D and leaves it there
+                    records.append((gi, arc, rec))
+                    heapq.heappush(heap, (cost + a * (times[arc] - cut_m / speed[gi]),
+                                          next(counter), gi, ARRIVED, trans, left - need + cut_m,
+                                          False, len(records) - 1))
                 if phys(gi, w) in visited:
                     continue
                 records.append((gi, arc, rec))
@@ -160,8 +185,8 @@ class PaperRouter(TablesOnDemand):
             # mode changes at a hub: walk -> a free vehicle; a vehicle at a free dock -> walk
             # or another vehicle
             hub = None
-            if gi == 0 and J <= v < J + k:
-                hub = v - J
+            if gi == 0 and W <= v < W + k:
+                hub = v - W
             elif gi and v >= E + k:
                 hub = v - E - k
             if hub is None:
@@ -170,7 +195,7 @@ class PaperRouter(TablesOnDemand):
                 if gj == gi:
                     continue
                 if gj == 0:
-                    w = J + hub
+                    w = W + hub
                     nl = math.inf
                 else:
                     w = dep[gj][hub]
@@ -185,12 +210,14 @@ class PaperRouter(TablesOnDemand):
             out = self.graphs.legs([(walk, walk_only[1])], origin, destination)
             return Journey(Status.OK, tuple(out), walk_only[0], out[0].time_s, self.name, False,
                            (time.perf_counter() - t0) * 1e3,
-                           reason="heuristic: may miss the optimum")
+                           reason="heuristic: the search found no journey; walking only"
+                           if found is None else "heuristic: may miss the optimum",
+                           fallback=found is None)
         if found is None:
             return Journey(Status.NO_JOURNEY, algorithm=self.name, exact=False,
                            solve_ms=(time.perf_counter() - t0) * 1e3,
                            reason="the heap emptied: no feasible path found")
-        cost, rec = found
+        cost, rec, arrived = found
         steps = []
         while rec >= 0:
             gi, arc, rec = records[rec]
@@ -206,5 +233,25 @@ class PaperRouter(TablesOnDemand):
                 current = (gi, [])
                 legs.append((graphs[gi][1], current[1]))
             current[1].append(arc)
-        return found_journey(net, self.graphs.legs(legs, origin, destination), cost, self.name,
-                             False, t0, reason="heuristic: may miss the optimum")
+        last = None
+        if arrived:  # the last ride ends at D, its vehicle left there
+            graph, arcs = legs.pop()
+            last = self._ride_to_destination(graph, arcs, destination, cut_m)
+        out = self.graphs.legs(legs, origin, destination) + ([last] if last else [])
+        return found_journey(net, out, cost, self.name, False, t0,
+                             reason="heuristic: may miss the optimum" if last is None else
+                             "heuristic, as published: the vehicle is left at the destination")
+
+    def _ride_to_destination(self, graph: LayerGraph, arcs: list[int], destination: Place,
+                             cut_m: float) -> Leg:
+        """The ride leg of ``arcs``, its last arc cut short at the destination."""
+        net, a = self.net, np.asarray(arcs)
+        seq = [int(e) for e in graph.edge[a] if e >= 0]
+        edges = [e for n, e in enumerate(seq) if n == 0 or e != seq[n - 1]]
+        hub = int(np.flatnonzero(graph.dep == int(graph.src[a[0]]))[0])
+        dist = float(graph.length_m[a].sum()) - cut_m
+        secs = float(graph.time_s[a].sum()) - cut_m / net.ride_speed_mps(graph.mode)[edges[-1]]
+        return Leg(graph.mode, tuple(net.edge_ids[e] for e in edges),
+                   side_pos(*self.graphs.sides[graph.mode], hub, edges[0]), destination.pos_m,
+                   dist, secs, net.params[graph.mode].energy_wh(dist),
+                   self.state.hubs[hub].id, None)

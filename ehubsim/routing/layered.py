@@ -129,8 +129,13 @@ def _flow_path(used, src, dst, origin: int, sink: int) -> list[int]:
 
 def solve_layered(walk: LayerGraph, rides: dict[Mode, LayerGraph], net: Network,
                   prefs: Preferences, *, upper_bound: float = INF, time_limit_s: float = 60.0,
-                  incumbent=None, prune: bool = True, solver: str = "highs"):
+                  incumbent=None, prune: bool = True, solver: str = "highs",
+                  per_edge: bool = False):
     """Solve the layered MILP; returns (status, cost, legs as arc paths, solve info).
+
+    ``per_edge``: the study's per-edge formulation instead (:mod:`.milp`, "Per-edge"): one copy
+    of the walking graph and of each mode's, the changes between them at hubs counted against
+    T_max by a row of their own.
 
     ``legs`` is a list of (LayerGraph, [arc indices in travel order]) in journey order.
     ``incumbent()``, called only when the relaxation's optimum breaks a battery budget, gives
@@ -146,6 +151,10 @@ def solve_layered(walk: LayerGraph, rides: dict[Mode, LayerGraph], net: Network,
             copies.append((layer, walk))
         if 1 <= layer <= L - 2:
             copies.extend((layer, rides[m]) for m in modes)
+    step = 1  # a change leads to the next layer's copy; per edge, to the one copy of a mode
+    if per_edge:
+        copies = [(0, walk), *((0, rides[m]) for m in modes)] if L >= 3 else [(0, walk)]
+        step = 0
 
     # ---------------------------------------------------------- columns
     live = [(layer, g) for layer, g in copies if g is walk or
@@ -186,24 +195,24 @@ def solve_layered(walk: LayerGraph, rides: dict[Mode, LayerGraph], net: Network,
         if graph is walk:
             add(off + walk.dest, sink, 0.0)
             for m in modes:
-                nxt = keys.get((layer + 1, id(rides[m])))
+                nxt = keys.get((layer + step, id(rides[m])))
                 if nxt is None:
                     continue
                 for h in np.flatnonzero(rides[m].dep >= 0).tolist():
-                    add(off + walk.hub[h], offsets[(layer + 1, id(rides[m]))] + rides[m].dep[h],
-                        change_time_s(net, Mode.WALK, m), enters=(nxt, h))
+                    add(off + walk.hub[h], offsets[(layer + step, id(rides[m]))]
+                        + rides[m].dep[h], change_time_s(net, Mode.WALK, m), enters=(nxt, h))
             continue
-        nxt_walk = (layer + 1, id(walk))
+        nxt_walk = (layer + step, id(walk))
         for h in np.flatnonzero(graph.arr >= 0).tolist():
             a = off + graph.arr[h]
             if nxt_walk in offsets:
                 add(a, offsets[nxt_walk] + walk.hub[h],
                     change_time_s(net, graph.mode, Mode.WALK), leaves=(ci, h))
             for m in modes:
-                nxt = keys.get((layer + 1, id(rides[m])))
+                nxt = keys.get((layer + step, id(rides[m])))
                 if m is graph.mode or nxt is None or rides[m].dep[h] < 0:
                     continue
-                add(a, offsets[(layer + 1, id(rides[m]))] + rides[m].dep[h],
+                add(a, offsets[(layer + step, id(rides[m]))] + rides[m].dep[h],
                     change_time_s(net, graph.mode, m), enters=(nxt, h), leaves=(ci, h))
     src = np.concatenate([*src_l, np.array(t_src, dtype=np.int64)])
     dst = np.concatenate([*dst_l, np.array(t_dst, dtype=np.int64)])
@@ -218,8 +227,8 @@ def solve_layered(walk: LayerGraph, rides: dict[Mode, LayerGraph], net: Network,
     ub = min(upper_bound, float(walk_only)) if prune else INF
     arc_copy = np.concatenate(copy_of) if copy_of else np.zeros(0, dtype=np.int64)
     arc_local = np.concatenate(arc_of) if arc_of else np.zeros(0, dtype=np.int64)
-    if prune and np.isfinite(d_from[sink]) and _fits(pred, sink, src, dst, cost, n_arc,
-                                                     arc_copy, arc_local, live, walk, t_kind):
+    if prune and not per_edge and np.isfinite(d_from[sink]) and _fits(
+            pred, sink, src, dst, cost, n_arc, arc_copy, arc_local, live, walk, t_kind):
         # the relaxation's own optimum keeps every battery budget: it is an optimal journey,
         # so its cost bounds the MILP from above as tightly as from below
         ub = min(ub, float(d_from[sink]))
@@ -281,6 +290,16 @@ def solve_layered(walk: LayerGraph, rides: dict[Mode, LayerGraph], net: Network,
                 extra_lo.append(-INF)
                 extra_hi.append(1.0)
                 r += 1
+    if per_edge:  # T_max: the changes made, at most
+        is_change = np.array([k != (None, None) for k in t_kind], dtype=bool)  # not D -> sink
+        changes = new_index[n_arc:][is_change & (new_index[n_arc:] >= 0)]
+        if changes.size:
+            rows_i.append(np.full(changes.size, r))
+            rows_j.append(changes)
+            rows_v.append(np.ones(changes.size))
+            extra_lo.append(-INF)
+            extra_hi.append(float(prefs.max_transitions))
+            r += 1
     A = sp.csc_matrix((np.concatenate(rows_v), (np.concatenate(rows_i),
                                                 np.concatenate(rows_j))), shape=(r, n_cols))
     lp = highspy.HighsLp()

@@ -21,6 +21,18 @@ Formulation (one unit of flow from the origin to the destination through a layer
          no ride from a hub to itself:    x(enter DEP_a) + x(leave ARR_a) <= 1
          x binary
 
+Per-edge (``milp-per-edge``, the study's own formulation made sound): one copy of the walking
+graph and one of each allowed vehicle mode's, the change arcs between them at hubs, flow
+conservation per node and mode (one unit out of O, one into D), T_max as a row of its own
+(the change arcs used, at most T_max), the same energy rows per mode copy, every arc kept (as
+the study solved it). The study's printed constraints are not a path model: the mode
+constraint sets one mode on every arc leaving each node of the (unknown) path, the flow
+balance sums over the index it is written for and gives the origin no outflow, and the energy
+recursion along the path is not linear; the formulation here is what they describe. It equals
+the layered model for T_max <= 3, where no journey rents one mode twice and a cycle of changes
+off the path would need changes the path has not left; from T_max = 4 such a cycle could lend
+its rental's battery to the path's ride of that mode, so it refuses larger T_max.
+
 B_a is the range of the best-charged free vehicle of s at hub a. Each riding copy carries at
 most one rental (copies are only entered from the previous leg), so every rental has its own
 budget, and a rider may rent one mode several times. T_max holds because the journey has at
@@ -63,17 +75,21 @@ class MilpRouter(TablesOnDemand):
     name = "milp"
     exact = True
 
+    #: the largest T_max the per-edge formulation is sound for (see the module)
+    PER_EDGE_MAX_TRANSITIONS = 3
+
     def __init__(self, network: Network, state: HubState, *, time_limit_s: float = 60.0,
                  incumbent: Incumbent | None = None, tables: HubTables | None = None,
-                 prune: bool = True, solver: str = "highs"):
+                 prune: bool = True, solver: str = "highs", per_edge: bool = False):
         self.net = network
         self.state = state
         self.time_limit_s = time_limit_s
         self.incumbent = incumbent
-        self.prune = prune
+        self.prune = prune and not per_edge
         self.solver = solver
-        self.name = "milp" + ("" if prune else "-unpruned") + ("" if solver == "highs" else
-                                                                f"-{solver}")
+        self.per_edge = per_edge
+        self.name = ("milp-per-edge" if per_edge else "milp" + ("" if prune else "-unpruned")) \
+            + ("" if solver == "highs" else f"-{solver}")
         self.incumbent_calls = 0
         self._tables = tables  # for the closed loop's docks; built on the first ask if None
         self.graphs = FullGraphs(network, state)
@@ -85,12 +101,16 @@ class MilpRouter(TablesOnDemand):
         bad = invalid_query(self.net, origin, destination, self.name, self.exact)
         if bad is not None:
             return bad
+        if self.per_edge and prefs.max_transitions > self.PER_EDGE_MAX_TRANSITIONS:
+            return Journey(Status.INVALID, algorithm=self.name, reason=(
+                f"the per-edge formulation is sound for at most "
+                f"{self.PER_EDGE_MAX_TRANSITIONS} transitions, not {prefs.max_transitions}"))
         walk = self.graphs.walk_graph(origin, destination)
         rides = {m: g for m in VEHICLE_MODES if prefs.allows(m)
                  and (g := self.graphs.ride_graph(m)) is not None}
         status, cost, legs, _ = solve_layered(walk, rides, self.net, prefs,
                                               upper_bound=upper_bound, prune=self.prune,
-                                              solver=self.solver,
+                                              solver=self.solver, per_edge=self.per_edge,
                                               time_limit_s=self.time_limit_s,
                                               incumbent=None if self.incumbent is None else
                                               lambda: self._incumbent(origin, destination,
@@ -98,7 +118,7 @@ class MilpRouter(TablesOnDemand):
         if status is Status.NO_JOURNEY:
             # a bound below the optimum (a wrong incumbent) would make it infeasible: re-solve
             status, cost, legs, _ = solve_layered(walk, rides, self.net, prefs,
-                                                  solver=self.solver,
+                                                  solver=self.solver, per_edge=self.per_edge,
                                                   time_limit_s=self.time_limit_s)
         ms = (time.perf_counter() - t0) * 1e3
         if status is not Status.OK:

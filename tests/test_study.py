@@ -160,6 +160,8 @@ BAD = [
      "factors", "solver=cbc"),
     ("prune not a flag", lambda d: d["factors"].update(prune=["yes"]), "factors.prune[0]",
      "yes"),
+    ("handling time negative", lambda d: d["factors"].update(handling_s=[{"ecar": -5}]),
+     "factors.handling_s[0].ecar", "-5"),
     ("fleet scale negative", lambda d: d["factors"].update(fleet_scale=[-1]),
      "factors.fleet_scale[0]", "-1"),
     ("soc over 1", lambda d: d["factors"].update(soc=[1.5]), "factors.soc[0]", "1.5"),
@@ -197,6 +199,31 @@ def test_fleet_scale_soc_and_modes_change_the_layout(grid_net):
     assert west["escooter"]["docks"] == 5  # from the hub's largest mode
     only = layout_doc(DATA / "grid_hubs.yaml", {"modes": ["escooter"]}, grid_net)
     assert all(set(h["modes"]) == {"escooter"} for h in only["hubs"])
+
+
+def test_handling_times_price_every_mode_change_and_the_heuristics_report_their_fallbacks(
+        tmp_path):
+    """handling_s: 0 takes the unlocking and docking out of every journey that rides (the
+    cheaper for it, the walks unchanged); the published Dijkstra's cells report the vehicles it
+    leaves at destinations and the on-foot reading's the searches that found nothing."""
+    doc = static_doc(tmp_path, factors={"layout": ["grid_hubs.yaml"], "handling_s": [0, 60],
+                                        "algorithm": ["exact", "paper", "paper-on-foot"]},
+                     baseline={"handling_s": 60, "algorithm": "exact"}, seeds=1)
+    done = run_study(load_study(write_study(tmp_path, doc)), serial=True)
+    assert not done.failed
+    got = {(r["levels"]["handling_s"], r["levels"]["algorithm"]): r["metrics"]
+           for r in done.records}
+    assert got["0", "exact"]["cost_mean"] < got["60", "exact"]["cost_mean"]
+    assert got["60", "exact"]["share_walk_only"] < 1  # some ride, so handling matters
+    assert got["60", "paper"]["share_off_hub"] > 0 == got["60", "paper-on-foot"]["share_off_hub"]
+    assert got["60", "exact"]["share_no_path"] == 0 == got["60", "exact"]["time_limit_hits"]
+
+
+def test_a_closed_loop_study_refuses_the_published_dijkstra(tmp_path):
+    path = write_study(tmp_path, closed_doc(factors={"algorithm": ["exact", "paper"]}))
+    with pytest.raises(StudyError, match="paper-on-foot") as err:
+        load_study(path)
+    assert err.value.field == "factors.algorithm[1]"
 
 
 def test_a_speed_snapshot_from_sumo_feeds_the_static_routing(tmp_path):

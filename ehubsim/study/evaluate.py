@@ -23,7 +23,7 @@ from ..errors import LayoutError
 from ..hubs import HubState, parse_hubs
 from ..journey import Status
 from ..ledger import hub_stockouts, mode_combination
-from ..modes import VEHICLE_MODES, Mode
+from ..modes import VEHICLE_MODES, Mode, mode_params
 from ..network import Network
 from ..policies import NUMERIC as POLICY_FACTORS
 from ..preferences import Preferences, load_profile
@@ -31,16 +31,26 @@ from ..routing import make_router
 from ..scenario import Profile, Rate, load_scenario
 from .spec import COMBOS
 
-_NETS: dict[str, Network] = {}
+_NETS: dict[tuple[str, str], Network] = {}
 _ODS: dict[tuple[str, str], list] = {}
 _SPEEDS: dict[tuple[str, float], dict[str, float]] = {}
 
 
-def network(path: Path) -> Network:
-    """The network of ``path``, read once per process (live speeds reset to free flow)."""
-    key = str(path)
+def network(path: Path, handling_s: float | str | Mapping | None = None) -> Network:
+    """The network of ``path``, read once per process and handling level (live speeds reset to
+    free flow); ``handling_s``: seconds to unlock and to dock a vehicle (every vehicle mode, or
+    ``{mode: s}``), else the modes' defaults."""
+    key = (str(path), repr(handling_s))
     if key not in _NETS:
-        _NETS[key] = Network(path)
+        params = mode_params()
+        if handling_s not in (None, "default"):
+            given = handling_s if isinstance(handling_s, Mapping) else \
+                {m.value: handling_s for m in VEHICLE_MODES}
+            for m in VEHICLE_MODES:
+                if m.value in given:
+                    t = float(given[m.value])
+                    params[m] = dataclasses.replace(params[m], pickup_s=t, dropoff_s=t)
+        _NETS[key] = Network(path, params)
     net = _NETS[key]
     net.reset_speeds()  # free flow
     return net
@@ -171,7 +181,7 @@ def snapshot_speeds(sumocfg: str, at_s: float, seed: int = 0) -> dict[str, float
 def evaluate_static(base: Mapping, levels: Mapping, seed: int) -> tuple[dict, dict, list]:
     """Route every O-D pair (or ``base.sample`` of them, drawn by the seed) against the cell's
     layout; returns (metrics, timings, per-hub rows)."""
-    net = network(base["net"])
+    net = network(base["net"], levels.get("handling_s"))
     speeds = levels.get("speeds")
     if isinstance(speeds, Mapping):
         net.update_speeds(snapshot_speeds(speeds["sumocfg"], speeds["at_s"]))
@@ -204,11 +214,15 @@ def evaluate_static(base: Mapping, levels: Mapping, seed: int) -> tuple[dict, di
     metrics = journey_metrics(journeys, exact, hubs)
     metrics["hubs"] = len(hubs)
     solve = np.array([j.solve_ms for j in journeys])
+    # the quantiles draw a box plot; "with precompute": each query also paying the router's
+    # per-layout set-up (the hub tables), as a method that builds it per query would
     timings = {"precompute_s": round(precompute_s, 4),
-               "solve_ms_median": round(float(np.median(solve)), 4),
-               "solve_ms_p90": round(float(np.percentile(solve, 90)), 4),
-               "solve_ms_p99": round(float(np.percentile(solve, 99)), 4),
-               "solve_ms_mean": round(float(solve.mean()), 4)}
+               **{f"solve_ms_{name}": round(float(np.percentile(solve, q)), 4)
+                  for name, q in (("p5", 5), ("q1", 25), ("median", 50), ("q3", 75),
+                                  ("p90", 90), ("p95", 95), ("p99", 99))},
+               "solve_ms_mean": round(float(solve.mean()), 4),
+               "with_precompute_ms_median": round(float(np.median(solve))
+                                                  + precompute_s * 1e3, 4)}
     if not router.exact:
         timings["exact_solve_ms_median"] = round(float(np.median([j.solve_ms
                                                                   for j in exact])), 4)
@@ -223,7 +237,14 @@ def journey_metrics(journeys, exact, hubs) -> dict:
     ok = [j for j in journeys if j.ok]
     out = {"pairs": n, "journeys": len(ok),
            "no_journey_share": _r(sum(j.status is Status.NO_JOURNEY for j in journeys) / n)
-           if n else None}
+           if n else None,
+           # pairs where the solver stopped at its time limit: no journey, not in the means
+           "time_limit_hits": sum(j.status is Status.TIME_LIMIT for j in journeys),
+           # a heuristic's search found nothing and walking only was returned
+           "share_no_path": _r(sum(j.fallback for j in journeys) / n) if n else None,
+           # journeys that leave a vehicle at the destination (``paper`` as published)
+           "share_off_hub": _r(sum(j.legs[-1].mode.is_vehicle for j in ok) / len(ok))
+           if ok else None}
     costs = np.array([j.cost for j in ok])
     times = np.array([j.travel_time_s for j in ok])
     out["cost_mean"] = _r(costs.mean()) if ok else None

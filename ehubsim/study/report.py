@@ -23,7 +23,8 @@ import numpy as np
 from .._files import write_csv
 from .spec import Study
 
-KEY_METRICS = ("cost_mean", "travel_time_mean_s", "no_journey_share", "miss_rate", "mean_gap",
+KEY_METRICS = ("cost_mean", "travel_time_mean_s", "no_journey_share", "time_limit_hits",
+               "share_no_path", "share_off_hub", "miss_rate", "mean_gap",
                "completion_rate", "realised_time_median_s", "stockouts", "stockout_minutes",
                "walked_after_stockouts", "full_docks", "replans", "van_km")
 
@@ -59,10 +60,13 @@ def _rows(study: Study, records: list[dict], part: str) -> tuple[list[str], list
 
 
 def metric_range(metric: str) -> tuple[float, float]:
-    """The values a metric can take: shares and rates in [0, 1], everything else (counts,
-    times, costs, ratios) at least 0."""
+    """The values a metric can take: shares and rates in [0, 1], the gap to the optimum any
+    number (a journey outside the model, as the published Dijkstra's, can cost less), everything
+    else (counts, times, costs, ratios) at least 0."""
     if metric.endswith(("_rate", "_share")) or metric.startswith(("share_", "use_")):
         return 0.0, 1.0
+    if metric == "mean_gap":
+        return -math.inf, math.inf
     return 0.0, math.inf
 
 

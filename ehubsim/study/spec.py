@@ -18,18 +18,20 @@
                                              # every numeric factor, and mode shares
     output: ../../out/my_study         # default: out/<study name>
 
-Factors: ``layout`` (files or globs), ``fleet_scale`` (vehicles per hub x, docks kept),
-``soc`` (every vehicle's charge, or ``{mode: charge}``), ``modes`` (the vehicle modes hubs
-offer: ``all`` = every mode at every hub whose street allows it, or a list), ``profile`` (a
-profile file), ``alpha`` (``{mode: factor}``), ``ban`` (a list of modes), ``max_transitions``,
-``algorithm``, ``solver`` and ``prune`` (the MILP's: ``milp`` only), ``speeds`` (``free``, or
-``{sumocfg: F, at_s: T}``: SUMO's edge speeds at time T of that configuration's background
-traffic), and for closed-loop studies ``reservation`` (``hold`` / ``none`` / per mode),
-``demand_scale`` (the scenario's rates x), ``calibration`` (a file of ``ehubsim calibrate``,
-or several), the operator's ``vans`` (0: none; the scenario's other rebalancing settings, or
-the defaults), ``strategy`` (``none`` / ``threshold`` / ``optimal``), ``chargers`` (per hub
-mode), ``availability`` (``now`` / ``expected``) and every numeric policy of
-:mod:`ehubsim.policies` (``dismount_s``, ``speed_lag_s``, ...).
+Factors: ``layout`` (files or globs), ``fleet_scale`` (vehicles per hub x, docks kept), ``soc``
+(every vehicle's charge, or ``{mode: charge}``), ``modes`` (the vehicle modes hubs offer:
+``all`` = every mode at every hub whose street allows it, or a list), ``profile`` (a profile
+file), ``alpha`` (``{mode: factor}``), ``ban`` (a list of modes), ``max_transitions``,
+``algorithm``, ``solver`` and ``prune`` (the MILP's: ``milp`` only), ``handling_s`` (seconds to
+unlock and, again, to dock a vehicle: one number for every vehicle mode, ``{mode: s}`` or
+``default``; static studies), ``speeds`` (``free``, or ``{sumocfg: F, at_s: T}``: SUMO's edge
+speeds at time T of that configuration's background traffic), and for closed-loop studies
+``reservation`` (``hold`` / ``none`` / per mode), ``demand_scale`` (the scenario's rates x),
+``calibration`` (a file of ``ehubsim calibrate``, or several), the operator's ``vans`` (0:
+none; the scenario's other rebalancing settings, or the defaults), ``strategy`` (``none`` /
+``threshold`` / ``optimal``), ``chargers`` (per hub mode), ``availability`` (``now`` /
+``expected``) and every numeric policy of :mod:`ehubsim.policies` (``dismount_s``,
+``speed_lag_s``, ...).
 """
 
 from __future__ import annotations
@@ -54,8 +56,8 @@ from ..routing import Algorithm, Solver, option_problem
 
 KINDS = ("static", "closed-loop")
 STATIC_FACTORS = ("layout", "fleet_scale", "soc", "modes", "profile", "alpha", "ban",
-                  "max_transitions", "algorithm", "solver", "prune", "speeds")
-CLOSED_FACTORS = (*STATIC_FACTORS[:-1], "reservation", "demand_scale", "calibration",
+                  "max_transitions", "algorithm", "solver", "prune", "handling_s", "speeds")
+CLOSED_FACTORS = (*STATIC_FACTORS[:-2], "reservation", "demand_scale", "calibration",
                   "availability", "vans", "strategy", "chargers",
                   *POLICY_FACTORS)
 _TOP = {"kind", "base", "factors", "cells", "seeds", "baseline", "metrics", "plots", "output",
@@ -71,7 +73,8 @@ _FIDELITY = [f"fidelity_{w}_{s}" for w in (*(m.value for m in Mode), "journey")
              for s in ("median", "p90")]
 #: every metric a cell's result has, by kind
 METRICS = {
-    "static": ("pairs", "journeys", "no_journey_share", "cost_mean", "cost_median",
+    "static": ("pairs", "journeys", "no_journey_share", "time_limit_hits", "share_no_path",
+               "share_off_hub", "cost_mean", "cost_median",
                "travel_time_mean_s", "travel_time_median_s", "transitions_mean", *_SHARES,
                *_USES, "miss_rate", "mean_gap", "exact_cost_mean", "hubs"),
     "closed-loop": ("travellers", "completed", "completion_rate", "failed", "teleported",
@@ -288,7 +291,7 @@ def _base(doc, kind, here, path) -> dict:
     return out
 
 
-def _level(name, value, here, path, where, kind):
+def _level(name, value, here, path, where, kind_of_study):
     """A validated level (layouts: the list of files it names)."""
     if name == "layout":
         if not isinstance(value, str) or not value:
@@ -347,10 +350,25 @@ def _level(name, value, here, path, where, kind):
     if name in ("algorithm", "solver"):
         kind = Algorithm if name == "algorithm" else Solver
         try:
-            return kind(value).value
+            got = kind(value)
         except ValueError:
             raise _err(f"unknown {name}; expected one of {[v.value for v in kind]}",
                        path, where, value) from None
+        if kind is Algorithm and kind_of_study == "closed-loop" \
+                and Algorithm(got).closed_loop_problem:
+            raise _err(Algorithm(got).closed_loop_problem, path, where, value)
+        return got.value
+    if name == "handling_s":
+        def seconds(v, at):
+            if isinstance(v, bool) or not isinstance(v, (int, float)) or not 0 <= v <= 3600:
+                raise _err("must be seconds in [0, 3600]", path, at, v)
+            return float(v)
+        if value == "default":
+            return value
+        if isinstance(value, Mapping) and value:
+            return {str(_mode(m, path, where, vehicle=True)): seconds(v, f"{where}.{m}")
+                    for m, v in value.items()}
+        return seconds(value, where)
     if name == "prune":
         if not isinstance(value, bool):
             raise _err("must be true or false", path, where, value)

@@ -2,7 +2,8 @@
 # levels" and "mode usage ... for e-car only"): every vehicle at one initial charge, with only
 # e-cars, only e-bikes, or all modes at the hubs (100 hubs). The batteries are the measured
 # ones (a 40 kWh e-car rides 250 km), so charge binds only just above the 5 % reserve: the
-# levels are dense there.
+# levels are dense there. The paper's own figures come from its modified Dijkstra: `paper`
+# (as published) beside `exact`.
 name: soc
 kind: static
 base:
@@ -12,7 +13,7 @@ factors:
   layout: [../../hub_layouts/dublin_bikes_100.yaml]
   modes: [[ecar], [ebike], all]
   soc: [0.051, 0.053, 0.056, 0.06, 0.07, 0.1, 0.3, 1.0]
-  algorithm: [exact]
+  algorithm: [exact, paper]
 seeds: 1
 plots:
   - {x: soc, y: cost_mean}

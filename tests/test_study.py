@@ -264,3 +264,14 @@ def test_cell_keys_follow_the_code_not_the_version_string(tmp_path, monkeypatch)
     assert spec.code_digest() == spec.code_digest.__wrapped__()  # over every source file
     monkeypatch.setattr(spec, "code_digest", lambda: "0" * 64)  # a router changed
     assert spec.cell_key(study, study.cells[0], 0) != key
+
+
+def test_a_levels_label_names_its_files_by_their_stem_the_same_on_every_machine():
+    """Cells are compared across machines by label (run_all.py --check in CI): a speed
+    snapshot's configuration is named by its stem, not by the folder it was run from."""
+    from ehubsim.study.spec import level_text
+
+    snap = {"sumocfg": "/home/someone/ehubsim/sumo_scenarios/dublin_cc/dcc.sumocfg",
+            "at_s": 1800.0}
+    assert level_text("speeds", snap) == "sumocfg=dcc,at_s=1800"
+    assert level_text("handling_s", {"ecar": 180.0}) == "ecar=180"

@@ -21,7 +21,7 @@ from pathlib import Path
 import numpy as np
 
 from .._files import write_csv
-from .spec import Study
+from .spec import SHARES, Study
 
 KEY_METRICS = ("cost_mean", "travel_time_mean_s", "no_journey_share", "time_limit_hits",
                "share_no_path", "share_off_hub", "miss_rate", "mean_gap",
@@ -214,7 +214,7 @@ def _plots(study: Study, summ: list[dict], records: list[dict]) -> list[Path]:
         path = out / f"{y}_vs_{x}.png"
         _save(fig, path)
         files.append(path)
-    shares = [m for m in dict.fromkeys(r["metric"] for r in summ) if m.startswith("share_")]
+    shares = [m for m in dict.fromkeys(r["metric"] for r in summ) if m in SHARES]
     if shares:
         fig, ax = _subplots(Figure, figsize=(max(6.4, 0.35 * len(study.cells) + 3), 5.0), dpi=110)
         bottom = np.zeros(len(study.cells))

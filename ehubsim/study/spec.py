@@ -66,7 +66,8 @@ MAX_CELLS = 100_000
 #: the journeys' mode combinations that get a share_ metric
 COMBOS = ["walk only", *(" + ".join(["walk", *c]) for n in range(1, 4)
                          for c in itertools.combinations([m.value for m in VEHICLE_MODES], n))]
-_SHARES = [f"share_{c.replace(' + ', '_').replace(' ', '_')}" for c in COMBOS]
+#: the mode combinations' share metrics (share_no_path, share_off_hub are not among them)
+SHARES = [f"share_{c.replace(' + ', '_').replace(' ', '_')}" for c in COMBOS]
 _USES = [f"use_{m.value}" for m in VEHICLE_MODES]
 #: realised / planned time of the legs of each mode and of journeys (ehubsim.summary.Fidelity)
 _FIDELITY = [f"fidelity_{w}_{s}" for w in (*(m.value for m in Mode), "journey")
@@ -75,13 +76,13 @@ _FIDELITY = [f"fidelity_{w}_{s}" for w in (*(m.value for m in Mode), "journey")
 METRICS = {
     "static": ("pairs", "journeys", "no_journey_share", "time_limit_hits", "share_no_path",
                "share_off_hub", "cost_mean", "cost_median",
-               "travel_time_mean_s", "travel_time_median_s", "transitions_mean", *_SHARES,
+               "travel_time_mean_s", "travel_time_median_s", "transitions_mean", *SHARES,
                *_USES, "miss_rate", "mean_gap", "exact_cost_mean", "hubs"),
     "closed-loop": ("travellers", "completed", "completion_rate", "failed", "teleported",
                     "planned_time_median_s", "realised_time_median_s", "planned_time_mean_s",
                     "realised_time_mean_s", "replans", "stockouts", "full_docks", "pickups",
                     "realised_over_planned", *_FIDELITY, *_USES,
-                    *(f"energy_{m.value}_wh" for m in VEHICLE_MODES), *_SHARES,
+                    *(f"energy_{m.value}_wh" for m in VEHICLE_MODES), *SHARES,
                     "stockout_minutes", "walked_after_stockouts", "stockouts_expected_by_plan",
                     "van_km", "vehicles_moved"),
 }
@@ -122,10 +123,10 @@ def level_text(factor: str, value) -> str:
         return ""
     if factor == "layout":
         return Path(str(value)).stem
-    if factor in ("profile", "calibration"):
+    if factor in ("profile", "calibration", "sumocfg"):  # a file by its stem, not its folder
         return Path(str(value)).stem
     if isinstance(value, Mapping):
-        return ",".join(f"{k}={level_text('', v)}" for k, v in value.items())
+        return ",".join(f"{k}={level_text(str(k), v)}" for k, v in value.items())
     if isinstance(value, (list, tuple)):
         return "+".join(map(str, value)) or "none"
     if isinstance(value, bool):

@@ -56,6 +56,8 @@ nav:
       - "Study: the modified Dijkstra": reproduction/dijkstra/report.md
       - "Study: MILP times": reproduction/milp_time/report.md
       - "Study: state of charge": reproduction/soc/report.md
+      - "Study: the 10-hub split's sensitivity": reproduction/sensitivity/report.md
+      - "How the reproduction was made": reproduction/run_all.md
   - Benchmarks: BENCHMARKS.md
   - Known gaps: KNOWN_GAPS.md
   - Changelog: CHANGELOG.md

@@ -53,8 +53,10 @@ def fig4(docs: Path) -> Path | None:
     if not rows:
         return None
     hits = _hits(_read(docs / "milp_time" / "results.csv"))
-    hubs = sorted({_hubs(r) for r in rows})
-    fig, axes = plt.subplots(1, len(hubs), figsize=(5 * len(hubs), 4.2), sharey=True)
+    hubs = sorted({_hubs(r) for r in rows} & {20, 50})  # the paper's box plot's hub counts
+    if not hubs:
+        return None
+    fig, axes = plt.subplots(1, len(hubs), figsize=(6.8 * len(hubs), 4.6), sharey=True)
     for ax, h in zip(axes if len(hubs) > 1 else [axes], hubs, strict=True):
         mine = [r for r in rows if _hubs(r) == h]
         ax.bxp([_box(r, _variant(r)) for r in mine], showfliers=False)
@@ -73,34 +75,39 @@ def fig4(docs: Path) -> Path | None:
 
 
 def fig5(docs: Path) -> Path | None:
-    rows = [r for r in _read(docs / "cost_and_modes" / "timings.csv")
-            if r["status"] == "ok" and r.get("ban") == "none"]
-    if not rows:
+    timed = [r for r in _read(docs / "milp_time" / "timings.csv") if r["status"] == "ok"]
+    swept = [r for r in _read(docs / "cost_and_modes" / "timings.csv")
+             if r["status"] == "ok" and r.get("ban") == "none"]
+    if not timed and not swept:
         return None
-    fig, ax = plt.subplots(figsize=(6.4, 4.2))
-    for alg, label, style in (("milp-reduced", "RG MILP (k + 2), per query", "o-"),
-                              ("exact", "exact router, per query", "s-")):
-        mine = sorted((r for r in rows if r["algorithm"] == alg), key=_hubs)
-        if not mine:
-            continue
-        ax.plot([_hubs(r) for r in mine], [float(r["solve_ms_mean"]) / 1e3 for r in mine],
-                style, label=label)
-        ax.plot([_hubs(r) for r in mine],
-                [float(r["solve_ms_mean"]) / 1e3 + float(r["precompute_s"]) for r in mine],
-                style.replace("-", ":"), alpha=0.6, label=f"{label} + the layout's precompute")
-    og = [r for r in _read(docs / "milp_time" / "timings.csv") if r["status"] == "ok"
-          and r["algorithm"] == "milp-per-edge"]
-    for solver, name, marker in (("highs", "HiGHS", "^"), ("cbc", "CBC", "v")):
-        mine = sorted((r for r in og if r.get("solver") == solver), key=_hubs)
-        if mine:
-            ax.plot([_hubs(r) for r in mine], [float(r["solve_ms_mean"]) / 1e3 for r in mine],
-                    marker, markersize=9, label=f"OG MILP per edge, {name} (10 pairs, T_max 2)")
+    fig, ax = plt.subplots(figsize=(6.8, 4.4))
+
+    def line(rows, label, style, precompute=False):
+        rows = sorted(rows, key=_hubs)
+        if rows:
+            ax.plot([_hubs(r) for r in rows],
+                    [float(r["solve_ms_mean"]) / 1e3 + (float(r["precompute_s"]) if precompute
+                                                        else 0.0) for r in rows],
+                    style, label=label, alpha=0.6 if precompute else 1.0)
+
+    line([r for r in timed if r["algorithm"] == "milp-per-edge" and r.get("solver") == "highs"],
+         "OG MILP per edge (the paper's), HiGHS", "^-")
+    line([r for r in timed if r["algorithm"] == "milp-per-edge" and r.get("solver") == "cbc"],
+         "OG MILP per edge, CBC", "v")
+    line([r for r in timed if r["algorithm"] == "milp" and r.get("prune") == "true"],
+         "OG MILP layered, pruned (ehubsim), HiGHS", "d-")
+    line([r for r in timed if r["algorithm"] == "milp-reduced"], "RG MILP (k + 2), HiGHS", "o-")
+    line([r for r in timed if r["algorithm"] == "milp-reduced"],
+         "RG MILP + the layout's precompute, per query", "o:", precompute=True)
+    line([r for r in swept if r["algorithm"] == "exact"],
+         "exact router (500 pairs, T_max 4)", "s--")
     ax.set_xlabel("hubs")
     ax.set_ylabel("mean solve time per O-D pair (s)")
     ax.set_yscale("log")
     ax.grid(alpha=0.3)
     ax.legend(fontsize=7)
-    ax.set_title("Mean solve time against the number of hubs (paper Fig. 5)")
+    ax.set_title("Mean solve time against the number of hubs, 10 pairs, T_max 2 (paper Fig. 5)",
+                 fontsize=9)
     return _save(fig, docs / "figures" / "fig5_mean_time_vs_hubs.png")
 
 

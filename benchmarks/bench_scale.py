@@ -13,6 +13,17 @@ apart; later loads come from the topology cache beside the net), precompute (med
 over the pairs (median, p90, p99), with Dublin's 100 and 300 hub layouts beside them.
 Targets on the city with 1,000 hubs: net load + precompute <= 15 s, memory <= 2 GB, median
 <= 3 ms, p99 <= 15 ms.
+
+    python benchmarks/bench_scale.py --closed-loop [--travellers 20000] [--background 6000]
+        [--pairs 2000] [--end-s S]
+
+The closed loop on the city, in SUMO's mesoscopic model: the 1,000 hubs, ``--travellers`` in
+the hour over ``--pairs`` O-D pairs in the net's fitted distance bands, background cars from
+SUMO's randomTrips (``ehubsim init``'s), run to an hour and a half so late trips end. It checks
+the stock and charge ledger every minute and one record per traveller at the end, and prints
+SUMO's stepping, the plugin's work, routings per second, the process's peak memory and the
+completion. Targets: loop wall time <= 15 min, plugin <= 1.5x SUMO's stepping, <= 6 GB. The
+scenario is written into ``benchmarks/cache/city_loop/`` (kept for a rerun).
 """
 
 from __future__ import annotations
@@ -54,6 +65,12 @@ def city_net() -> Path:
 
 
 def city_hubs(net: Network, n: int, seed: int = 7):
+    return parse_hubs(city_hub_entries(net, n, seed), net)
+
+
+def city_hub_entries(net: Network, n: int, seed: int = 7) -> list[dict]:
+    """``n`` seeded hubs as a layout's entries: every one e-bikes, 60 % also e-scooters, 25 %
+    also e-cars, mid-street on edges where all their modes may stand."""
     rng = np.random.default_rng(seed)
     car_ok = set(sites(net, [Mode.EBIKE, Mode.ESCOOTER, Mode.ECAR]))
     edges = [e for e in sites(net, [Mode.EBIKE, Mode.ESCOOTER]) if e in car_ok]
@@ -68,7 +85,64 @@ def city_hubs(net: Network, n: int, seed: int = 7):
             modes["ecar"] = {"vehicles": int(rng.integers(1, 3)), "docks": 3, "soc": 0.9}
         entries.append({"id": f"c{i:04d}", "edge": net.edge_ids[e],
                         "pos": round(float(net.length_m[e]) / 2, 2), "modes": modes})
-    return parse_hubs(entries, net)
+    return entries
+
+
+def closed_loop(args) -> int:
+    """The city's closed loop in SUMO's mesoscopic model (see the module's text)."""
+    import dataclasses
+    import resource
+
+    import libsumo
+    import yaml
+    from bench_cosim import one
+
+    from ehubsim import scaffold, tools
+    from ehubsim.scenario import load_scenario
+
+    path = city_net()
+    net = Network(path)
+    folder = CACHE / "city_loop"
+    folder.mkdir(parents=True, exist_ok=True)
+    hour = 3600.0
+    t = time.perf_counter()
+    if not (folder / "hubs.yaml").is_file():
+        (folder / "hubs.yaml").write_text(yaml.safe_dump(
+            {"hubs": city_hub_entries(net, 1000)}, sort_keys=False))
+    bands = tools.fitted_bands(net)
+    if not (folder / "od_pairs.csv").is_file():
+        tools.write_od(folder / "od_pairs.csv",
+                       tools.sample_od(net, args.pairs, np.random.default_rng(11), bands))
+    if not (folder / "background.rou.xml").is_file() and args.background > 0:
+        cars = scaffold._background(path, folder / "background.rou.xml", args.background, hour,
+                                    seed=11)
+        print(f"background: {cars} cars from randomTrips")
+    end_s = args.end_s or hour + 1800
+    (folder / "scenario.sumocfg").write_text(scaffold._sumocfg(  # the net where its cache is
+        str(path), "background.rou.xml" if args.background > 0 else None, "nonInteracting",
+        "the mesoscopic model moves walkers as nonInteracting", False, end_s, 11))
+    text = scaffold._scenario(path.name, 1000, args.travellers, hour, end_s, 11, args.pairs,
+                              bands).replace("hubs: hubs_1000.yaml", "hubs: hubs.yaml")
+    (folder / "scenario.yaml").write_text(text)
+    print(f"scenario written in {time.perf_counter() - t:.1f} s: {folder}")
+    scenario = load_scenario(folder / "scenario.yaml")
+    scenario = dataclasses.replace(
+        scenario, end_s=end_s, output=folder / "out",
+        sumo_args=(*scenario.sumo_args, "--mesosim", "true", "--lateral-resolution", "-1"))
+    s = one(scenario, libsumo, "city, 1,000 hubs, mesoscopic")
+    peak_gb = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 2**20
+    per_s = s.router_ms.routings / s.router_ms.total_s if s.router_ms.total_s else 0.0
+    print("\n| travellers | completed | SUMO stepping | plugin | plugin / SUMO | loop wall | "
+          "routings | routings/s (total) | router ms, median / mean | peak memory |")
+    print("|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
+    print(f"| {s.travellers:,} | {s.completion_rate or 0:.1%} | {s.sumo_step_s:.0f} s | "
+          f"{s.plugin_s:.0f} s | {s.plugin_s / s.sumo_step_s:.2f}x | {s.wall_s / 60:.1f} min | "
+          f"{s.router_ms.routings:,} | {per_s:.0f} | {s.router_ms.median:.2f} / "
+          f"{1e3 * s.router_ms.total_s / max(s.router_ms.routings, 1):.2f} | {peak_gb:.2f} GB |")
+    print(f"targets: loop wall {s.wall_s / 60:.1f} min (<= 15), plugin "
+          f"{s.plugin_s / s.sumo_step_s:.2f}x SUMO's stepping (<= 1.5), peak memory "
+          f"{peak_gb:.2f} GB (<= 6)")
+    return 0
 
 
 def measure(label: str, net: Network, hubs, od, repeat: int) -> dict:
@@ -101,7 +175,17 @@ def main(argv=None) -> int:
     ap.add_argument("--hubs", type=int, nargs="+", default=[100, 300, 1000])
     ap.add_argument("--pairs", type=int, default=500)
     ap.add_argument("--repeat", type=int, default=3, help="precomputes per layout (median)")
+    ap.add_argument("--closed-loop", action="store_true",
+                    help="the closed loop on the city with 1,000 hubs (mesoscopic)")
+    ap.add_argument("--travellers", type=float, default=20000, help="closed loop: per hour")
+    ap.add_argument("--background", type=float, default=6000,
+                    help="closed loop: background cars per hour")
+    ap.add_argument("--end-s", type=float, help="closed loop: stop at this simulated time")
     args = ap.parse_args(argv)
+    if args.closed_loop:
+        if args.pairs == 500:
+            args.pairs = 2000
+        return closed_loop(args)
     path = city_net()
     cached = path.with_name(path.name + ".ehubsim.npz").is_file()
     t = time.perf_counter()

@@ -128,7 +128,11 @@ def closed_loop(args) -> int:
     scenario = load_scenario(folder / "scenario.yaml")
     scenario = dataclasses.replace(
         scenario, end_s=end_s, output=folder / "out",
-        sumo_args=(*scenario.sumo_args, "--mesosim", "true", "--lateral-resolution", "-1"))
+        # SUMO's meso builds no queue for lanes that allow only pedestrians and bicycles
+        # (--meso-ignore-lanes-by-vclass, default pedestrian,bicycle), so on the city's streets,
+        # whose road lanes disallow bicycles, it refuses every e-bike ("not allowed to depart")
+        sumo_args=(*scenario.sumo_args, "--mesosim", "true", "--lateral-resolution", "-1",
+                   "--meso-ignore-lanes-by-vclass", "pedestrian"))
     s = one(scenario, libsumo, "city, 1,000 hubs, mesoscopic")
     peak_gb = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 2**20
     per_s = s.router_ms.routings / s.router_ms.total_s if s.router_ms.total_s else 0.0

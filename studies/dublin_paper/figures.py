@@ -28,10 +28,11 @@ def _hubs(row: dict) -> int:
     return int(row["layout"].rsplit("_", 1)[-1])
 
 
-def _box(row: dict, label: str) -> dict:
-    f = lambda k: float(row[f"solve_ms_{k}"]) / 1e3  # noqa: E731  (seconds)
-    return {"label": label, "med": f("median"), "q1": f("q1"), "q3": f("q3"),
-            "whislo": f("p5"), "whishi": f("p95"), "fliers": []}
+def _box(row: dict, label: str, unit_ms: float = 1e3) -> dict:
+    """A box of the row's per-query times, in units of ``unit_ms`` (1e3: seconds)."""
+    stats = {"med": "median", "q1": "q1", "q3": "q3", "whislo": "p5", "whishi": "p95"}
+    return {"label": label, "fliers": [],
+            **{k: float(row[f"solve_ms_{q}"]) / unit_ms for k, q in stats.items()}}
 
 
 def _hits(results: list[dict]) -> dict[str, int]:
@@ -121,10 +122,7 @@ def fig8(docs: Path) -> Path | None:
                              squeeze=False)
     for ax, alg in zip(axes[0], algs, strict=True):
         mine = sorted((r for r in rows if r["algorithm"] == alg), key=_hubs)
-        stats = [_box(r, str(_hubs(r))) for r in mine]
-        for s in stats:  # milliseconds here
-            for k in ("med", "q1", "q3", "whislo", "whishi"):
-                s[k] *= 1e3
+        stats = [_box(r, str(_hubs(r)), unit_ms=1.0) for r in mine]
         ax.bxp(stats, showfliers=False)
         ax.set_title(f"{alg} ({'as published' if alg == 'paper' else 'on-foot reading'})")
         ax.set_xlabel("hubs")

@@ -324,14 +324,15 @@ def layered_query(wo_c, wd_c, rides, ride_of, walk_s, pick, drop, alpha, aw, cha
 
 
 @njit(cache=True, nogil=True)
-def dijkstra_rows(indptr, indices, data, seeds, seed_cost, dist, pred
+def dijkstra_rows(indptr, indices, data, seeds, seed_cost, dist, pred, limit
                   ):  # pragma: no cover - compiled
     """One Dijkstra per row of ``seeds`` over a CSR graph (4-ary heap, lazy deletion): dist[r]
     and pred[r] (-9999 where unreached and at the seeds, as scipy's) from the seeds of row r
     (negative: none), each starting at its ``seed_cost``. With one seed per row at cost 0 the
     distances and trees equal scipy's ``csgraph.dijkstra`` (improvement only when strictly
-    better). The heap is written out here and in :func:`search_between`: as inlined helper
-    functions it ran 30 % slower."""
+    better). A search stops once the nearest node left is beyond ``limit``: dist is then exact
+    where it is at most ``limit`` (and every other node is farther). The heap is written out
+    here and in :func:`search_between`: as inlined helper functions it ran 30 % slower."""
     heap_d = np.empty(indices.shape[0] + seeds.shape[1])
     heap_v = np.empty(indices.shape[0] + seeds.shape[1], dtype=np.int32)
     for r in range(seeds.shape[0]):
@@ -356,6 +357,8 @@ def dijkstra_rows(indptr, indices, data, seeds, seed_cost, dist, pred
         while size > 0:
             du = heap_d[0]
             u = heap_v[0]
+            if du > limit:
+                break
             size -= 1
             if size > 0:  # sift the last entry down from the root
                 last_d = heap_d[size]

@@ -223,16 +223,16 @@ def test_a_table_prefetch_that_fails_changes_nothing_in_the_ledger(tmp_path, mon
     run(calm)
     jobs, real = [], prefetch._Prefetcher._grow
 
-    def failing(self, job):
+    def failing(self, job):  # the exact router does not wait for it: how many run varies
         jobs.append(len(jobs))
-        if len(jobs) in (3, 9):
+        if len(jobs) in (1, 2):
             raise MemoryError("the prefetch ran out of memory")
         return real(self, job)
 
     monkeypatch.setattr(prefetch._Prefetcher, "_grow", failing)
     sc = busy(tmp_path / "failed", router=router)
     summary = run(sc).summary
-    assert len(jobs) > 9 and summary.outcome == "completed"
+    assert len(jobs) >= 2 and summary.outcome == "completed"
     for name in ("trips.csv", "hub_series.csv"):
         assert (sc.output / name).read_bytes() == (calm.output / name).read_bytes(), name
     assert not multiprocessing.active_children()

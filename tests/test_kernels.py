@@ -249,3 +249,18 @@ def test_a_route_via_other_exits_is_the_fastest_that_avoids_the_blocked_arc(dubl
         arcs = list(itertools.pairwise(path))
         assert (here, blocked) not in arcs
         assert np.isclose(sum(graph[a, b] for a, b in arcs), want, rtol=1e-12, atol=1e-9)
+
+
+def test_a_search_with_a_limit_is_exact_within_it(dublin_net):
+    """Stopped once the nearest node left is beyond the limit: every distance up to it is the
+    full search's (and its tree), every other node is farther."""
+    graph = dublin_net.ride_graph(Mode.EBIKE)
+    sources = np.random.default_rng(9).choice(graph.shape[0], 12, replace=False)
+    full, full_pred = shortest_rows(graph, sources)
+    for limit in (30.0, 200.0, 600.0):
+        dist, pred = shortest_rows(graph, sources, limit=limit)
+        near = full <= limit
+        assert near.any() and (~near).any()
+        assert np.array_equal(dist[near], full[near]) and np.array_equal(pred[near],
+                                                                         full_pred[near])
+        assert (dist[~near] > limit).all()  # tentative, or not reached (inf)

@@ -231,8 +231,9 @@ def test_tables_grown_in_the_worker_equal_the_ones_grown_here(grid_net, monkeypa
         hub["modes"]["ecar"] = {"vehicles": 1, "docks": 2, "soc": 0.9} if n % 2 else \
             {"vehicles": 0, "docks": 2}
         hub["modes"].setdefault("escooter", {"vehicles": 1, "docks": 2, "soc": 0.8})
-    here_r, there_r = build(grid_net, layout)[2], build(grid_net, layout)[2]
-    here, there = here_r.tables, there_r.tables  # the exact router's tables
+    # the reduced MILP's tables are eager (the exact router's grow rows when a journey uses them)
+    here_r, there_r = (build(grid_net, layout, "milp-reduced")[2] for _ in range(2))
+    here, there = here_r.tables, there_r.tables
     slow = grid_net.measured_speeds({e: float(rng.uniform(1, 12)) for e in grid_net.edge_ids})
     other = grid_net.measured_speeds({e: 3.0 for e in grid_net.edge_ids})
     try:
@@ -302,3 +303,74 @@ def test_a_hub_on_a_two_way_street_serves_both_of_its_edges(grid_net, grid_oracl
     assert ride.edges[-1] == "y00" and ride.to_pos_m == 100
     # the walk reaches the hub at its own point; the ride leaves from the other edge there
     assert j.legs[0].edges[-1] == "x10" and j.legs[0].to_pos_m == 20
+
+
+@pytest.mark.parametrize("seed", range(3))
+def test_rows_regrown_lazily_after_new_speeds_give_the_journeys_of_tables_grown_on_them(
+        grid_net, seed):
+    """After a speed reading the exact router regrows only the rows a journey uses (the others
+    stay at their free-flow lower bound); its journeys, cost and legs, are the ones of a router
+    whose tables were all grown on those speeds, also after stock changes and a second reading."""
+    rng = np.random.default_rng(200 + seed)
+    layout = random_layout(grid_net, rng, 10)
+    for hub in layout:
+        hub["modes"].setdefault("escooter", {"vehicles": 2, "docks": 3, "soc": 0.8})
+    _, state, lazy = build(grid_net, layout)  # grown at free flow, before any reading
+    walk_edges = [e for i, e in enumerate(grid_net.edge_ids) if grid_net.allows[Mode.WALK][i]]
+
+    def place():
+        e = str(rng.choice(walk_edges))
+        return Place(e, float(rng.uniform(0, grid_net.length_m[grid_net.edge_index[e]])))
+
+    try:
+        for _reading in range(2):
+            grid_net.update_speeds({e: float(rng.uniform(0.5, 12.0)) for e in grid_net.edge_ids})
+            _, fresh_state, fresh = build(grid_net, layout)  # every row grown on these speeds
+            for i, mode in state.slots():  # the same stock as the lazy router's state
+                while fresh_state.stock(i, mode) > state.stock(i, mode):
+                    fresh_state.take(i, mode)
+            for _ in range(8):
+                o, d = place(), place()
+                prefs = Preferences({Mode.WALK: float(rng.choice([1.0, 3.0]))},
+                                    max_transitions=int(rng.choice([2, 4])))
+                got, want = lazy.route(o, d, prefs), fresh.route(o, d, prefs)
+                assert got.status is want.status and got.cost == want.cost
+                assert got.legs == want.legs
+                rides = [leg for leg in got.legs if leg.mode is not Mode.WALK]
+                for leg in rides[:1]:  # the rental taken: the stock both routers read changes
+                    h = state.index[leg.from_hub]
+                    state.take(h, leg.mode)
+                    fresh_state.take(h, leg.mode)
+            stale = sum(int(t.stale[t.rows].sum()) for t in lazy.tables.ride.values())
+            assert stale > 0  # rows no journey used were never regrown
+    finally:
+        grid_net.reset_speeds()
+
+
+def test_rows_grown_lazily_on_dublin_give_the_journeys_of_tables_grown_on_the_speeds():
+    """On Dublin (100 hubs) a stale row is grown only as far as the ride needs (the search's
+    radius bounds what lies beyond, and a ride there grows it further): the journeys are those
+    of tables grown whole on the same speeds, cost and legs."""
+    from ehubsim.hubs import HubState, load_layout
+    from ehubsim.network import Network
+    from ehubsim.routing import make_router
+
+    from .conftest import ROOT
+
+    net = Network(ROOT / "sumo_scenarios" / "dublin_cc" / "dcc.net.xml.gz")
+    layout = ROOT / "hub_layouts" / "dublin_bikes_100.yaml"
+    lazy = make_router(net, HubState(load_layout(layout, net), net.params))
+    rng = np.random.default_rng(41)
+    walk = np.flatnonzero(net.allows[Mode.WALK] & net.main_component[Mode.WALK])
+    net.update_speeds(np.where(rng.random(net.n_edges) < 0.5, rng.uniform(0.5, 14.0, net.n_edges),
+                               np.nan))  # half the edges measured, some queued
+    fresh = make_router(net, HubState(load_layout(layout, net), net.params))
+    bounded = 0
+    for _ in range(25):
+        o, d = (Place(net.edge_ids[e], float(net.length_m[e]) / 2) for e in rng.choice(walk, 2))
+        prefs = Preferences({Mode.WALK: float(rng.choice([1.0, 2.0]))})
+        got, want = lazy.route(o, d, prefs), fresh.route(o, d, prefs)
+        assert got.status is want.status and got.cost == want.cost and got.legs == want.legs
+        bounded = max(bounded, sum(int(np.isfinite(t.radius[t.rows]).sum())
+                                   for t in lazy.tables.ride.values()))
+    assert bounded > 0  # rows whose search stopped short were used

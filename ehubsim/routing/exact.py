@@ -53,7 +53,7 @@ class ExactRouter(HoldsTables):
     def __init__(self, network, state):
         self.net, self.state = network, state
         # a ride's range is checked when a journey would use it
-        self.tables = HubTables(network, state, lazy_range=True)
+        self.tables = HubTables(network, state, lazy=True)
         self._changes: dict[tuple[Mode, ...], np.ndarray] = {}
 
     def route(self, origin: Place, destination: Place, prefs: Preferences) -> Journey:
@@ -92,14 +92,16 @@ class ExactRouter(HoldsTables):
                     np.stack([self.state.pickable(m) for m in modes]),
                     np.stack([self.state.droppable(m) for m in modes]),
                     np.array([prefs.factor(m) for m in modes]), aw, change, tmax, best, *par)
-            while True:  # rides still at their range's lower bound are checked, then re-solved
+            while True:  # rides still at a lower bound (stale rows, unchecked ranges) are
+                # made exact, then the query is solved again: lower bounds elsewhere keep the
+                # journey found optimal
                 cost, layer, hub, mode = layered_query(*args)
                 if layer < 0:
                     break
                 steps = self._steps(layer, hub, mode, par, every)
-                if not any(t._resolve(t.ride[m2], h1, h2)
+                if not any(t.settle(t.ride[m2], h1, h2)
                            for (h1, _), (h2, m2) in itertools.pairwise(steps)
-                           if m2 is not Mode.WALK and t.ride[m2].pending[h1, h2]):
+                           if m2 is not Mode.WALK):
                     best = cost
                     final = (cost, steps)
                     break

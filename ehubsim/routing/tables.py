@@ -7,8 +7,15 @@ graph gives the fastest hub x hub times T_s. The range of a pickup hub a (budget
 its best-charged free vehicle) is applied per row in R_s: a pair whose fastest path fits keeps
 T_s; one whose shortest path (by length) does not fit is cut; the few in between get an exact
 resource-constrained shortest path (:mod:`.ranges`). Rows are recomputed when the hub's stock or
-charge changes; a mode's whole table when live speeds change (grown ahead in a second thread:
-:class:`Prefetch`). Legs are rebuilt from the trees.
+charge changes. When live speeds change, a mode's whole table is regrown, ahead, in a second
+thread (:class:`Prefetch`). Eager tables wait for it. Lazy ones (the exact router's) do not:
+until it lands every row is *stale*, R holds its free-flow times (a lower bound of any live
+ones), and a row is made exact only when a journey or a dock search would use it (the query
+re-solves until every ride it takes is exact, so the journey is the one eager tables give):
+copied from the worker if it has grown that row yet (it grows the rows used most first), else
+grown here, only as far as the ride needs (twice its free-flow time; the search's radius
+bounds the entries beyond it, which a later ride may grow further). Legs are rebuilt from the
+trees.
 """
 
 from __future__ import annotations
@@ -52,7 +59,43 @@ class _RideTable:
     pending: np.ndarray     # (k, k) bool: R still the lower bound T, the range not yet checked
     speed_version: int
     vmax: float
-    fast_len: dict = field(default_factory=dict)  # (a, b) -> metres of the fastest ride
+    fast_len: dict = field(default_factory=dict)  # a -> b -> metres of the fastest ride
+    #: rows grown on older speeds (lazy tables; R holds ``lower`` there), ``lower`` the times at
+    #: free flow (no speed, no pace slower), and the edge times of the current speeds
+    stale: np.ndarray = field(default_factory=lambda: np.zeros(0, dtype=bool))
+    lower: np.ndarray = field(default_factory=lambda: np.zeros((0, 0)))
+    cost_e: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    #: how often each row was needed stale (halved at each reading): the worker's order
+    uses: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    #: per row, how far (s) its search went (inf: all the way): T[a, b] is exact where it is
+    #: at most radius[a] - endmax[b] (endmax: the most a hub's point lies short of its
+    #: side's end, under the current speeds), and at least that elsewhere
+    radius: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    endmax: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    growth: Growth | None = None  # the worker's growing of these speeds' rows, if any
+
+
+class Growth:
+    """One mode's table as :meth:`HubTables._grow` grows it, its rows (positions in ``rows``)
+    in ``order``, the first ``done`` of them finished: read by the loop while the prefetch
+    worker is still at the rest."""
+
+    def __init__(self, k: int, rows: np.ndarray, n_edges: int, order: np.ndarray | None = None):
+        self.order = np.arange(rows.size) if order is None else order
+        self.rank = np.empty(rows.size, dtype=np.int64)
+        self.rank[self.order] = np.arange(rows.size)
+        self.T = np.full((k, k), INF)
+        self.side = np.zeros((k, k), dtype=np.int8)
+        self.loops: dict[int, dict] = {}
+        self.trees = np.empty((rows.size, n_edges), dtype=np.int32)
+        self.done = 0
+
+    def has(self, i: int) -> bool:
+        """Whether the row at position i of ``rows`` is grown."""
+        return bool(self.rank[i] < self.done)
+
+    def result(self):
+        return self.T, self.side, self.loops, self.trees
 
 
 class HubTables(WalkTables):
@@ -64,11 +107,12 @@ class HubTables(WalkTables):
     state : live hub state; stock, charge and holds are read from it at every refresh.
     """
 
-    #: lazy_range: check ranges only for the rides a journey uses (the exact router's tables)
+    #: lazy: check ranges, and regrow rows after a speed change, only for the rides a journey
+    #: or a dock search uses (the exact router's tables: :meth:`settle`)
 
-    def __init__(self, network: Network, state: HubState, *, lazy_range: bool = False):
+    def __init__(self, network: Network, state: HubState, *, lazy: bool = False):
         self.state = state
-        self.lazy_range = lazy_range
+        self.lazy = lazy
         WalkTables.__init__(
             self, network,
             np.array([network.edge_index[h.edge] for h in state.hubs], dtype=np.int64),
@@ -94,7 +138,7 @@ class HubTables(WalkTables):
         """Start growing every mode's tables for measured speeds (and paces) the network will
         be given later (:meth:`Network.update_speeds`), in a second thread, so that the
         rebuild after the speed update costs nothing here (:class:`Prefetch`)."""
-        self._prefetch.ask(self, measured, pace)
+        self._prefetch.ask(self, measured, pace, wait=not self.lazy)
 
     def close(self) -> None:
         """Stop the prefetch worker, if one was started."""
@@ -115,33 +159,151 @@ class HubTables(WalkTables):
         table = _RideTable(mode, rows, src_of_hub, loops, tpred, T, side, R,
                            np.zeros((self.k, self.k), dtype=bool), net.speed_version,
                            net.top_speed_mps(mode))
+        table.stale = np.zeros(self.k, dtype=bool)
+        table.uses = np.zeros(self.k)
+        table.radius = np.full(self.k, INF)
+        table.endmax = np.zeros(self.k)
+        if self.lazy and np.array_equal(graph.data, self._free_arcs(mode)):  # at free flow
+            table.lower = T.copy()
         for a in rows:
             self._apply_range(table, int(a))
         return table
 
-    def _grow(self, mode: Mode, rows: np.ndarray, arc_w: np.ndarray, cost_e: np.ndarray):
+    def _grow(self, mode: Mode, rows: np.ndarray, arc_w: np.ndarray, cost_e: np.ndarray,
+              growth: Growth | None = None):
         """(T, side, loops, trees) of ``mode`` for the hubs ``rows`` under arc times ``arc_w``
         and edge times ``cost_e``: the fastest hub x hub times and the side of the street they
         reach, each hub's fastest return to its sides' edges, and the predecessor edges of the
-        fastest tree from each hub (rooted at both its sides). Reads only what never changes
-        (the net's topology, the hubs' places), so the prefetch worker runs it on its own copy
-        of these tables."""
+        fastest tree from each hub (rooted at both its sides), grown into ``growth`` (in its
+        order, block by block). Reads only what never changes (the net's topology, the hubs'
+        places), so the prefetch worker runs it on its own copy of these tables."""
         g = self.net.ride_graph(mode)
         graph = sp.csr_matrix((arc_w, g.indices, g.indptr), shape=g.shape)
         seeds, costs = self._starts(mode, rows, cost_e)
-        T = np.full((self.k, self.k), INF)
-        side = np.zeros((self.k, self.k), dtype=np.int8)
-        loops: dict[int, dict] = {}
-        trees = np.empty((rows.size, g.shape[0]), dtype=np.int32)
+        out = growth or Growth(self.k, rows, g.shape[0])
         for lo in range(0, rows.size, _CHUNK):
-            hi = min(lo + _CHUNK, rows.size)
-            dist, _ = shortest_rows(graph, seeds[lo:hi], trees[lo:hi], costs[lo:hi])
-            vals, sides, back = self._pair_values(mode, rows[lo:hi], rows, dist, cost_e, arc_w)
-            T[rows[lo:hi, None], rows] = vals
-            side[rows[lo:hi, None], rows] = sides
-            loops.update(zip(rows[lo:hi].tolist(), back, strict=True))
-        T[rows, rows] = INF
-        return T, side, loops, trees
+            at = out.order[lo:lo + _CHUNK]
+            whole = bool(at[-1] - at[0] == at.size - 1 and (np.diff(at) == 1).all())
+            trees = out.trees[at[0]:at[-1] + 1] if whole else \
+                np.empty((at.size, g.shape[0]), dtype=np.int32)
+            self._grow_rows(mode, rows[at], rows, graph, seeds[at], costs[at], cost_e, out.T,
+                            out.side, out.loops, trees)
+            if not whole:
+                out.trees[at] = trees
+            out.T[rows[at], rows[at]] = INF
+            out.done = lo + at.size
+        return out.result()
+
+    def _grow_rows(self, mode, arows, cols, graph, seeds, costs, cost_e, T, side, loops, trees,
+                   limit: float = INF) -> np.ndarray:
+        """The rows ``arows`` of T, side and loops, to the hubs ``cols``, from one Dijkstra per
+        hub (started at ``seeds`` at ``costs``, as far as ``limit``) whose trees go to
+        ``trees``; returns the distances."""
+        dist, _ = shortest_rows(graph, seeds, trees, costs, limit)
+        vals, sides, back = self._pair_values(mode, arows, cols, dist, cost_e, graph.data)
+        T[arows[:, None], cols] = vals
+        side[arows[:, None], cols] = sides
+        loops.update(zip(arows.tolist(), back, strict=True))
+        return dist
+
+    def _free_arcs(self, mode: Mode) -> np.ndarray:
+        """Arc times at free flow: every edge at its fastest planning speed (a measured one
+        may only be slower, bar edges whose limit is under the live floor), pace 1."""
+        return self.net.arc_times(mode, np.full(self.net.n_edges, np.inf), 1.0)
+
+    def _go_stale(self, table: _RideTable) -> None:
+        """New speeds, lazily: every row stale, R at the free-flow lower bound."""
+        mode, net = table.mode, self.net
+        if table.lower.shape != table.T.shape:  # grown on live speeds: the free-flow times, once
+            table.lower = self._grow(mode, table.rows, self._free_arcs(mode), net.edge_time_s(
+                mode, np.full(net.n_edges, np.inf), 1.0))[0]
+        rows = table.rows
+        table.stale[rows] = True
+        table.uses *= 0.5
+        table.speed_version = net.speed_version
+        table.cost_e = net.edge_time_s(mode)
+        edges, pos = self.sides[mode]
+        e = np.maximum(edges, 0)
+        length = net.length_m[e]
+        table.endmax = np.where(edges >= 0, table.cost_e[e] * (length - np.nan_to_num(pos))
+                                / length, 0.0).max(axis=1)
+        table.growth = self._prefetch.growth(mode, rows, net.ride_graph(mode).data)
+        self._forget(mode)
+        # as _apply_range gives a stale row, for all at once
+        soc = self.state.best_soc[mode][rows]
+        ok = np.array([s >= 0 and net.params[mode].range_m(s) > 0 for s in soc.tolist()],
+                      dtype=bool)
+        table.pending[rows] = False
+        table.R[rows] = np.where(ok[:, None], table.lower[rows], INF)
+
+    def _forget(self, mode: Mode) -> None:
+        """Drop every leg, length and constrained ride kept for ``mode``'s rows."""
+        self.ride[mode].fast_len = {}
+        self._ride_legs[mode] = {}
+        self._special = {key: v for key, v in self._special.items() if key[0] is not mode}
+
+    def _adopt(self, table: _RideTable) -> None:
+        """Take the whole table from the prefetch worker once it has grown every row for
+        these speeds (it is not waited for)."""
+        growth = table.growth
+        if growth is None or growth.done < table.rows.size:
+            return
+        table.growth = None
+        table.T, table.side, table.loops, table.tpred = growth.result()
+        table.stale[:] = False
+        table.radius[:] = INF
+        self._forget(table.mode)
+        for a in table.rows:
+            self._apply_range(table, int(a))
+
+    def _fresh_row(self, table: _RideTable, a: int, b: int | None = None) -> None:
+        """Make row a exact on the current speeds, all of it, or (given b) as far as the ride
+        to b needs: the worker's row if it has grown it (the same values), else grown here as
+        far as twice the free-flow ride (or twice the row's last search, if it was not far
+        enough)."""
+        mode = table.mode
+        i = int(table.src_of_hub[a])
+        growth = table.growth
+        if table.stale[a]:
+            table.uses[a] += 1
+        if growth is not None and growth.has(i):
+            table.T[a], table.side[a], table.tpred[i] = growth.T[a], growth.side[a], \
+                growth.trees[i]
+            table.loops[a] = growth.loops[a]
+            table.radius[a] = INF
+        else:
+            limit = INF
+            if b is not None:  # (at least a minute: hubs a few metres apart still get a row)
+                limit = max(2.0 * (float(table.lower[a, b]) + float(table.endmax[b])), 60.0)
+                if not table.stale[a]:
+                    limit = max(limit, 2.0 * float(table.radius[a]))
+            arows = np.array([a])
+            seeds, costs = self._starts(mode, arows, table.cost_e)
+            dist = self._grow_rows(mode, arows, table.rows, self.net.ride_graph(mode), seeds,
+                                   costs, table.cost_e, table.T, table.side, table.loops,
+                                   table.tpred[i:i + 1], limit)
+            # a search that ran out of nodes before its limit went all the way
+            table.radius[a] = limit if np.any(np.isfinite(dist) & (dist > limit)) else INF
+        table.T[a, a] = INF
+        table.stale[a] = False
+        table.fast_len.pop(a, None)
+        self._ride_legs[mode].pop(a, None)
+        self._apply_range(table, a)
+
+    def settle(self, table: _RideTable, a: int, b: int) -> bool:
+        """Make R[a, b] exact: grow row a (far enough) if it is stale or its search stopped
+        short of b, check the range if it is pending. True if R[a, b] changed (a journey that
+        used it must be solved again)."""
+        before = table.R[a, b]
+        while not self._exact(table, a, b):
+            self._fresh_row(table, a, b)
+        if table.pending[a, b]:
+            self._resolve(table, a, b)
+        return bool(table.R[a, b] != before)
+
+    @staticmethod
+    def _exact(table: _RideTable, a: int, b: int) -> bool:
+        return not table.stale[a] and table.T[a, b] <= table.radius[a] - table.endmax[b]
 
     def _starts(self, mode: Mode, rows: np.ndarray, cost_e: np.ndarray):
         """(seeds, costs) of shape (len(rows), 2): each hub's side edges (-1: none) and the cost
@@ -203,7 +365,7 @@ class HubTables(WalkTables):
     def _apply_range(self, table: _RideTable, a: int) -> None:
         """Row a of R: T where the fastest path fits the best vehicle's range, else the exact
         constrained optimum (or inf). Pairs whose fastest path may not fit (time x top speed
-        over the range) are ``pending`` until :meth:`_resolve`; with ``lazy_range`` they stay
+        over the range) are ``pending`` until :meth:`_resolve`; with ``lazy`` they stay
         so, at their lower bound T, until a journey or a dock search uses them."""
         mode = table.mode
         legs = self._ride_legs.get(mode, {}).get(a, {})
@@ -217,10 +379,18 @@ class HubTables(WalkTables):
         if soc < 0 or budget <= 0:
             table.R[a] = INF
             return
+        if table.stale[a]:
+            table.R[a] = table.lower[a]  # a lower bound; the range is checked once it is grown
+            return
         table.R[a] = row
         suspect = np.isfinite(row) & (row * table.vmax > budget + _EPS)
+        if table.radius[a] < INF:  # beyond the search: the bound it gives, checked when used
+            bound = table.radius[a] - table.endmax
+            far = ~(row <= bound)
+            table.R[a, far] = np.maximum(table.lower[a, far], bound[far])
+            suspect &= ~far
         table.pending[a] = suspect
-        if not self.lazy_range:
+        if not self.lazy:
             for b in np.flatnonzero(suspect):
                 self._resolve(table, a, int(b))
 
@@ -247,10 +417,11 @@ class HubTables(WalkTables):
         the fastest does not fit, or (``fastest``) always the fastest (kept with the table)."""
         if not fastest and (table.mode, a, b) in self._special:
             return self._metres(table.mode, a, b, self.fast_path(table, a, b))
-        length = table.fast_len.get((a, b))
+        row = table.fast_len.setdefault(a, {})
+        length = row.get(b)
         if length is None:
-            length = table.fast_len[(a, b)] = self._metres(
-                table.mode, a, b, self.fast_path(table, a, b, fastest=True))
+            length = row[b] = self._metres(table.mode, a, b,
+                                           self.fast_path(table, a, b, fastest=True))
         return length
 
     def _metres(self, mode: Mode, a: int, b: int, edges) -> float:
@@ -303,10 +474,16 @@ class HubTables(WalkTables):
         """Bring precomputed tables up to date with hub state and live speeds."""
         for mode, table in self.ride.items():
             if table.speed_version != self.net.speed_version:
-                self.ride[mode] = self._setup_ride(mode, table.rows)
+                if self.lazy:
+                    self._go_stale(table)
+                    self._adopt(table)
+                else:
+                    self.ride[mode] = self._setup_ride(mode, table.rows)
                 self._seen[mode] = self.state.version[mode].copy()
                 self._seen_changes[mode] = self.state.changes[mode]
                 continue
+            if table.growth is not None:
+                self._adopt(table)
             if self.state.changes[mode] == self._seen_changes[mode]:
                 continue  # no hub of the mode changed since the last look
             self._seen_changes[mode] = self.state.changes[mode]
@@ -323,6 +500,8 @@ class HubTables(WalkTables):
         table = self.ride.get(mode)
         if table is None or table.src_of_hub[hub] < 0:
             return None
+        if table.stale[hub] or table.radius[hub] < INF:
+            self._fresh_row(table, hub)
         budget = self.net.params[mode].range_m(soc)
         times = np.where(self.state.free_docks[mode] > 0, table.T[hub], INF)
         for b in np.argsort(times, kind="stable"):
@@ -407,29 +586,50 @@ class Prefetch:
     def __init__(self):
         self._pool: _Prefetcher | None = None
         self._asked: dict[Mode, tuple[np.ndarray, np.ndarray]] = {}  # sent to the worker
+        self._growing: dict[Mode, Growth] = {}  # what it grows them into
         self._awaiting = False  # its answer not yet read
         self._grown: dict | None = None  # its answer: mode -> what HubTables._grow gives
 
     def ask(self, tables: HubTables, measured: np.ndarray,
-            pace: Mapping[Mode, float] | None = None) -> None:
+            pace: Mapping[Mode, float] | None = None, *, wait: bool = True) -> None:
         """Start growing every mode's tables of ``tables`` for speeds (and paces; None: the
-        current ones) the network will be given later (:meth:`Network.update_speeds`)."""
+        current ones) the network will be given later (:meth:`Network.update_speeds`).
+        Unless ``wait``, a worker still at the last job keeps it and this one is not asked."""
         if not tables.ride:
             return
+        if self._awaiting and not wait and self._pool is not None and not self._pool.done():
+            return
+        if self._awaiting:  # an answer nobody took: drain it, keep in step
+            self._receive()  # (a failed one closes the worker)
         if self._pool is None:
             self._pool = _Prefetcher(tables)
-        if self._awaiting:  # an answer nobody took: drain it, keep in step
-            self._receive()
+        if not wait:
+            self._grown = None  # lazy tables take their rows from the growths
         net = tables.net
         pace = pace or {}
         jobs = [(mode, table.rows, net.arc_times(mode, measured, pace.get(mode)),
-                 net.edge_time_s(mode, measured, pace.get(mode)))
+                 net.edge_time_s(mode, measured, pace.get(mode)),
+                 # the rows needed most often first (the order changes no value)
+                 Growth(tables.k, table.rows, net.n_edges,
+                        np.argsort(-table.uses[table.rows], kind="stable")))
                 for mode, table in tables.ride.items()]
         if not self._pool.submit(jobs):
             self.close()  # no worker: these grow in the loop, the next reading starts one anew
             return
-        self._asked = {mode: (rows, arc_w) for mode, rows, arc_w, _ in jobs}
+        self._asked = {mode: (rows, arc_w) for mode, rows, arc_w, _, _ in jobs}
+        self._growing = {job[0]: job[-1] for job in jobs}
         self._awaiting = True
+
+    def growth(self, mode: Mode, rows: np.ndarray, arc_w: np.ndarray) -> Growth | None:
+        """What the worker grows (or grew) ``mode``'s rows into, if it was asked for these
+        rows and arc times; None if not (or it failed: then it is closed)."""
+        asked = self._asked.get(mode)
+        if self._awaiting and self._pool is not None and self._pool.done():
+            self._receive()  # a failed job closes the worker, a finished one waits to be taken
+        if asked is None or mode not in self._growing or not np.array_equal(asked[0], rows) \
+                or not np.array_equal(asked[1], arc_w):
+            return None
+        return self._growing[mode]
 
     def _receive(self) -> None:
         self._awaiting = False
@@ -438,8 +638,10 @@ class Prefetch:
             self.close()
 
     def take(self, mode: Mode, rows: np.ndarray, arc_w: np.ndarray):
-        """What the worker grew for ``mode`` if it was asked for these rows and arc times."""
+        """What the worker grew for ``mode`` if it was asked for these rows and arc times
+        (waited for)."""
         asked = self._asked.pop(mode, None)
+        self._growing.pop(mode, None)
         if asked is None:
             return None
         if self._awaiting:
@@ -455,7 +657,7 @@ class Prefetch:
         if self._pool is not None:
             self._pool.close()
             self._pool = None
-        self._asked, self._awaiting, self._grown = {}, False, None
+        self._asked, self._growing, self._awaiting, self._grown = {}, {}, False, None
 
 
 class _Prefetcher:
@@ -474,13 +676,16 @@ class _Prefetcher:
         self._pool = ThreadPoolExecutor(1, thread_name_prefix="ehubsim-tables")
         self._job: Future | None = None
 
+    def done(self) -> bool:
+        return self._job is None or self._job.done()
+
     def submit(self, jobs) -> bool:
         self._job = self._pool.submit(self._grow, jobs)
         return True
 
     def _grow(self, jobs) -> dict:
-        return {mode: self.tables._grow(mode, rows, arc_w, cost_e)
-                for mode, rows, arc_w, cost_e in jobs}
+        return {mode: self.tables._grow(mode, rows, arc_w, cost_e, growth)
+                for mode, rows, arc_w, cost_e, growth in jobs}
 
     def result(self):
         job, self._job = self._job, None

@@ -99,6 +99,10 @@ class EhubPlugin(Bookkeeping, HubExits, Rides, Unjamming, traci.step.StepListene
                      **(notes or {})}
         self.pending = list(demand)
         self.pending.reverse()  # pop() takes the earliest
+        if self.pending:  # numba compiles the router's kernels on first use (once after an
+            # install, ~15 s; later runs load them in a moment): here, not in a step's routing
+            first = self.pending[-1]
+            self.router.route(first.origin, first.destination, self.profiles[first.profile])
         self.bridge = SumoBridge(conn, self.net.params)
         self.ledger = ledger if ledger is not None else \
             Ledger(scenario.output, chargers=has_chargers(hubs))

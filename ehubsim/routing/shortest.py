@@ -17,12 +17,14 @@ THREADS = max(1, min(4, len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaf
 
 
 def shortest_rows(graph: sp.csr_matrix, sources, pred: np.ndarray | None = None,
-                  costs=None, limit: float = np.inf) -> tuple[np.ndarray, np.ndarray]:
+                  costs=None, limit: float = np.inf, threads: int = THREADS
+                  ) -> tuple[np.ndarray, np.ndarray]:
     """(dist, pred) of shape (len(sources), n), as ``scipy.sparse.csgraph.dijkstra(graph,
     indices=sources, return_predecessors=True, limit=limit)`` gives them (the same values
     where at most ``limit``: the tests compare); ``pred``, if given, is the int32 array the
     trees are written into. A 2-D ``sources`` gives each row several sources (negative: none)
-    that start at ``costs`` (same shape): one search from both sides of a hub's street."""
+    that start at ``costs`` (same shape): one search from both sides of a hub's street. The
+    rows are split over ``threads``."""
     n = graph.shape[0]
     sources = np.asarray(sources, dtype=np.int64)
     if sources.ndim == 1:
@@ -40,7 +42,7 @@ def shortest_rows(graph: sp.csr_matrix, sources, pred: np.ndarray | None = None,
                       float(limit))
 
     parts = [slice(int(p[0]), int(p[-1]) + 1)
-             for p in np.array_split(np.arange(sources.shape[0]), THREADS) if p.size]
+             for p in np.array_split(np.arange(sources.shape[0]), threads) if p.size]
     if len(parts) <= 1:
         for p in parts:
             part(p)

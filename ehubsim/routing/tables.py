@@ -9,13 +9,13 @@ T_s; one whose shortest path (by length) does not fit is cut; the few in between
 resource-constrained shortest path (:mod:`.ranges`). Rows are recomputed when the hub's stock or
 charge changes. When live speeds change, a mode's whole table is regrown, ahead, in a second
 thread (:class:`Prefetch`). Eager tables wait for it. Lazy ones (the exact router's) do not:
-until it lands every row is *stale*, R holds its free-flow times (a lower bound of any live
-ones), and a row is made exact only when a journey or a dock search would use it (the query
-re-solves until every ride it takes is exact, so the journey is the one eager tables give):
-copied from the worker if it has grown that row yet (it grows the rows used most first), else
-grown here, only as far as the ride needs (twice its free-flow time; the search's radius
-bounds the entries beyond it, which a later ride may grow further). Legs are rebuilt from the
-trees.
+until it lands every row is *stale*, R holds its free-flow times at the mode's pace (a lower
+bound of any live ones), and a row is made exact only when a journey or a dock search would
+use it (the query re-solves until every ride it takes is exact, so the journey is the one
+eager tables give): copied from the worker if it has grown that row yet (it grows the rows
+used most first), else grown here, only as far as the ride needs (a quarter beyond its lower
+bound; the search's radius bounds the entries beyond it, which a later ride may grow
+further). Legs are rebuilt from the trees.
 """
 
 from __future__ import annotations
@@ -36,7 +36,7 @@ from ..network import Network
 from ._common import _EPS, INF
 from ._legs import hub_sides, side_pos
 from .ranges import constrained_ride
-from .shortest import shortest_rows
+from .shortest import THREADS, shortest_rows
 from .walking import WalkTables
 
 log = logging.getLogger(__name__)
@@ -64,6 +64,8 @@ class _RideTable:
     #: free flow (no speed, no pace slower), and the edge times of the current speeds
     stale: np.ndarray = field(default_factory=lambda: np.zeros(0, dtype=bool))
     lower: np.ndarray = field(default_factory=lambda: np.zeros((0, 0)))
+    #: the mode's pace (every time scales with it), a hair under: ``lower`` x it bounds too
+    scale: float = 1.0
     cost_e: np.ndarray = field(default_factory=lambda: np.zeros(0))
     #: how often each row was needed stale (halved at each reading): the worker's order
     uses: np.ndarray = field(default_factory=lambda: np.zeros(0))
@@ -80,8 +82,10 @@ class Growth:
     in ``order``, the first ``done`` of them finished: read by the loop while the prefetch
     worker is still at the rest."""
 
-    def __init__(self, k: int, rows: np.ndarray, n_edges: int, order: np.ndarray | None = None):
+    def __init__(self, k: int, rows: np.ndarray, n_edges: int, order: np.ndarray | None = None,
+                 threads: int = THREADS):
         self.order = np.arange(rows.size) if order is None else order
+        self.threads = threads  # the searches' threads (a worker nobody waits for takes one)
         self.rank = np.empty(rows.size, dtype=np.int64)
         self.rank[self.order] = np.arange(rows.size)
         self.T = np.full((k, k), INF)
@@ -187,7 +191,7 @@ class HubTables(WalkTables):
             trees = out.trees[at[0]:at[-1] + 1] if whole else \
                 np.empty((at.size, g.shape[0]), dtype=np.int32)
             self._grow_rows(mode, rows[at], rows, graph, seeds[at], costs[at], cost_e, out.T,
-                            out.side, out.loops, trees)
+                            out.side, out.loops, trees, threads=out.threads)
             if not whole:
                 out.trees[at] = trees
             out.T[rows[at], rows[at]] = INF
@@ -195,11 +199,11 @@ class HubTables(WalkTables):
         return out.result()
 
     def _grow_rows(self, mode, arows, cols, graph, seeds, costs, cost_e, T, side, loops, trees,
-                   limit: float = INF) -> np.ndarray:
+                   limit: float = INF, threads: int = THREADS) -> np.ndarray:
         """The rows ``arows`` of T, side and loops, to the hubs ``cols``, from one Dijkstra per
         hub (started at ``seeds`` at ``costs``, as far as ``limit``) whose trees go to
         ``trees``; returns the distances."""
-        dist, _ = shortest_rows(graph, seeds, trees, costs, limit)
+        dist, _ = shortest_rows(graph, seeds, trees, costs, limit, threads)
         vals, sides, back = self._pair_values(mode, arows, cols, dist, cost_e, graph.data)
         T[arows[:, None], cols] = vals
         side[arows[:, None], cols] = sides
@@ -221,6 +225,7 @@ class HubTables(WalkTables):
         table.stale[rows] = True
         table.uses *= 0.5
         table.speed_version = net.speed_version
+        table.scale = net.speeds.pace[mode] * (1.0 - 1e-12)
         table.cost_e = net.edge_time_s(mode)
         edges, pos = self.sides[mode]
         e = np.maximum(edges, 0)
@@ -234,7 +239,7 @@ class HubTables(WalkTables):
         ok = np.array([s >= 0 and net.params[mode].range_m(s) > 0 for s in soc.tolist()],
                       dtype=bool)
         table.pending[rows] = False
-        table.R[rows] = np.where(ok[:, None], table.lower[rows], INF)
+        table.R[rows] = np.where(ok[:, None], table.lower[rows] * table.scale, INF)
 
     def _forget(self, mode: Mode) -> None:
         """Drop every leg, length and constrained ride kept for ``mode``'s rows."""
@@ -259,8 +264,8 @@ class HubTables(WalkTables):
     def _fresh_row(self, table: _RideTable, a: int, b: int | None = None) -> None:
         """Make row a exact on the current speeds, all of it, or (given b) as far as the ride
         to b needs: the worker's row if it has grown it (the same values), else grown here as
-        far as twice the free-flow ride (or twice the row's last search, if it was not far
-        enough)."""
+        far as a quarter beyond the ride's lower bound (or half again the row's last search,
+        if that was not far enough)."""
         mode = table.mode
         i = int(table.src_of_hub[a])
         growth = table.growth
@@ -274,9 +279,10 @@ class HubTables(WalkTables):
         else:
             limit = INF
             if b is not None:  # (at least a minute: hubs a few metres apart still get a row)
-                limit = max(2.0 * (float(table.lower[a, b]) + float(table.endmax[b])), 60.0)
+                limit = max(1.25 * (float(table.lower[a, b]) * table.scale
+                                    + float(table.endmax[b])), 60.0)
                 if not table.stale[a]:
-                    limit = max(limit, 2.0 * float(table.radius[a]))
+                    limit = max(limit, 1.5 * float(table.radius[a]))
             arows = np.array([a])
             seeds, costs = self._starts(mode, arows, table.cost_e)
             dist = self._grow_rows(mode, arows, table.rows, self.net.ride_graph(mode), seeds,
@@ -380,14 +386,14 @@ class HubTables(WalkTables):
             table.R[a] = INF
             return
         if table.stale[a]:
-            table.R[a] = table.lower[a]  # a lower bound; the range is checked once it is grown
+            table.R[a] = table.lower[a] * table.scale  # the range is checked once it is grown
             return
         table.R[a] = row
         suspect = np.isfinite(row) & (row * table.vmax > budget + _EPS)
         if table.radius[a] < INF:  # beyond the search: the bound it gives, checked when used
             bound = table.radius[a] - table.endmax
             far = ~(row <= bound)
-            table.R[a, far] = np.maximum(table.lower[a, far], bound[far])
+            table.R[a, far] = np.maximum(table.lower[a, far] * table.scale, bound[far])
             suspect &= ~far
         table.pending[a] = suspect
         if not self.lazy:
@@ -611,7 +617,8 @@ class Prefetch:
                  net.edge_time_s(mode, measured, pace.get(mode)),
                  # the rows needed most often first (the order changes no value)
                  Growth(tables.k, table.rows, net.n_edges,
-                        np.argsort(-table.uses[table.rows], kind="stable")))
+                        np.argsort(-table.uses[table.rows], kind="stable"),
+                        THREADS if wait else 1))
                 for mode, table in tables.ride.items()]
         if not self._pool.submit(jobs):
             self.close()  # no worker: these grow in the loop, the next reading starts one anew

@@ -124,6 +124,7 @@ class HubTables(WalkTables):
         self.sides = {m: hub_sides(network, self.h_edge, self.h_pos, m) for m in VEHICLE_MODES}
         self.ride: dict[Mode, _RideTable] = {}
         self._special: dict[tuple[Mode, int, int], tuple[float, float, tuple[int, ...]]] = {}
+        self._special_of: dict[tuple[Mode, int], list[int]] = {}  # (mode, a) -> its b's
         self._ride_legs: dict[Mode, dict[int, dict[int, Leg]]] = {}  # mode -> a -> b -> leg
         self._min_len_rows: dict[tuple[Mode, int], np.ndarray] = {}
         self._prefetch = Prefetch()
@@ -169,8 +170,7 @@ class HubTables(WalkTables):
         table.endmax = np.zeros(self.k)
         if self.lazy and np.array_equal(graph.data, self._free_arcs(mode)):  # at free flow
             table.lower = T.copy()
-        for a in rows:
-            self._apply_range(table, int(a))
+        self._apply_ranges(table, rows)
         return table
 
     def _grow(self, mode: Mode, rows: np.ndarray, arc_w: np.ndarray, cost_e: np.ndarray,
@@ -234,7 +234,7 @@ class HubTables(WalkTables):
                                 / length, 0.0).max(axis=1)
         table.growth = self._prefetch.growth(mode, rows, net.ride_graph(mode).data)
         self._forget(mode)
-        # as _apply_range gives a stale row, for all at once
+        # as _apply_ranges gives stale rows
         soc = self.state.best_soc[mode][rows]
         ok = np.array([s >= 0 and net.params[mode].range_m(s) > 0 for s in soc.tolist()],
                       dtype=bool)
@@ -246,6 +246,7 @@ class HubTables(WalkTables):
         self.ride[mode].fast_len = {}
         self._ride_legs[mode] = {}
         self._special = {key: v for key, v in self._special.items() if key[0] is not mode}
+        self._special_of = {key: v for key, v in self._special_of.items() if key[0] is not mode}
 
     def _adopt(self, table: _RideTable) -> None:
         """Take the whole table from the prefetch worker once it has grown every row for
@@ -258,8 +259,7 @@ class HubTables(WalkTables):
         table.stale[:] = False
         table.radius[:] = INF
         self._forget(table.mode)
-        for a in table.rows:
-            self._apply_range(table, int(a))
+        self._apply_ranges(table, table.rows)
 
     def _fresh_row(self, table: _RideTable, a: int, b: int | None = None) -> None:
         """Make row a exact on the current speeds, all of it, or (given b) as far as the ride
@@ -294,7 +294,7 @@ class HubTables(WalkTables):
         table.stale[a] = False
         table.fast_len.pop(a, None)
         self._ride_legs[mode].pop(a, None)
-        self._apply_range(table, a)
+        self._apply_ranges(table, [a])
 
     def settle(self, table: _RideTable, a: int, b: int) -> bool:
         """Make R[a, b] exact: grow row a (far enough) if it is stale or its search stopped
@@ -368,37 +368,45 @@ class HubTables(WalkTables):
         j = int(np.argmin(c))
         return float(c[j]), int(preds[j])
 
-    def _apply_range(self, table: _RideTable, a: int) -> None:
-        """Row a of R: T where the fastest path fits the best vehicle's range, else the exact
-        constrained optimum (or inf). Pairs whose fastest path may not fit (time x top speed
-        over the range) are ``pending`` until :meth:`_resolve`; with ``lazy`` they stay
-        so, at their lower bound T, until a journey or a dock search uses them."""
+    def _apply_ranges(self, table: _RideTable, rows) -> None:
+        """Rows ``rows`` (ascending hub indices) of R: T where the fastest path fits the best
+        vehicle's range, else the exact constrained optimum (or inf). Pairs whose fastest path
+        may not fit (time x top speed over the range) are ``pending`` until :meth:`_resolve`;
+        with ``lazy`` they stay so, at their lower bound T, until a journey or a dock search
+        uses them. A stale row holds its lower bound, and a row whose search stopped short
+        the bound its radius gives beyond it."""
         mode = table.mode
-        legs = self._ride_legs.get(mode, {}).get(a, {})
-        for key in [key for key in self._special if key[0] is mode and key[1] == a]:
-            del self._special[key]
-            legs.pop(key[2], None)  # a fastest ride's leg does not depend on the charge
-        table.pending[a] = False
-        soc = self.state.best_soc[mode][a]
-        row = table.T[a].copy()
-        budget = self.net.params[mode].range_m(soc) if soc >= 0 else 0.0
-        if soc < 0 or budget <= 0:
-            table.R[a] = INF
-            return
-        if table.stale[a]:
-            table.R[a] = table.lower[a] * table.scale  # the range is checked once it is grown
-            return
-        table.R[a] = row
-        suspect = np.isfinite(row) & (row * table.vmax > budget + _EPS)
-        if table.radius[a] < INF:  # beyond the search: the bound it gives, checked when used
-            bound = table.radius[a] - table.endmax
-            far = ~(row <= bound)
-            table.R[a, far] = np.maximum(table.lower[a, far] * table.scale, bound[far])
-            suspect &= ~far
-        table.pending[a] = suspect
+        rows = np.asarray(rows, dtype=np.int64)
+        legs = self._ride_legs.get(mode, {})
+        for a in rows.tolist():
+            for b in self._special_of.pop((mode, a), ()):
+                self._special.pop((mode, a, b), None)
+                legs.get(a, {}).pop(b, None)  # a fastest ride's leg does not depend on charge
+        params = self.net.params[mode]
+        soc = self.state.best_soc[mode][rows]
+        budget = np.array([params.range_m(x) if x >= 0 else 0.0 for x in soc.tolist()])
+        T = table.T[rows]
+        R = T.copy()
+        suspect = np.isfinite(T) & (T * table.vmax > budget[:, None] + _EPS)
+        stale = table.stale[rows]
+        if stale.any():  # the range is checked once the row is grown
+            R[stale] = table.lower[rows[stale]] * table.scale
+            suspect[stale] = False
+        short = ~stale & (table.radius[rows] < INF)
+        if short.any():  # beyond the search: the bound it gives, checked when used
+            bound = table.radius[rows[short], None] - table.endmax
+            far = ~(T[short] <= bound)
+            R[short] = np.where(far, np.maximum(table.lower[rows[short]] * table.scale, bound),
+                                R[short])
+            suspect[short] &= ~far
+        dead = (soc < 0) | (budget <= 0)
+        R[dead] = INF
+        suspect[dead] = False
+        table.R[rows] = R
+        table.pending[rows] = suspect
         if not self.lazy:
-            for b in np.flatnonzero(suspect):
-                self._resolve(table, a, int(b))
+            for i, b in np.argwhere(suspect).tolist():
+                self._resolve(table, int(rows[i]), int(b))
 
     def _resolve(self, table: _RideTable, a: int, b: int) -> bool:
         """Settle a pending pair: T if the fastest path fits the range after all, inf if even
@@ -416,6 +424,7 @@ class HubTables(WalkTables):
         table.R[a, b] = INF if found is None else found[0]
         if found is not None:
             self._special[(mode, a, b)] = found
+            self._special_of.setdefault((mode, a), []).append(b)
         return True
 
     def path_length(self, table, a, b, *, fastest: bool = False) -> float:
@@ -494,8 +503,7 @@ class HubTables(WalkTables):
                 continue  # no hub of the mode changed since the last look
             self._seen_changes[mode] = self.state.changes[mode]
             changed = np.flatnonzero(self.state.version[mode] != self._seen[mode])
-            for a in changed:
-                self._apply_range(table, int(a))
+            self._apply_ranges(table, changed)
             self._seen[mode][changed] = self.state.version[mode][changed]
 
     # -------------------------------------------------------------------- query

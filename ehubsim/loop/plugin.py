@@ -99,9 +99,9 @@ class EhubPlugin(Bookkeeping, HubExits, Rides, Unjamming, traci.step.StepListene
                      **(notes or {})}
         self.pending = list(demand)
         self.pending.reverse()  # pop() takes the earliest
-        if self.pending:  # numba compiles the router's kernels on first use (once after an
-            # install, ~15 s; later runs load them in a moment): here, not in a step's routing
-            first = self.pending[-1]
+        # numba compiles the router's kernels on first use (once after an install, ~15 s; later
+        # runs load them in a moment): here, on the first travellers' trips, not in a step
+        for first in self.pending[-20:]:
             self.router.route(first.origin, first.destination, self.profiles[first.profile])
         self.bridge = SumoBridge(conn, self.net.params)
         self.ledger = ledger if ledger is not None else \

@@ -134,7 +134,7 @@ def closed_loop(args) -> int:
         sumo_args=(*scenario.sumo_args, "--mesosim", "true", "--lateral-resolution", "-1",
                    "--meso-ignore-lanes-by-vclass", "pedestrian"))
     s = one(scenario, libsumo, "city, 1,000 hubs, mesoscopic")
-    peak_gb = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 2**20
+    peak_gb = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024 / 1e9  # kB -> GB (10^9)
     per_s = s.router_ms.routings / s.router_ms.total_s if s.router_ms.total_s else 0.0
     print("\n| travellers | completed | SUMO stepping | plugin | plugin / SUMO | loop wall | "
           "routings | routings/s (total) | router ms, median / mean | peak memory |")

@@ -324,22 +324,24 @@ def layered_query(wo_c, wd_c, rides, ride_of, walk_s, pick, drop, alpha, aw, cha
 
 
 @njit(cache=True, nogil=True)
-def dijkstra_rows(indptr, indices, data, seeds, seed_cost, dist, pred, limit
+def dijkstra_rows(indptr, indices, data, seeds, seed_cost, dist, pred, limit, code, none
                   ):  # pragma: no cover - compiled
     """One Dijkstra per row of ``seeds`` over a CSR graph (4-ary heap, lazy deletion): dist[r]
-    and pred[r] (-9999 where unreached and at the seeds, as scipy's) from the seeds of row r
-    (negative: none), each starting at its ``seed_cost``. With one seed per row at cost 0 the
-    distances and trees equal scipy's ``csgraph.dijkstra`` (improvement only when strictly
-    better). A search stops once the nearest node left is beyond ``limit``: dist is then exact
-    where it is at most ``limit`` (and every other node is farther). The heap is written out
-    here and in :func:`search_between`: as inlined helper functions it ran 30 % slower."""
+    and pred[r] from the seeds of row r (negative: none), each starting at its ``seed_cost``;
+    pred[r, v] is ``code[j]`` of the arc j that reached v (``none`` where unreached and at the
+    seeds): with each arc's source node as its code and -9999 as none, scipy's trees. With one
+    seed per row at cost 0 the distances and trees equal scipy's ``csgraph.dijkstra``
+    (improvement only when strictly better). A search stops once the nearest node left is
+    beyond ``limit``: dist is then exact where it is at most ``limit`` (and every other node is
+    farther). The heap is written out here and in :func:`search_between`: as inlined helper
+    functions it ran 30 % slower."""
     heap_d = np.empty(indices.shape[0] + seeds.shape[1])
     heap_v = np.empty(indices.shape[0] + seeds.shape[1], dtype=np.int32)
     for r in range(seeds.shape[0]):
         d = dist[r]
         p = pred[r]
         d[:] = INF
-        p[:] = -9999
+        p[:] = none
         size = 0
         for t in range(seeds.shape[1]):  # the seeds: a heap of few entries, kept sorted
             s = seeds[r, t]
@@ -387,7 +389,7 @@ def dijkstra_rows(indptr, indices, data, seeds, seed_cost, dist, pred, limit
                 nd = du + data[j]
                 if nd < d[v]:
                     d[v] = nd
-                    p[v] = u
+                    p[v] = code[j]
                     i = size
                     size += 1
                     while i > 0:

@@ -144,7 +144,7 @@ def sumo_errors(conn) -> tuple[type[Exception], ...]:
     return (*errors, native) if isinstance(native, type) else errors
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)
 class Stage:
     """A handle on one stage the bridge added to a person's plan, so that the plugin asks
     SUMO whether that stage is current (:meth:`SumoBridge.is_current`) instead of counting the
@@ -291,9 +291,10 @@ class SumoBridge:
         if remaining is None:
             return None
         plan = self._plans.get(pid, [])
+        at = len(plan) - remaining
+        current = plan[at] if 0 <= at < len(plan) else None
         for role, stage in stages.items():
-            if stage is not None and stage in plan and \
-                    remaining == len(plan) - plan.index(stage):
+            if stage is not None and stage is current:  # a handle is its identity
                 return role
         return ""
 

@@ -12,7 +12,7 @@ from scipy.sparse.csgraph import dijkstra
 from ehubsim._kernels import layered_query
 from ehubsim.modes import Mode
 from ehubsim.routing.exact import ExactRouter
-from ehubsim.routing.shortest import route_via_exits, shortest_rows
+from ehubsim.routing.shortest import route_via_exits, shortest_rows, tree_code
 
 
 @pytest.mark.parametrize("mode", [Mode.WALK, Mode.EBIKE, Mode.ECAR])
@@ -264,3 +264,36 @@ def test_a_search_with_a_limit_is_exact_within_it(dublin_net):
         assert np.array_equal(dist[near], full[near]) and np.array_equal(pred[near],
                                                                          full_pred[near])
         assert (dist[~near] > limit).all()  # tentative, or not reached (inf)
+
+
+@pytest.mark.parametrize("mode", [Mode.EBIKE, Mode.ECAR])
+def test_trees_kept_as_ranks_decode_to_scipys(dublin_net, mode):
+    """A ride table's tree keeps, per edge, its predecessor's rank among the edge's (one byte
+    on a street net): decoded through the net's in-arcs it is scipy's tree, node for node."""
+    graph = dublin_net.ride_graph(mode)
+    indptr, src, order = dublin_net.in_arcs(mode)
+    code = tree_code(indptr, order)
+    assert code[0].dtype == np.uint8 and code[1] == 255
+    sources = np.random.default_rng(4).choice(graph.shape[0], 30, replace=False)
+    _, ranks = shortest_rows(graph, sources, np.empty((30, graph.shape[0]), np.uint8),
+                             code=code)
+    _, want = dijkstra(graph, directed=True, indices=sources, return_predecessors=True)
+    reached = ranks != code[1]
+    assert np.array_equal(reached, want >= 0)
+    v = np.nonzero(reached)[1]
+    assert np.array_equal(src[indptr[v] + ranks[reached]], want[reached])
+
+
+def test_a_tree_code_widens_where_a_node_has_many_predecessors():
+    """A node with 300 predecessors: ranks up to 299 do not fit a byte, so two are used."""
+    n = 302
+    rows = np.concatenate([np.arange(300), [300]])  # 0..299 -> 301, and 300 -> 0
+    cols = np.concatenate([np.full(300, 301), [0]])
+    graph = sp.csr_matrix((np.ones(rows.size), (rows, cols)), shape=(n, n))
+    order = np.argsort(cols, kind="stable")
+    indptr = np.concatenate([[0], np.cumsum(np.bincount(cols, minlength=n))])
+    code = tree_code(indptr, order)
+    assert code[0].dtype == np.uint16 and code[1] == 65535
+    _, ranks = shortest_rows(graph, [300], np.empty((1, n), np.uint16), code=code)
+    src = rows[order]
+    assert src[indptr[301] + ranks[0, 301]] == 0 and src[indptr[0] + ranks[0, 0]] == 300

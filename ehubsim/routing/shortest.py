@@ -17,14 +17,17 @@ THREADS = max(1, min(4, len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaf
 
 
 def shortest_rows(graph: sp.csr_matrix, sources, pred: np.ndarray | None = None,
-                  costs=None, limit: float = np.inf, threads: int = THREADS
+                  costs=None, limit: float = np.inf, threads: int = THREADS,
+                  code: tuple[np.ndarray, int] | None = None
                   ) -> tuple[np.ndarray, np.ndarray]:
     """(dist, pred) of shape (len(sources), n), as ``scipy.sparse.csgraph.dijkstra(graph,
     indices=sources, return_predecessors=True, limit=limit)`` gives them (the same values
     where at most ``limit``: the tests compare); ``pred``, if given, is the int32 array the
     trees are written into. A 2-D ``sources`` gives each row several sources (negative: none)
     that start at ``costs`` (same shape): one search from both sides of a hub's street. The
-    rows are split over ``threads``."""
+    rows are split over ``threads``. ``code`` (per arc, what a tree keeps of it; the value
+    kept where there is none) makes trees of something smaller than the predecessor node
+    (:func:`tree_code`), in ``pred`` of the code's type."""
     n = graph.shape[0]
     sources = np.asarray(sources, dtype=np.int64)
     if sources.ndim == 1:
@@ -36,10 +39,13 @@ def shortest_rows(graph: sp.csr_matrix, sources, pred: np.ndarray | None = None,
     indptr = graph.indptr.astype(np.int32, copy=False)
     indices = graph.indices.astype(np.int32, copy=False)
     data = graph.data.astype(np.float64, copy=False)
+    if code is None:  # each arc's source node: scipy's trees
+        code = (np.repeat(np.arange(n, dtype=np.int32), np.diff(indptr)), -9999)
+    arc_code, none = code
 
     def part(rows: slice) -> None:  # slices: views the kernel writes into
         dijkstra_rows(indptr, indices, data, sources[rows], costs[rows], dist[rows], pred[rows],
-                      float(limit))
+                      float(limit), arc_code, none)
 
     parts = [slice(int(p[0]), int(p[-1]) + 1)
              for p in np.array_split(np.arange(sources.shape[0]), threads) if p.size]
@@ -50,6 +56,20 @@ def shortest_rows(graph: sp.csr_matrix, sources, pred: np.ndarray | None = None,
         with ThreadPoolExecutor(len(parts)) as pool:
             list(pool.map(part, parts))
     return dist, pred
+
+
+def tree_code(in_indptr: np.ndarray, in_order: np.ndarray) -> tuple[np.ndarray, int]:
+    """A tree kept in the fewest bytes: per arc j of a CSR graph (arcs sorted by source then
+    target), the rank of its source among the arcs into its target (``in_indptr``,
+    ``in_order``: the arcs by target, as :meth:`Network.in_arcs` gives them), in the smallest
+    unsigned type that holds every rank and one more value, the returned ``none``. On a street
+    net a node has a handful of predecessors: one byte a node, where its index took four
+    (the city's 1,000 hubs: 405 MiB of trees, 101 with it)."""
+    rank = np.empty(in_order.size, dtype=np.int64)
+    rank[in_order] = np.arange(in_order.size) - np.repeat(in_indptr[:-1], np.diff(in_indptr))
+    most = int(rank.max(initial=0)) + 1
+    dtype = next(t for t in (np.uint8, np.uint16, np.uint32) if most < np.iinfo(t).max)
+    return rank.astype(dtype), int(np.iinfo(dtype).max)
 
 
 def route_via_exits(net, mode, rest, exits) -> list[int] | None:

@@ -36,7 +36,7 @@ from ..network import Network
 from ._common import _EPS, INF
 from ._legs import hub_sides, side_pos
 from .ranges import constrained_ride
-from .shortest import THREADS, shortest_rows
+from .shortest import THREADS, shortest_rows, tree_code
 from .walking import WalkTables
 
 log = logging.getLogger(__name__)
@@ -52,7 +52,8 @@ class _RideTable:
     rows: np.ndarray        # hub indices offering the mode: the roots of the trees
     src_of_hub: np.ndarray  # hub index -> its row of tpred (-1 if not offered)
     loops: dict             # hub -> {side edge: (time, last edge) of the fastest return to it}
-    tpred: np.ndarray       # (rows, edges) predecessor edges of each hub's fastest tree
+    tpred: np.ndarray       # (rows, edges) each hub's fastest tree: per edge, its predecessor
+    #: as shortest.tree_code keeps it (its rank among the edge's predecessors)
     T: np.ndarray           # (k, k) fastest hub -> hub ride time, inf where impossible
     side: np.ndarray        # (k, k) the side (0 own edge, 1 the other) of b the fastest reaches
     R: np.ndarray           # (k, k) T with the range of each pickup hub's best vehicle applied
@@ -83,7 +84,7 @@ class Growth:
     worker is still at the rest."""
 
     def __init__(self, k: int, rows: np.ndarray, n_edges: int, order: np.ndarray | None = None,
-                 threads: int = THREADS):
+                 threads: int = THREADS, dtype=np.int32):
         self.order = np.arange(rows.size) if order is None else order
         self.threads = threads  # the searches' threads (a worker nobody waits for takes one)
         self.rank = np.empty(rows.size, dtype=np.int64)
@@ -91,7 +92,7 @@ class Growth:
         self.T = np.full((k, k), INF)
         self.side = np.zeros((k, k), dtype=np.int8)
         self.loops: dict[int, dict] = {}
-        self.trees = np.empty((rows.size, n_edges), dtype=np.int32)
+        self.trees = np.empty((rows.size, n_edges), dtype=dtype)  # (shortest.tree_code)
         self.done = 0
 
     def has(self, i: int) -> bool:
@@ -127,6 +128,9 @@ class HubTables(WalkTables):
         self._special_of: dict[tuple[Mode, int], list[int]] = {}  # (mode, a) -> its b's
         self._ride_legs: dict[Mode, dict[int, dict[int, Leg]]] = {}  # mode -> a -> b -> leg
         self._min_len_rows: dict[tuple[Mode, int], np.ndarray] = {}
+        #: per mode, what a tree keeps of each arc (the rank of its source among its target's
+        #: predecessors) and of a node it does not reach: shortest.tree_code
+        self.tree_code = {m: tree_code(*network.in_arcs(m)[::2]) for m in VEHICLE_MODES}
         self._prefetch = Prefetch()
         #: every mode's R in one (modes, k, k) array (in VEHICLE_MODES order): each table's R is
         #: a view of it, so the query kernel takes any mix of modes as one type
@@ -184,12 +188,12 @@ class HubTables(WalkTables):
         g = self.net.ride_graph(mode)
         graph = sp.csr_matrix((arc_w, g.indices, g.indptr), shape=g.shape)
         seeds, costs = self._starts(mode, rows, cost_e)
-        out = growth or Growth(self.k, rows, g.shape[0])
+        out = growth or Growth(self.k, rows, g.shape[0], dtype=self.tree_code[mode][0].dtype)
         for lo in range(0, rows.size, _CHUNK):
             at = out.order[lo:lo + _CHUNK]
             whole = bool(at[-1] - at[0] == at.size - 1 and (np.diff(at) == 1).all())
             trees = out.trees[at[0]:at[-1] + 1] if whole else \
-                np.empty((at.size, g.shape[0]), dtype=np.int32)
+                np.empty((at.size, g.shape[0]), dtype=out.trees.dtype)
             self._grow_rows(mode, rows[at], rows, graph, seeds[at], costs[at], cost_e, out.T,
                             out.side, out.loops, trees, threads=out.threads)
             if not whole:
@@ -203,7 +207,7 @@ class HubTables(WalkTables):
         """The rows ``arows`` of T, side and loops, to the hubs ``cols``, from one Dijkstra per
         hub (started at ``seeds`` at ``costs``, as far as ``limit``) whose trees go to
         ``trees``; returns the distances."""
-        dist, _ = shortest_rows(graph, seeds, trees, costs, limit, threads)
+        dist, _ = shortest_rows(graph, seeds, trees, costs, limit, threads, self.tree_code[mode])
         vals, sides, back = self._pair_values(mode, arows, cols, dist, cost_e, graph.data)
         T[arows[:, None], cols] = vals
         side[arows[:, None], cols] = sides
@@ -463,9 +467,11 @@ class HubTables(WalkTables):
                     return [eb]
                 end, tail = table.loops[a][eb][1], [eb]  # round the block back to it
         pred = table.tpred[table.src_of_hub[a]]
+        none = self.tree_code[table.mode][1]
+        indptr, src, _ = self.net.in_arcs(table.mode)
         path = [end]
-        while pred[path[-1]] >= 0:
-            path.append(int(pred[path[-1]]))
+        while (rank := int(pred[path[-1]])) != none:
+            path.append(int(src[indptr[path[-1]] + rank]))
         path.reverse()
         return path + tail
 
@@ -626,7 +632,7 @@ class Prefetch:
                  # the rows needed most often first (the order changes no value)
                  Growth(tables.k, table.rows, net.n_edges,
                         np.argsort(-table.uses[table.rows], kind="stable"),
-                        THREADS if wait else 1))
+                        THREADS if wait else 1, tables.tree_code[mode][0].dtype))
                 for mode, table in tables.ride.items()]
         if not self._pool.submit(jobs):
             self.close()  # no worker: these grow in the loop, the next reading starts one anew

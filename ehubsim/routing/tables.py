@@ -231,19 +231,10 @@ class HubTables(WalkTables):
         table.speed_version = net.speed_version
         table.scale = net.speeds.pace[mode] * (1.0 - 1e-12)
         table.cost_e = net.edge_time_s(mode)
-        edges, pos = self.sides[mode]
-        e = np.maximum(edges, 0)
-        length = net.length_m[e]
-        table.endmax = np.where(edges >= 0, table.cost_e[e] * (length - np.nan_to_num(pos))
-                                / length, 0.0).max(axis=1)
+        table.endmax = self._starts(mode, np.arange(self.k), table.cost_e)[1].max(axis=1)
         table.growth = self._prefetch.growth(mode, rows, net.ride_graph(mode).data)
         self._forget(mode)
-        # as _apply_ranges gives stale rows
-        soc = self.state.best_soc[mode][rows]
-        ok = np.array([s >= 0 and net.params[mode].range_m(s) > 0 for s in soc.tolist()],
-                      dtype=bool)
-        table.pending[rows] = False
-        table.R[rows] = np.where(ok[:, None], table.lower[rows] * table.scale, INF)
+        self._apply_ranges(table, rows)
 
     def _forget(self, mode: Mode) -> None:
         """Drop every leg, length and constrained ride kept for ``mode``'s rows."""
@@ -643,7 +634,9 @@ class Prefetch:
 
     def growth(self, mode: Mode, rows: np.ndarray, arc_w: np.ndarray) -> Growth | None:
         """What the worker grows (or grew) ``mode``'s rows into, if it was asked for these
-        rows and arc times; None if not (or it failed: then it is closed)."""
+        rows and arc times; None if not (or it failed: then it is closed). The tables read its
+        rows as they are done and, once all are, make its arrays their own (``_adopt``): the
+        worker never writes a Growth again after its job, and a new job gets a new one."""
         asked = self._asked.get(mode)
         if self._awaiting and self._pool is not None and self._pool.done():
             self._receive()  # a failed job closes the worker, a finished one waits to be taken

@@ -482,3 +482,30 @@ def search_between(indptr, indices, data, starts, start_cost, ends, end_cost, be
                 heap_d[i] = nd
                 heap_v[i] = v
     return best, found
+
+
+@njit(cache=True, nogil=True)
+def ride_ranges(rows, T, lower, scale, stale, radius, endmax, vmax, budget, eps, R, pending
+                ):  # pragma: no cover - compiled
+    """Rows ``rows`` of a ride table's R and pending (``HubTables._apply_ranges`` says what
+    they hold), one pass over each row: the numpy version's twenty array operations cost
+    ~100 us for the one row a pickup changes, where this takes a few."""
+    k = T.shape[1]
+    for i in range(rows.shape[0]):
+        a = rows[i]
+        dead = not budget[i] > 0.0
+        for b in range(k):
+            t = T[a, b]
+            if dead:
+                val, sus = INF, False
+            elif stale[a]:  # its bound until the row is grown on these speeds
+                val, sus = lower[a, b] * scale, False
+            else:
+                val = t
+                sus = math.isfinite(t) and t * vmax > budget[i] + eps
+                if radius[a] < INF:  # beyond the search: the bound it gives
+                    bound = radius[a] - endmax[b]
+                    if not t <= bound:
+                        val, sus = max(lower[a, b] * scale, bound), False
+            R[a, b] = val
+            pending[a, b] = sus

@@ -297,3 +297,50 @@ def test_a_tree_code_widens_where_a_node_has_many_predecessors():
     _, ranks = shortest_rows(graph, [300], np.empty((1, n), np.uint16), code=code)
     src = rows[order]
     assert src[indptr[301] + ranks[0, 301]] == 0 and src[indptr[0] + ranks[0, 0]] == 300
+
+
+def _ranges_numpy(rows, T, lower, scale, stale, radius, endmax, vmax, budget, eps):
+    """HubTables._apply_ranges as numpy had it: (R rows, pending rows)."""
+    T = T[rows]
+    R = T.copy()
+    suspect = np.isfinite(T) & (T * vmax > budget[:, None] + eps)
+    st = stale[rows]
+    R[st] = lower[rows[st]] * scale
+    suspect[st] = False
+    short = ~st & (radius[rows] < np.inf)
+    bound = radius[rows[short], None] - endmax
+    far = ~(T[short] <= bound)
+    R[short] = np.where(far, np.maximum(lower[rows[short]] * scale, bound), R[short])
+    suspect[short] &= ~far
+    dead = ~(budget > 0)
+    R[dead] = np.inf
+    suspect[dead] = False
+    return R, suspect
+
+
+@pytest.mark.parametrize("seed", [0, 1, 2])
+def test_compiled_ranges_equal_numpys(seed):
+    """Rows stale, short (a search that stopped at its radius), dead (no charge) and plain,
+    with unreachable pairs: the compiled pass writes the numpy version's R and pending."""
+    from ehubsim._kernels import ride_ranges
+
+    rng = np.random.default_rng(seed)
+    k = 40
+    T = rng.uniform(10.0, 900.0, (k, k))
+    T[rng.random((k, k)) < 0.1] = np.inf
+    lower = T * rng.uniform(0.5, 1.0, (k, k))
+    stale = rng.random(k) < 0.3
+    radius = np.where(rng.random(k) < 0.4, rng.uniform(100.0, 600.0, k), np.inf)
+    endmax = rng.uniform(0.0, 20.0, k)
+    rows = np.sort(rng.choice(k, 25, replace=False))
+    budget = rng.uniform(0.0, 4000.0, rows.size)
+    budget[::7] = 0.0
+    R = np.full((k, k), -1.0)
+    pending = np.zeros((k, k), dtype=bool)
+    ride_ranges(rows, T, lower, 0.97, stale, radius, endmax, 8.0, budget, 1e-9, R, pending)
+    want_R, want_p = _ranges_numpy(rows, T, lower, 0.97, stale, radius, endmax, 8.0, budget,
+                                   1e-9)
+    assert np.array_equal(R[rows], want_R) and np.array_equal(pending[rows], want_p)
+    assert pending[rows].any() and np.isinf(R[rows]).any()
+    others = np.setdiff1d(np.arange(k), rows)
+    assert (R[others] == -1.0).all()  # rows not asked for are left alone

@@ -29,6 +29,7 @@ from dataclasses import dataclass, field
 import numpy as np
 import scipy.sparse as sp
 
+from .._kernels import ride_ranges
 from ..hubs import HubState
 from ..journey import Leg
 from ..modes import VEHICLE_MODES, Mode
@@ -377,30 +378,14 @@ class HubTables(WalkTables):
             for b in self._special_of.pop((mode, a), ()):
                 self._special.pop((mode, a, b), None)
                 legs.get(a, {}).pop(b, None)  # a fastest ride's leg does not depend on charge
-        params = self.net.params[mode]
+        p = self.net.params[mode]
         soc = self.state.best_soc[mode][rows]
-        budget = np.array([params.range_m(x) if x >= 0 else 0.0 for x in soc.tolist()])
-        T = table.T[rows]
-        R = T.copy()
-        suspect = np.isfinite(T) & (T * table.vmax > budget[:, None] + _EPS)
-        stale = table.stale[rows]
-        if stale.any():  # the range is checked once the row is grown
-            R[stale] = table.lower[rows[stale]] * table.scale
-            suspect[stale] = False
-        short = ~stale & (table.radius[rows] < INF)
-        if short.any():  # beyond the search: the bound it gives, checked when used
-            bound = table.radius[rows[short], None] - table.endmax
-            far = ~(T[short] <= bound)
-            R[short] = np.where(far, np.maximum(table.lower[rows[short]] * table.scale, bound),
-                                R[short])
-            suspect[short] &= ~far
-        dead = (soc < 0) | (budget <= 0)
-        R[dead] = INF
-        suspect[dead] = False
-        table.R[rows] = R
-        table.pending[rows] = suspect
+        budget = np.where(soc >= 0, np.inf if p.energy_wh_per_km <= 0 else np.maximum(
+            (soc - p.reserve_soc) * p.battery_wh, 0.0) / p.energy_wh_per_km * 1000.0, 0.0)
+        ride_ranges(rows, table.T, table.lower, table.scale, table.stale, table.radius,
+                    table.endmax, table.vmax, budget, _EPS, table.R, table.pending)
         if not self.lazy:
-            for i, b in np.argwhere(suspect).tolist():
+            for i, b in np.argwhere(table.pending[rows]).tolist():
                 self._resolve(table, int(rows[i]), int(b))
 
     def _resolve(self, table: _RideTable, a: int, b: int) -> bool:

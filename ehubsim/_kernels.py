@@ -485,15 +485,24 @@ def search_between(indptr, indices, data, starts, start_cost, ends, end_cost, be
 
 
 @njit(cache=True, nogil=True)
-def ride_ranges(rows, T, lower, scale, stale, radius, endmax, vmax, budget, eps, R, pending
-                ):  # pragma: no cover - compiled
+def ride_ranges(rows, T, lower, scale, stale, radius, endmax, vmax, best_soc, reserve_soc,
+                battery_wh, wh_per_km, eps, R, pending):  # pragma: no cover - compiled
     """Rows ``rows`` of a ride table's R and pending (``HubTables._apply_ranges`` says what
-    they hold), one pass over each row: the numpy version's twenty array operations cost
-    ~100 us for the one row a pickup changes, where this takes a few."""
+    they hold), one pass over each row, the range of the hub's best vehicle (``best_soc``, -1
+    if none) as ``ModeParams.range_m`` gives it: the numpy version's twenty array operations
+    cost ~100 us in the loop for the one row a pickup changes (each meets cold caches after
+    a SUMO step), where this takes a few."""
     k = T.shape[1]
     for i in range(rows.shape[0]):
         a = rows[i]
-        dead = not budget[i] > 0.0
+        soc = best_soc[a]
+        if soc < 0:
+            budget = 0.0
+        elif wh_per_km <= 0:
+            budget = INF
+        else:
+            budget = max((soc - reserve_soc) * battery_wh, 0.0) / wh_per_km * 1000.0
+        dead = not budget > 0.0
         for b in range(k):
             t = T[a, b]
             if dead:
@@ -502,7 +511,7 @@ def ride_ranges(rows, T, lower, scale, stale, radius, endmax, vmax, budget, eps,
                 val, sus = lower[a, b] * scale, False
             else:
                 val = t
-                sus = math.isfinite(t) and t * vmax > budget[i] + eps
+                sus = math.isfinite(t) and t * vmax > budget + eps
                 if radius[a] < INF:  # beyond the search: the bound it gives
                     bound = radius[a] - endmax[b]
                     if not t <= bound:

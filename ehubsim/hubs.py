@@ -29,6 +29,7 @@ from __future__ import annotations
 
 import contextlib
 import math
+import weakref
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -381,6 +382,19 @@ class _Slot:
     dock_holds: int = 0                               # docks held for riders on their way
 
 
+class Changed:
+    """Per mode, the hubs changed since the reader last emptied its set (``changed[mode]``;
+    :meth:`HubState.watch`)."""
+
+    __slots__ = ("__weakref__", "_hubs")
+
+    def __init__(self):
+        self._hubs: dict[Mode, set[int]] = {m: set() for m in VEHICLE_MODES}
+
+    def __getitem__(self, mode: Mode) -> set[int]:
+        return self._hubs[mode]
+
+
 class HubState:
     """Stock, charge and holds of every hub, as they are now.
 
@@ -400,7 +414,7 @@ class HubState:
         self.best_soc = {m: np.full(k, -1.0) for m in VEHICLE_MODES}
         self.free_docks = {m: np.zeros(k, dtype=np.int64) for m in VEHICLE_MODES}
         self.version = {m: np.zeros(k, dtype=np.int64) for m in VEHICLE_MODES}
-        self.changes = dict.fromkeys(VEHICLE_MODES, 0)  # per mode: the sum of its versions
+        self._watchers: weakref.WeakSet[Changed] = weakref.WeakSet()  # :meth:`watch`
         self._closed: set[tuple[int, Mode]] = set()  # hub modes taking no new rentals
         #: per mode, the hubs a query is to plan no pickup (no drop-off) at: :meth:`expecting`
         self.no_pick = {m: np.zeros(k, dtype=bool) for m in VEHICLE_MODES}
@@ -533,7 +547,16 @@ class HubState:
     def _bump(self, hub: int, mode: Mode) -> None:
         self.free_docks[mode][hub] = self.free(hub, mode)
         self.version[mode][hub] += 1
-        self.changes[mode] += 1
+        for changed in self._watchers:
+            changed[mode].add(hub)
+
+    def watch(self) -> Changed:
+        """Per vehicle mode, the set of hubs whose stock, charge or docks change from now on:
+        the reader empties it as it takes them (a router's tables, at each refresh). It is
+        kept only while the reader keeps it."""
+        changed = Changed()
+        self._watchers.add(changed)
+        return changed
 
     def hold_vehicle(self, hub: int, mode: Mode) -> str | None:
         """Hold the best-charged free vehicle for a traveller; None if there is none."""

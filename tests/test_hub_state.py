@@ -73,3 +73,21 @@ def test_a_closed_hub_mode_rents_nothing_new_but_keeps_holds_and_returns(state):
     assert state.stock(0, BIKE) == 3 and state.best_soc[BIKE][0] == -1.0
     state.close(0, BIKE, closed=False)
     assert state.available(0, BIKE) == 3 and state.best_soc[BIKE][0] == 0.7
+
+
+def test_a_watcher_sees_every_changed_hub_until_it_is_dropped(state):
+    """The tables refresh only the rows of hubs whose stock or charge changed: each reader's
+    sets get every change (two readers, each emptying its own), and a dropped reader is
+    forgotten rather than fed for the rest of the run."""
+    import gc
+
+    first, second = state.watch(), state.watch()
+    v = state.hold_vehicle(0, BIKE)
+    assert first[BIKE] == {0} == second[BIKE] and not first[Mode.ECAR]
+    first[BIKE].clear()
+    state.take(0, BIKE, v)
+    state.charge(600.0)
+    assert first[BIKE] == {0} == second[BIKE]
+    del second
+    gc.collect()
+    assert len(state._watchers) == 1

@@ -10,7 +10,7 @@ import scipy.sparse as sp
 from scipy.sparse.csgraph import dijkstra
 
 from ehubsim._kernels import layered_query
-from ehubsim.modes import Mode
+from ehubsim.modes import Mode, ModeParams
 from ehubsim.routing.exact import ExactRouter
 from ehubsim.routing.shortest import route_via_exits, shortest_rows, tree_code
 
@@ -333,11 +333,16 @@ def test_compiled_ranges_equal_numpys(seed):
     radius = np.where(rng.random(k) < 0.4, rng.uniform(100.0, 600.0, k), np.inf)
     endmax = rng.uniform(0.0, 20.0, k)
     rows = np.sort(rng.choice(k, 25, replace=False))
-    budget = rng.uniform(0.0, 4000.0, rows.size)
-    budget[::7] = 0.0
+    best_soc = rng.uniform(0.0, 1.0, k)
+    best_soc[::7] = -1.0  # no vehicle
+    best_soc[1::9] = 0.05  # under the reserve
+    reserve, battery, wh_per_km = 0.1, 400.0, 12.0
+    params = ModeParams(6.0, wh_per_km, battery, "bicycle", 0.0, 0.0, reserve, 0.0)
+    budget = np.array([params.range_m(x) if x >= 0 else 0.0 for x in best_soc[rows].tolist()])
     R = np.full((k, k), -1.0)
     pending = np.zeros((k, k), dtype=bool)
-    ride_ranges(rows, T, lower, 0.97, stale, radius, endmax, 8.0, budget, 1e-9, R, pending)
+    ride_ranges(rows, T, lower, 0.97, stale, radius, endmax, 8.0, best_soc, reserve, battery,
+                wh_per_km, 1e-9, R, pending)
     want_R, want_p = _ranges_numpy(rows, T, lower, 0.97, stale, radius, endmax, 8.0, budget,
                                    1e-9)
     assert np.array_equal(R[rows], want_R) and np.array_equal(pending[rows], want_p)

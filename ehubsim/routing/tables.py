@@ -140,8 +140,7 @@ class HubTables(WalkTables):
             rows = np.array([i for i in range(self.k) if state.offers(i, mode)], dtype=np.int64)
             if rows.size:
                 self.ride[mode] = self._setup_ride(mode, rows)
-        self._seen = {m: state.version[m].copy() for m in VEHICLE_MODES}
-        self._seen_changes = dict(state.changes)
+        self._changed = state.watch()  # hubs whose stock or charge changed since a refresh
 
     def prefetch_speeds(self, measured: np.ndarray,
                         pace: Mapping[Mode, float] | None = None) -> None:
@@ -379,11 +378,9 @@ class HubTables(WalkTables):
                 self._special.pop((mode, a, b), None)
                 legs.get(a, {}).pop(b, None)  # a fastest ride's leg does not depend on charge
         p = self.net.params[mode]
-        soc = self.state.best_soc[mode][rows]
-        budget = np.where(soc >= 0, np.inf if p.energy_wh_per_km <= 0 else np.maximum(
-            (soc - p.reserve_soc) * p.battery_wh, 0.0) / p.energy_wh_per_km * 1000.0, 0.0)
         ride_ranges(rows, table.T, table.lower, table.scale, table.stale, table.radius,
-                    table.endmax, table.vmax, budget, _EPS, table.R, table.pending)
+                    table.endmax, table.vmax, self.state.best_soc[mode], p.reserve_soc,
+                    p.battery_wh, p.energy_wh_per_km, _EPS, table.R, table.pending)
         if not self.lazy:
             for i, b in np.argwhere(table.pending[rows]).tolist():
                 self._resolve(table, int(rows[i]), int(b))
@@ -476,17 +473,14 @@ class HubTables(WalkTables):
                     self._adopt(table)
                 else:
                     self.ride[mode] = self._setup_ride(mode, table.rows)
-                self._seen[mode] = self.state.version[mode].copy()
-                self._seen_changes[mode] = self.state.changes[mode]
+                self._changed[mode].clear()  # every row had its ranges applied
                 continue
             if table.growth is not None:
                 self._adopt(table)
-            if self.state.changes[mode] == self._seen_changes[mode]:
-                continue  # no hub of the mode changed since the last look
-            self._seen_changes[mode] = self.state.changes[mode]
-            changed = np.flatnonzero(self.state.version[mode] != self._seen[mode])
-            self._apply_ranges(table, changed)
-            self._seen[mode][changed] = self.state.version[mode][changed]
+            changed = self._changed[mode]
+            if changed:
+                self._apply_ranges(table, sorted(changed))
+                changed.clear()
 
     # -------------------------------------------------------------------- query
     def nearest_dock(self, mode: Mode, hub: int, soc: float) -> Leg | None:

@@ -259,6 +259,45 @@ def test_tables_grown_in_the_worker_equal_the_ones_grown_here(grid_net, monkeypa
         grid_net.reset_speeds()
 
 
+def test_a_superseded_prefetch_job_stops_and_the_new_speeds_are_grown(grid_net, monkeypatch):
+    """The exact router does not wait for its worker, and at the city a job outlasts the
+    readings: a new reading drops the job in hand after its current block (its rows so far
+    stay readable) and the new speeds are grown whole, instead of the worker finishing rows
+    for speeds that no longer apply."""
+    import threading
+
+    import ehubsim.routing.tables as tables
+
+    monkeypatch.setattr(tables, "_CHUNK", 1)  # a block per row
+    gate = threading.Event()
+    real = tables.HubTables._grow_rows
+
+    def held(self, *a, **k):  # the worker's first block waits for the gate
+        if threading.current_thread() is not threading.main_thread():
+            assert gate.wait(10)
+        return real(self, *a, **k)
+
+    monkeypatch.setattr(tables.HubTables, "_grow_rows", held)
+    layout = [{"id": f"h{n}", "edge": e, "pos": 5.0, "modes": {
+        "ebike": {"vehicles": 1, "docks": 2, "soc": 0.9}}}
+        for n, e in enumerate(("x00", "-y43", "x21", "y12"))]
+    router = build(grid_net, layout)[2]
+    t = router.tables
+    try:
+        t.prefetch_speeds(grid_net.measured_speeds({e: 3.0 for e in grid_net.edge_ids}))
+        first = t._prefetch._growing[BIKE]
+        t.prefetch_speeds(grid_net.measured_speeds({e: 5.0 for e in grid_net.edge_ids}))
+        second = t._prefetch._growing[BIKE]
+        assert first.cancelled and not second.cancelled and second is not first
+        gate.set()
+        t._prefetch._pool._job.result(10)  # the second job, queued behind the first
+        assert 1 <= first.done < first.rank.size  # it stopped after the block in hand
+        assert second.done == second.rank.size
+    finally:
+        gate.set()
+        router.close()
+
+
 def test_faster_routes_for_rides_under_way_respect_gain_and_range(range_net):
     from ehubsim.routing.shortest import faster_routes
 

@@ -95,6 +95,7 @@ class Growth:
         self.loops: dict[int, dict] = {}
         self.trees = np.empty((rows.size, n_edges), dtype=dtype)  # (shortest.tree_code)
         self.done = 0
+        self.cancelled = False  # its speeds were superseded: the worker stops after a block
 
     def has(self, i: int) -> bool:
         """Whether the row at position i of ``rows`` is grown."""
@@ -190,6 +191,8 @@ class HubTables(WalkTables):
         seeds, costs = self._starts(mode, rows, cost_e)
         out = growth or Growth(self.k, rows, g.shape[0], dtype=self.tree_code[mode][0].dtype)
         for lo in range(0, rows.size, _CHUNK):
+            if out.cancelled:
+                break
             at = out.order[lo:lo + _CHUNK]
             whole = bool(at[-1] - at[0] == at.size - 1 and (np.diff(at) == 1).all())
             trees = out.trees[at[0]:at[-1] + 1] if whole else \
@@ -584,12 +587,15 @@ class Prefetch:
             pace: Mapping[Mode, float] | None = None, *, wait: bool = True) -> None:
         """Start growing every mode's tables of ``tables`` for speeds (and paces; None: the
         current ones) the network will be given later (:meth:`Network.update_speeds`).
-        Unless ``wait``, a worker still at the last job keeps it and this one is not asked."""
+        Unless ``wait``, a worker still at the last job drops it after its current block
+        (rows for speeds that no longer apply are of no use once these do), and this one
+        follows: at the city (1,000 hubs) a job takes longer than the readings are apart."""
         if not tables.ride:
             return
         if self._awaiting and not wait and self._pool is not None and not self._pool.done():
-            return
-        if self._awaiting:  # an answer nobody took: drain it, keep in step
+            for growth in self._growing.values():
+                growth.cancelled = True  # its rows grown so far stay readable
+        elif self._awaiting:  # an answer nobody took: drain it, keep in step
             self._receive()  # (a failed one closes the worker)
         if self._pool is None:
             self._pool = _Prefetcher(tables)

@@ -518,3 +518,28 @@ def ride_ranges(rows, T, lower, scale, stale, radius, endmax, vmax, best_soc, re
                         val, sus = max(lower[a, b] * scale, bound), False
             R[a, b] = val
             pending[a, b] = sus
+
+
+@njit(cache=True, nogil=True)
+def tree_path(pred, none, indptr, src, at, end):  # pragma: no cover - compiled
+    """(edges, arcs) from a tree's root to ``end``, root first: ``pred[e]`` is the rank of e's
+    predecessor among the arcs into e (``src[indptr[e]:indptr[e + 1]]``, at arc positions
+    ``at[...]``; ``Network.in_arcs``, ``shortest.tree_code``), ``none`` at the root; ``arcs``
+    the positions of the arcs between consecutive edges. The Python walk and the arcs' search
+    took ~60 us a ride leg, most of its making in the closed loop, which regrows rows after
+    every speed reading."""
+    n = 1
+    e = end
+    while pred[e] != none:
+        e = src[indptr[e] + pred[e]]
+        n += 1
+    out = np.empty(n, dtype=np.int64)
+    arcs = np.empty(n - 1, dtype=np.int64)
+    e = end
+    out[n - 1] = e
+    for i in range(n - 2, -1, -1):
+        j = indptr[e] + pred[e]
+        arcs[i] = at[j]
+        e = src[j]
+        out[i] = e
+    return out, arcs

@@ -9,7 +9,7 @@ import pytest
 import scipy.sparse as sp
 from scipy.sparse.csgraph import dijkstra
 
-from ehubsim._kernels import layered_query
+from ehubsim._kernels import layered_query, tree_path
 from ehubsim.modes import Mode, ModeParams
 from ehubsim.routing.exact import ExactRouter
 from ehubsim.routing.shortest import route_via_exits, shortest_rows, tree_code
@@ -282,6 +282,17 @@ def test_trees_kept_as_ranks_decode_to_scipys(dublin_net, mode):
     assert np.array_equal(reached, want >= 0)
     v = np.nonzero(reached)[1]
     assert np.array_equal(src[indptr[v] + ranks[reached]], want[reached])
+    ends = [np.random.default_rng(r).permutation(np.nonzero(reached[r])[0])[:5]
+            for r in range(30)]
+    assert sum(e.size for e in ends) > 100
+    for r in range(30):  # a ride's edges, decoded by the compiled walk, are scipy's path
+        for end in ends[r]:
+            path = [int(end)]
+            while want[r, path[-1]] >= 0:
+                path.append(int(want[r, path[-1]]))
+            edges, arcs = tree_path(ranks[r], code[1], indptr, src, order, end)
+            assert edges.tolist() == path[::-1]
+            assert np.array_equal(arcs, dublin_net.arc_positions(mode, path[::-1]))
 
 
 def test_a_tree_code_widens_where_a_node_has_many_predecessors():
@@ -297,6 +308,7 @@ def test_a_tree_code_widens_where_a_node_has_many_predecessors():
     _, ranks = shortest_rows(graph, [300], np.empty((1, n), np.uint16), code=code)
     src = rows[order]
     assert src[indptr[301] + ranks[0, 301]] == 0 and src[indptr[0] + ranks[0, 0]] == 300
+    assert tree_path(ranks[0], code[1], indptr, src, order, 301)[0].tolist() == [300, 0, 301]
 
 
 def _ranges_numpy(rows, T, lower, scale, stale, radius, endmax, vmax, budget, eps):

@@ -29,7 +29,7 @@ from dataclasses import dataclass, field
 import numpy as np
 import scipy.sparse as sp
 
-from .._kernels import ride_ranges
+from .._kernels import ride_ranges, tree_path
 from ..hubs import HubState
 from ..journey import Leg
 from ..modes import VEHICLE_MODES, Mode
@@ -61,7 +61,8 @@ class _RideTable:
     pending: np.ndarray     # (k, k) bool: R still the lower bound T, the range not yet checked
     speed_version: int
     vmax: float
-    fast_len: dict = field(default_factory=dict)  # a -> b -> metres of the fastest ride
+    #: a -> b -> (metres, edge indices) of the fastest ride, as far as rides were asked for
+    fastest: dict = field(default_factory=dict)
     #: rows grown on older speeds (lazy tables; R holds ``lower`` there), ``lower`` the times at
     #: free flow (no speed, no pace slower), and the edge times of the current speeds
     stale: np.ndarray = field(default_factory=lambda: np.zeros(0, dtype=bool))
@@ -241,7 +242,7 @@ class HubTables(WalkTables):
 
     def _forget(self, mode: Mode) -> None:
         """Drop every leg, length and constrained ride kept for ``mode``'s rows."""
-        self.ride[mode].fast_len = {}
+        self.ride[mode].fastest = {}
         self._ride_legs[mode] = {}
         self._special = {key: v for key, v in self._special.items() if key[0] is not mode}
         self._special_of = {key: v for key, v in self._special_of.items() if key[0] is not mode}
@@ -290,7 +291,7 @@ class HubTables(WalkTables):
             table.radius[a] = limit if np.any(np.isfinite(dist) & (dist > limit)) else INF
         table.T[a, a] = INF
         table.stale[a] = False
-        table.fast_len.pop(a, None)
+        table.fastest.pop(a, None)
         self._ride_legs[mode].pop(a, None)
         self._apply_ranges(table, [a])
 
@@ -410,18 +411,14 @@ class HubTables(WalkTables):
     def path_length(self, table, a, b, *, fastest: bool = False) -> float:
         """Length (m) of the ride path from hub a to hub b: the range-constrained one where
         the fastest does not fit, or (``fastest``) always the fastest (kept with the table)."""
-        if not fastest and (table.mode, a, b) in self._special:
-            return self._metres(table.mode, a, b, self.fast_path(table, a, b))
-        row = table.fast_len.setdefault(a, {})
-        length = row.get(b)
-        if length is None:
-            length = row[b] = self._metres(table.mode, a, b,
-                                           self.fast_path(table, a, b, fastest=True))
-        return length
+        special = None if fastest else self._special.get((table.mode, a, b))
+        if special is not None:
+            return self._metres(table.mode, a, b, special[2])
+        return self._fastest(table, a, b)[0]
 
-    def _metres(self, mode: Mode, a: int, b: int, edges) -> float:
+    def _metres(self, mode: Mode, a: int, b: int, edges, arcs=None) -> float:
         return self.net.ride_length(mode, edges, self.pos_on(mode, a, edges[0]),
-                                    self.pos_on(mode, b, edges[-1]))
+                                    self.pos_on(mode, b, edges[-1]), arcs)
 
     def pos_on(self, mode: Mode, hub: int, edge: int) -> float:
         """Where ``hub`` is on ``edge``, one of its sides for ``mode``."""
@@ -433,23 +430,33 @@ class HubTables(WalkTables):
         special = None if fastest else self._special.get((table.mode, a, b))
         if special is not None:
             return list(special[2])
-        edges, pos = self.sides[table.mode]
-        s = int(table.side[a, b])
-        eb, pb = int(edges[b, s]), pos[b, s]
-        end, tail = eb, []
-        for t in (0, 1):
-            if edges[a, t] == eb:
-                if pb >= pos[a, t] - _EPS:
-                    return [eb]
-                end, tail = table.loops[a][eb][1], [eb]  # round the block back to it
-        pred = table.tpred[table.src_of_hub[a]]
-        none = self.tree_code[table.mode][1]
-        indptr, src, _ = self.net.in_arcs(table.mode)
-        path = [end]
-        while (rank := int(pred[path[-1]])) != none:
-            path.append(int(src[indptr[path[-1]] + rank]))
-        path.reverse()
-        return path + tail
+        return list(self._fastest(table, a, b)[1])
+
+    def _fastest(self, table: _RideTable, a: int, b: int) -> tuple[float, tuple[int, ...]]:
+        """(metres, edge indices) of the fastest ride from hub a to hub b, decoded from a's
+        tree once while the row stands (a journey's range check and its leg both ask)."""
+        row = table.fastest.setdefault(a, {})
+        hit = row.get(b)
+        if hit is None:
+            edges, pos = self.sides[table.mode]
+            s = int(table.side[a, b])
+            eb, pb = int(edges[b, s]), pos[b, s]
+            tail: tuple[int, ...] = ()
+            end = eb
+            for t in (0, 1):
+                if edges[a, t] == eb:
+                    if pb >= pos[a, t] - _EPS:
+                        end, tail = -1, (eb,)
+                        break
+                    end, tail = table.loops[a][eb][1], (eb,)  # round the block back to it
+            path, arcs = tail, None
+            if end >= 0:
+                found, arcs = tree_path(table.tpred[table.src_of_hub[a]],
+                                        self.tree_code[table.mode][1],
+                                        *self.net.in_arcs(table.mode), end)
+                path = tuple(found.tolist()) + tail
+            hit = row[b] = (self._metres(table.mode, a, b, path, None if tail else arcs), path)
+        return hit
 
     def _min_lengths(self, mode: Mode, a: int) -> np.ndarray:
         """Shortest ride length (m) from hub a to every hub, cached (lengths never change)."""
@@ -522,9 +529,8 @@ class HubTables(WalkTables):
         if special is not None:
             time_s, metres, path = special
         else:
-            path = self.fast_path(table, a, b)
+            metres, path = self._fastest(table, a, b)
             time_s = float(table.T[a, b])
-            metres = self.path_length(table, a, b)
         net = self.net
         return Leg(mode, tuple(net.edge_ids[e] for e in path), self.pos_on(mode, a, path[0]),
                    self.pos_on(mode, b, path[-1]), metres, float(time_s),

@@ -398,9 +398,9 @@ class Changed:
 class HubState:
     """Stock, charge and holds of every hub, as they are now.
 
-    Vehicles have ids ``<hub>/<mode>/<n>``. The arrays :attr:`best_soc`, :attr:`free_docks`
-    and :attr:`version` (per vehicle mode, one entry per hub) are what routers read; every
-    change bumps the version of the (hub, mode) it touches, so a router refreshes only those.
+    Vehicles have ids ``<hub>/<mode>/<n>``. The arrays :attr:`best_soc` and :attr:`free_docks`
+    (per vehicle mode, one entry per hub) are what routers read; every change is told to the
+    readers that :meth:`watch` it, per (hub, mode), so a router refreshes only those.
     """
 
     def __init__(self, hubs: Sequence[Hub], params: Mapping[Mode, ModeParams]):
@@ -413,7 +413,6 @@ class HubState:
         self._slots: dict[tuple[int, Mode], _Slot] = {}
         self.best_soc = {m: np.full(k, -1.0) for m in VEHICLE_MODES}
         self.free_docks = {m: np.zeros(k, dtype=np.int64) for m in VEHICLE_MODES}
-        self.version = {m: np.zeros(k, dtype=np.int64) for m in VEHICLE_MODES}
         self._watchers: weakref.WeakSet[Changed] = weakref.WeakSet()  # :meth:`watch`
         self._closed: set[tuple[int, Mode]] = set()  # hub modes taking no new rentals
         #: per mode, the hubs a query is to plan no pickup (no drop-off) at: :meth:`expecting`
@@ -546,7 +545,6 @@ class HubState:
 
     def _bump(self, hub: int, mode: Mode) -> None:
         self.free_docks[mode][hub] = self.free(hub, mode)
-        self.version[mode][hub] += 1
         for changed in self._watchers:
             changed[mode].add(hub)
 

@@ -39,12 +39,12 @@ def test_docks_and_dock_holds(state):
     assert state.dock_holds(0, BIKE) == 0
 
 
-def test_charging_is_capped_at_full_and_bumps_versions(state, grid_net):
-    version = state.version[BIKE][0]
+def test_charging_is_capped_at_full_and_tells_the_routers(state, grid_net):
+    changed = state.watch()
     state.charge(3600.0)  # 100 W for an hour into a 450 Wh battery: +0.222
     socs = sorted(state.soc[v] for v in state.docked(0, BIKE))
     assert socs == pytest.approx([0.2 + 100 / 450, 0.5 + 100 / 450, 1.0])
-    assert state.version[BIKE][0] > version
+    assert 0 in changed[BIKE]
     state.charge(10 * 3600.0)
     assert all(state.soc[v] == 1.0 for v in state.docked(0, BIKE))
 
@@ -64,9 +64,9 @@ def test_router_sees_holds(state, grid_net):
 
 def test_a_closed_hub_mode_rents_nothing_new_but_keeps_holds_and_returns(state):
     held = state.hold_vehicle(0, BIKE)
-    version = state.version[BIKE][0]
+    changed = state.watch()
     state.close(0, BIKE)
-    assert state.closed(0, BIKE) and state.version[BIKE][0] > version  # routers refresh
+    assert state.closed(0, BIKE) and 0 in changed[BIKE]  # routers refresh
     assert state.available(0, BIKE) == 0 and state.best_soc[BIKE][0] == -1.0
     assert state.take(0, BIKE, held) == held  # a held vehicle is still handed over
     state.dock(0, BIKE, "x", 0.7)  # returns are taken

@@ -322,12 +322,12 @@ def test_every_router_plans_around_the_hub_modes_a_query_expects_short(algorithm
     before = router.route(o, d, prefs)
     assert before.ok and used(before)
     (a, b), = used(before)
-    versions = state.version[E].copy()
+    changed = state.watch()
     with state.expecting({(state.index[a], E)}, {(state.index[b], E)}):
         masked = router.route(o, d, prefs)
     assert masked.ok
     assert all(x != a and y != b for x, y in used(masked))
-    assert (state.version[E] == versions).all()
+    assert not changed[E]  # what is expected changes no hub's state
     after = router.route(o, d, prefs)
     assert used(after) == used(before) and after.cost == pytest.approx(before.cost)
     router.close()

@@ -67,9 +67,9 @@ def test_a_drop_off_needs_an_own_or_a_shared_dock(grid_net):
     assert state.free_docks[E][0] == 0 and state.free_docks[S][0] == 0
     with pytest.raises(RuntimeError, match="no free dock"):
         state.dock(0, E, "x/ebike/9", 0.5)
-    v = state.version[E][0]
+    changed = state.watch()
     state.take(0, S)  # an escooter leaves: the ebike may dock again
-    assert state.free(0, E) == 1 and state.version[E][0] > v  # the router sees the change
+    assert state.free(0, E) == 1 and 0 in changed[E]  # the router sees the change
     assert state.hold_dock(0, E) and state.free(0, S) == 0  # a held dock counts as taken
 
 

@@ -97,13 +97,15 @@ class PaperRouter(TablesOnDemand):
         self.graphs = FullGraphs(network, state)
         self._tables = tables
         self._rides: dict[Mode, tuple] = {}
+        self._changed = state.watch()  # hubs whose stock or charge changed since a rebuild
 
     def _ride(self, mode: Mode):
         """The mode's riding graph and adjacency, rebuilt when stock or speeds change."""
-        key = (self.state.version[mode].tobytes(), self.net.speed_version,
-               self.state.no_pick[mode].tobytes(), self.state.no_drop[mode].tobytes())
+        key = (self.net.speed_version, self.state.no_pick[mode].tobytes(),
+               self.state.no_drop[mode].tobytes())
         got = self._rides.get(mode)
-        if got is None or got[0] != key:
+        if got is None or got[0] != key or self._changed[mode]:
+            self._changed[mode].clear()
             g = self.graphs.ride_graph(mode)
             got = (key, g, None if g is None else _adjacency(g))
             self._rides[mode] = got

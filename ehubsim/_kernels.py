@@ -324,6 +324,43 @@ def layered_query(wo_c, wd_c, rides, ride_of, walk_s, pick, drop, alpha, aw, cha
 
 
 @njit(cache=True, nogil=True)
+def exact_query(wo, wd, aw, ws, rides, ride_of, walk_s, hub_arrays, alpha, change, tmax, par_hub,
+                par_mode):  # pragma: no cover - compiled
+    """One query of the exact router from what it holds, in one call: the walks between the
+    places and every hub (``wo``, ``wd``, metres), the hub state's (vehicle mode, hub) arrays
+    (``HubState.query_arrays``: best charge, free docks, no pickup, no drop-off; rows as in
+    ``rides``) and the query's modes in them
+    (``ride_of``). Returns (best cost, layer, hub, arrival mode) of :func:`layered_query`, the
+    walk-only upper bound via a hub and its lower bound max |wo - wd| over the hubs either place
+    reaches (both as costs). The
+    arithmetic is numpy's in ``routing/exact.py`` before this kernel: aw * w / ws per hub."""
+    best_soc, free_docks, no_pick, no_drop = hub_arrays
+    k = wo.shape[0]
+    n = ride_of.shape[0]
+    wo_c = np.empty(k)
+    wd_c = np.empty(k)
+    via = INF
+    far = 0.0
+    for b in range(k):
+        wo_c[b] = aw * wo[b] / ws
+        wd_c[b] = aw * wd[b] / ws
+        via = min(via, wo[b] + wd[b])
+        if wo[b] < INF or wd[b] < INF:  # a hub neither place walks to bounds nothing
+            far = max(far, abs(wo[b] - wd[b]))
+    best = aw * via / ws
+    pick = np.empty((n, k), dtype=np.bool_)
+    drop = np.empty((n, k), dtype=np.bool_)
+    for s in range(n):
+        r = ride_of[s]
+        for b in range(k):
+            pick[s, b] = best_soc[r, b] >= 0 and not no_pick[r, b]
+            drop[s, b] = free_docks[r, b] > 0 and not no_drop[r, b]
+    cost, layer, hub, mode = layered_query(wo_c, wd_c, rides, ride_of, walk_s, pick, drop, alpha,
+                                           aw, change, tmax, best, par_hub, par_mode)
+    return cost, layer, hub, mode, best, aw * far / ws
+
+
+@njit(cache=True, nogil=True)
 def dijkstra_rows(indptr, indices, data, seeds, seed_cost, dist, pred, limit, code, none
                   ):  # pragma: no cover - compiled
     """One Dijkstra per row of ``seeds`` over a CSR graph (4-ary heap, lazy deletion): dist[r]

@@ -407,17 +407,21 @@ class HubState:
         self.hubs = list(hubs)
         self.params = dict(params)
         self.index = {h.id: i for i, h in enumerate(self.hubs)}
-        k = len(self.hubs)
+        k, n_modes = len(self.hubs), len(VEHICLE_MODES)
         self.soc: dict[str, float] = {}
         self.mode_of: dict[str, Mode] = {}
         self._slots: dict[tuple[int, Mode], _Slot] = {}
-        self.best_soc = {m: np.full(k, -1.0) for m in VEHICLE_MODES}
-        self.free_docks = {m: np.zeros(k, dtype=np.int64) for m in VEHICLE_MODES}
+        #: (vehicle mode in VEHICLE_MODES order, hub) tables, one compiled query reads them
+        #: whole; ``best_soc`` and the others are their rows per mode
+        self.query_arrays = (np.full((n_modes, k), -1.0), np.zeros((n_modes, k), dtype=np.int64),
+                       np.zeros((n_modes, k), dtype=bool), np.zeros((n_modes, k), dtype=bool))
+        self.best_soc = dict(zip(VEHICLE_MODES, self.query_arrays[0], strict=True))
+        self.free_docks = dict(zip(VEHICLE_MODES, self.query_arrays[1], strict=True))
         self._watchers: weakref.WeakSet[Changed] = weakref.WeakSet()  # :meth:`watch`
         self._closed: set[tuple[int, Mode]] = set()  # hub modes taking no new rentals
         #: per mode, the hubs a query is to plan no pickup (no drop-off) at: :meth:`expecting`
-        self.no_pick = {m: np.zeros(k, dtype=bool) for m in VEHICLE_MODES}
-        self.no_drop = {m: np.zeros(k, dtype=bool) for m in VEHICLE_MODES}
+        self.no_pick = dict(zip(VEHICLE_MODES, self.query_arrays[2], strict=True))
+        self.no_drop = dict(zip(VEHICLE_MODES, self.query_arrays[3], strict=True))
         #: (hub, mode) -> (shared docks, the modes sharing them) where the mode shares docks
         self._shared: dict[tuple[int, Mode], tuple[int, tuple[Mode, ...]]] = {}
         for i, hub in enumerate(self.hubs):
@@ -640,9 +644,8 @@ class HubState:
         try:
             yield
         finally:
-            for m in VEHICLE_MODES:
-                self.no_pick[m][:] = False
-                self.no_drop[m][:] = False
+            self.query_arrays[2][:] = False
+            self.query_arrays[3][:] = False
 
     def _on_charge(self, slot: _Slot) -> tuple[list[str], int]:
         """(the vehicles charging, how many wait for a charger): of the docked vehicles not

@@ -9,7 +9,7 @@ import pytest
 import scipy.sparse as sp
 from scipy.sparse.csgraph import dijkstra
 
-from ehubsim._kernels import layered_query, tree_path
+from ehubsim._kernels import exact_query, layered_query, tree_path
 from ehubsim.modes import Mode, ModeParams
 from ehubsim.routing.exact import ExactRouter
 from ehubsim.routing.shortest import route_via_exits, shortest_rows, tree_code
@@ -154,6 +154,44 @@ def test_the_bounded_layered_query_is_the_plain_programme_ties_and_all():
             continue
         steps = ExactRouter._steps(layer, hub, mode, par, range(n_rides + 1))
         assert steps == want_steps
+
+
+def test_the_query_set_up_in_the_kernel_is_the_numpy_set_up():
+    # exact_query scales the walks, bounds walk-only and masks pickups and drop-offs from the
+    # hub state's arrays itself: the same bits as the numpy it replaced, with the lower bound
+    # taken over the hubs either place reaches (a hub neither reaches gave numpy a NaN)
+    rng = np.random.default_rng(21)
+    for _ in range(400):
+        k = int(rng.choice([1, 3, 17, 60]))
+        n_tables = 3
+        ride_of = np.sort(rng.choice(n_tables, int(rng.integers(1, 4)), replace=False))
+        rides = rng.uniform(0, 900, (n_tables, k, k))
+        rides[rng.random(rides.shape) < 0.2] = np.inf
+        walk_s = rng.uniform(0, 2000, (k, k))
+        wo, wd = rng.uniform(0, 3000, k), rng.uniform(0, 3000, k)
+        wo[rng.random(k) < 0.2] = np.inf
+        wd[rng.random(k) < 0.2] = np.inf
+        arrays = (np.where(rng.random((n_tables, k)) < 0.3, -1.0, rng.random((n_tables, k))),
+                  rng.integers(0, 3, (n_tables, k)), rng.random((n_tables, k)) < 0.2,
+                  rng.random((n_tables, k)) < 0.2)
+        alpha = rng.choice([0.5, 1.0, 2.0], ride_of.size)
+        aw, ws = float(rng.choice([1.0, 1.3])), float(rng.choice([1.2, 1.39]))
+        change = rng.uniform(0, 60, (ride_of.size + 1, ride_of.size + 1))
+        tmax = int(rng.integers(0, 6))
+        shape = (tmax + 1, ride_of.size + 1, k)
+        par = (np.zeros(shape, dtype=np.int64), np.zeros(shape, dtype=np.int64))
+        got = exact_query(wo, wd, aw, ws, rides, ride_of, walk_s, arrays, alpha, change, tmax,
+                          *par)
+        pick = np.stack([(arrays[0][r] >= 0) & ~arrays[2][r] for r in ride_of])
+        drop = np.stack([(arrays[1][r] > 0) & ~arrays[3][r] for r in ride_of])
+        best = aw * float((wo + wd).min()) / ws
+        want_par = (np.zeros(shape, dtype=np.int64), np.zeros(shape, dtype=np.int64))
+        want = layered_query(aw * wo / ws, aw * wd / ws, rides, ride_of, walk_s, pick, drop,
+                             alpha, aw, change, tmax, best, *want_par)
+        assert got[:4] == want and got[4] == best
+        reach = np.isfinite(wo) | np.isfinite(wd)
+        assert got[5] == aw * float(np.abs(wo[reach] - wd[reach]).max(initial=0.0)) / ws
+        assert np.array_equal(par[0], want_par[0]) and np.array_equal(par[1], want_par[1])
 
 
 def test_the_compiled_point_to_point_search_finds_scipys_shortest_walk(dublin_net):

@@ -136,6 +136,32 @@ def test_stock_change_updates_only_what_changed(grid_net, grid_oracle):
     assert math.isclose(again.cost, before.cost, rel_tol=1e-9)
 
 
+@pytest.mark.parametrize("seed", range(3))
+def test_stock_changes_that_leave_the_best_charge_leave_the_tables_right(grid_net, grid_oracle,
+                                                                       seed):
+    # a refresh re-applies ranges only to the hubs whose best vehicle's charge changed; takes,
+    # returns below and above the best, and held docks in any order must still give the
+    # brute-force optimum on the same long-lived router
+    rng = np.random.default_rng(300 + seed)
+    hubs, state, router = build(grid_net, random_layout(grid_net, rng, 5))
+    walk_edges = [e for i, e in enumerate(grid_net.edge_ids) if grid_net.allows[Mode.WALK][i]]
+    offered = [(i, m) for i, h in enumerate(hubs) for m in h.modes]
+    taken: list[tuple[int, Mode, str]] = []
+    for _ in range(40):
+        i, m = offered[int(rng.integers(len(offered)))]
+        if rng.random() < 0.5 and taken:
+            _, m2, vid = taken.pop(int(rng.integers(len(taken))))
+            at = [j for j, mm in offered if mm is m2 and state.free(j, m2) > 0]
+            if at:
+                state.dock(int(rng.choice(at)), m2, vid, float(rng.choice([0.06, 0.3, 1.0])))
+        elif (vid := state.take(i, m)) is not None:
+            taken.append((i, m, vid))
+        o_e, d_e = rng.choice(walk_edges, 2, replace=False)
+        o = Place(str(o_e), float(rng.uniform(0, grid_net.length_m[grid_net.edge_index[o_e]])))
+        d = Place(str(d_e), float(rng.uniform(0, grid_net.length_m[grid_net.edge_index[d_e]])))
+        check(grid_oracle, hubs, state, router, o, d, Preferences())
+
+
 def test_live_car_speeds(grid_net, grid_oracle):
     layout = [
         {"id": "c1", "edge": "x00", "pos": 50, "modes": {"ecar": {"vehicles": 1, "docks": 2}}},

@@ -8,7 +8,8 @@ of each pickup hub's best vehicle applied).
 Query: a layered dynamic programme over the number of mode changes t = 0..T_max. Arrival costs
 at hubs per mode are vectors; a ride is a min-plus product of the vector with T_s, a walk between
 hubs one with W. Rows that cannot beat the best journey known are pruned, and the rides found
-while a product runs tighten that bound (``_kernels.layered_query``). Bans, alpha,
+while a product runs tighten that bound (``_kernels.layered_query``, set up from the walks and
+the hub state's arrays inside ``_kernels.exact_query``: one compiled call per solve). Bans, alpha,
 docks (free-dock mask on arrivals) and stock (mask on pickups) are applied per query. Walk-only is
 always a candidate; its exact distance is computed only when the triangle-inequality lower bound
 max_h |w(o,h) - w(h,d)| does not rule it out.
@@ -25,7 +26,7 @@ import time
 
 import numpy as np
 
-from .._kernels import layered_query
+from .._kernels import exact_query
 from ..journey import Journey, Leg, Place, Status
 from ..modes import VEHICLE_MODES, Mode
 from ..preferences import Preferences
@@ -54,7 +55,9 @@ class ExactRouter(HoldsTables):
         self.net, self.state = network, state
         # a ride's range is checked when a journey would use it
         self.tables = HubTables(network, state, lazy=True)
-        self._changes: dict[tuple[Mode, ...], np.ndarray] = {}
+        #: per (modes, T_max): the kernel's mode indices, the change times and the parent
+        #: buffers (each solve writes the parents it reads back)
+        self._fixed: dict[tuple, tuple] = {}
 
     def route(self, origin: Place, destination: Place, prefs: Preferences) -> Journey:
         """The optimal journey from ``origin`` to ``destination`` for ``prefs``.
@@ -75,27 +78,25 @@ class ExactRouter(HoldsTables):
         modes = [m for m in VEHICLE_MODES if m in t.ride and prefs.allows(m)]
         tmax = prefs.max_transitions
 
-        via_hub = wo + wd
-        best = aw * float(via_hub.min()) / ws if k else INF  # walk-only upper bound
-        walk_lb = aw * float(np.max(np.abs(wo - wd))) / ws if k else 0.0
+        best, walk_lb = INF, 0.0  # the walk-only bounds: via a hub, and from below
         final = None  # (cost, steps): steps are (hub, arrival mode), first to last
         if k and modes:
-            par = (np.empty((tmax + 1, len(modes) + 1, k), dtype=np.int64),
-                   np.empty((tmax + 1, len(modes) + 1, k), dtype=np.int64))
-            every = (Mode.WALK, *modes)
-            change = self._changes.get(every)
-            if change is None:  # the change times of these modes (the net's, fixed)
-                change = self._changes[every] = np.array(
-                    [[change_time_s(net, a, b) for b in every] for a in every])
-            args = (aw * wo / ws, aw * wd / ws, t.R_all,
-                    np.array([VEHICLE_MODES.index(m) for m in modes], dtype=np.int64), t._W_s,
-                    np.stack([self.state.pickable(m) for m in modes]),
-                    np.stack([self.state.droppable(m) for m in modes]),
-                    np.array([prefs.factor(m) for m in modes]), aw, change, tmax, best, *par)
+            fixed = self._fixed.get((tuple(modes), tmax))
+            if fixed is None:  # what the query's modes and T_max make (kept)
+                every = (Mode.WALK, *modes)
+                fixed = self._fixed[(tuple(modes), tmax)] = (
+                    every, np.array([VEHICLE_MODES.index(m) for m in modes], dtype=np.int64),
+                    np.array([[change_time_s(net, a, b) for b in every] for a in every]),
+                    (np.empty((tmax + 1, len(every), k), dtype=np.int64),
+                     np.empty((tmax + 1, len(every), k), dtype=np.int64)))
+            every, ride_of, change, par = fixed
+            alphas = np.array([prefs.factor(m) for m in modes])
             while True:  # rides still at a lower bound (stale rows, unchecked ranges) are
                 # made exact, then the query is solved again: lower bounds elsewhere keep the
                 # journey found optimal
-                cost, layer, hub, mode = layered_query(*args)
+                cost, layer, hub, mode, best, walk_lb = exact_query(
+                    wo, wd, aw, ws, t.R_all, ride_of, t._W_s, self.state.query_arrays, alphas,
+                    change, tmax, par[0], par[1])
                 if layer < 0:
                     break
                 steps = self._steps(layer, hub, mode, par, every)
@@ -105,6 +106,8 @@ class ExactRouter(HoldsTables):
                     best = cost
                     final = (cost, steps)
                     break
+        elif k:  # walking only: the bound on its length
+            best = aw * float((wo + wd).min()) / ws
         # walk-only, unless the lower bound rules it out
         walk_only = None
         if final is None or walk_lb < best:

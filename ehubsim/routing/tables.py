@@ -78,6 +78,9 @@ class _RideTable:
     radius: np.ndarray = field(default_factory=lambda: np.zeros(0))
     endmax: np.ndarray = field(default_factory=lambda: np.zeros(0))
     growth: Growth | None = None  # the worker's growing of these speeds' rows, if any
+    #: per row, the best vehicle's charge its ranges were applied with (nan: none yet): a stock
+    #: change that leaves it (a vehicle docked below the best, a dock freed) leaves R as it is
+    soc: np.ndarray = field(default_factory=lambda: np.zeros(0))
 
 
 class Growth:
@@ -174,6 +177,7 @@ class HubTables(WalkTables):
         table.uses = np.zeros(self.k)
         table.radius = np.full(self.k, INF)
         table.endmax = np.zeros(self.k)
+        table.soc = np.full(self.k, np.nan)
         if self.lazy and np.array_equal(graph.data, self._free_arcs(mode)):  # at free flow
             table.lower = T.copy()
         self._apply_ranges(table, rows)
@@ -381,10 +385,11 @@ class HubTables(WalkTables):
             for b in self._special_of.pop((mode, a), ()):
                 self._special.pop((mode, a, b), None)
                 legs.get(a, {}).pop(b, None)  # a fastest ride's leg does not depend on charge
-        p = self.net.params[mode]
+        p, soc = self.net.params[mode], self.state.best_soc[mode]
         ride_ranges(rows, table.T, table.lower, table.scale, table.stale, table.radius,
-                    table.endmax, table.vmax, self.state.best_soc[mode], p.reserve_soc,
-                    p.battery_wh, p.energy_wh_per_km, _EPS, table.R, table.pending)
+                    table.endmax, table.vmax, soc, p.reserve_soc, p.battery_wh,
+                    p.energy_wh_per_km, _EPS, table.R, table.pending)
+        table.soc[rows] = soc[rows]
         if not self.lazy:
             for i, b in np.argwhere(table.pending[rows]).tolist():
                 self._resolve(table, int(rows[i]), int(b))
@@ -489,7 +494,10 @@ class HubTables(WalkTables):
                 self._adopt(table)
             changed = self._changed[mode]
             if changed:
-                self._apply_ranges(table, sorted(changed))
+                soc, applied = self.state.best_soc[mode], table.soc
+                rows = [a for a in sorted(changed) if soc[a] != applied[a]]
+                if rows:
+                    self._apply_ranges(table, rows)
                 changed.clear()
 
     # -------------------------------------------------------------------- query

@@ -580,3 +580,93 @@ def tree_path(pred, none, indptr, src, at, end):  # pragma: no cover - compiled
         e = src[j]
         out[i] = e
     return out, arcs
+
+
+@njit(cache=True, nogil=True)
+def _block_sum(a, lo, n):  # pragma: no cover - compiled
+    """numpy's sum of at most 128 float64: eight partial sums, then the rest in turn."""
+    if n < 8:
+        res = -0.0
+        for i in range(lo, lo + n):
+            res += a[i]
+        return res
+    r = np.empty(8)
+    for j in range(8):
+        r[j] = a[lo + j]
+    i = 8
+    while i < n - n % 8:
+        for j in range(8):
+            r[j] += a[lo + i + j]
+        i += 8
+    res = ((r[0] + r[1]) + (r[2] + r[3])) + ((r[4] + r[5]) + (r[6] + r[7]))
+    while i < n:
+        res += a[lo + i]
+        i += 1
+    return res
+
+
+@njit(cache=True, nogil=True)
+def pairwise_sum(a, lo, n):  # pragma: no cover - compiled
+    """a[lo:lo + n].sum() as numpy sums float64 (pairwise: halves, cut at a multiple of 8,
+    down to blocks of 128): the same bits, so that a length summed here is the one numpy gave
+    (``tests/test_kernels.py`` compares them). The halves go through a stack: a recursive
+    kernel that numba caches crashes when loaded from the cache (numba issue 6061)."""
+    if n <= 128:
+        return _block_sum(a, lo, n)
+    seg_lo = np.empty(192, dtype=np.int64)  # (lo, n, combine?) to do, last first
+    seg_n = np.empty(192, dtype=np.int64)
+    vals = np.empty(96)
+    top, n_vals = 1, 0
+    seg_lo[0], seg_n[0] = lo, n
+    while top > 0:
+        top -= 1
+        s_lo, s_n = seg_lo[top], seg_n[top]
+        if s_n < 0:  # the two halves are done: add them
+            n_vals -= 1
+            vals[n_vals - 1] = vals[n_vals - 1] + vals[n_vals]
+        elif s_n <= 128:
+            vals[n_vals] = _block_sum(a, s_lo, s_n)
+            n_vals += 1
+        else:
+            n2 = s_n // 2
+            n2 -= n2 % 8
+            seg_lo[top], seg_n[top] = 0, -1
+            seg_lo[top + 1], seg_n[top + 1] = s_lo + n2, s_n - n2
+            seg_lo[top + 2], seg_n[top + 2] = s_lo, n2
+            top += 3
+    return vals[0]
+
+
+@njit(cache=True, nogil=True)
+def _side_pos(edges, pos, hub, edge):  # pragma: no cover - compiled
+    return pos[hub, 0] if edges[hub, 0] == edge else pos[hub, 1]
+
+
+@njit(cache=True, nogil=True)
+def fastest_ride(pred, none, indptr, src, at, arc_m, length_m, edges, pos, a, b, s, eps
+                 ):  # pragma: no cover - compiled
+    """(edges, metres, found, from_pos, to_pos) of the fastest ride from hub a to side ``s``
+    of hub b along a's tree (:func:`tree_path`; ``edges``/``pos`` the hubs' sides, ``arc_m``
+    the metres across each junction arc), and where on its first and last edge it starts and
+    ends: a ride along one edge when b lies ahead of a on it; found False when b lies behind a
+    on a's edge (the ride goes round the block: the caller's). The metres are
+    ``Network.ride_length``'s, in its order of operations."""
+    eb = edges[b, s]
+    for t in range(2):
+        if edges[a, t] == eb:
+            one = np.empty(1, dtype=np.int64)
+            one[0] = eb
+            from_pos, to_pos = _side_pos(edges, pos, a, eb), _side_pos(edges, pos, b, eb)
+            return one, to_pos - from_pos, pos[b, s] >= pos[a, t] - eps, from_pos, to_pos
+    path, arcs = tree_path(pred, none, indptr, src, at, eb)
+    first, last = path[0], path[path.shape[0] - 1]
+    from_pos = _side_pos(edges, pos, a, first)
+    to_pos = _side_pos(edges, pos, b, last)
+    if path.shape[0] == 1:
+        return path, to_pos - from_pos, True, from_pos, to_pos
+    gathered = np.empty(arcs.shape[0])
+    for i in range(arcs.shape[0]):
+        gathered[i] = arc_m[arcs[i]]
+    across = pairwise_sum(gathered, 0, gathered.shape[0])
+    return (path, length_m[first] - from_pos + across - (length_m[last] - to_pos), True,
+            from_pos, to_pos)

@@ -254,6 +254,11 @@ class Network(NetGeometry):
         self.walkingareas = int(topo["walkingareas"])
         self._proj: Any = None  # a pyproj.Proj, made on first use
         self.allows = {m: topo[f"allows/{m.value}"] for m in Mode}
+        #: edge id -> length (m) of the edges pedestrians may use: every query's places are
+        #: looked up here (``routing.base.invalid_query``)
+        self.walk_length_m: dict[str, float] = {
+            e: float(x) for e, x, ok in zip(self.edge_ids, self.length_m.tolist(),
+                                            self.allows[Mode.WALK].tolist(), strict=True) if ok}
         self.lane_speed_mps = {m: topo[f"lane_speed/{m.value}"] for m in Mode}
         self._arcs = {m: (topo[f"arc_src/{m.value}"], topo[f"arc_dst/{m.value}"])
                       for m in VEHICLE_MODES}

@@ -9,7 +9,7 @@ import pytest
 import scipy.sparse as sp
 from scipy.sparse.csgraph import dijkstra
 
-from ehubsim._kernels import exact_query, layered_query, tree_path
+from ehubsim._kernels import exact_query, layered_query, pairwise_sum, tree_path
 from ehubsim.modes import Mode, ModeParams
 from ehubsim.routing.exact import ExactRouter
 from ehubsim.routing.shortest import route_via_exits, shortest_rows, tree_code
@@ -331,6 +331,68 @@ def test_trees_kept_as_ranks_decode_to_scipys(dublin_net, mode):
             edges, arcs = tree_path(ranks[r], code[1], indptr, src, order, end)
             assert edges.tolist() == path[::-1]
             assert np.array_equal(arcs, dublin_net.arc_positions(mode, path[::-1]))
+
+
+def test_the_compiled_sum_has_numpys_bits():
+    rng = np.random.default_rng(17)
+    for n in [*range(0, 300), 511, 512, 1000, 1031, 4099]:
+        a = rng.uniform(0, 300, n) * rng.choice([1e-3, 1.0, 1e3], n)
+        assert pairwise_sum(a, 0, n) == a.sum()
+        assert pairwise_sum(a, 3, max(n - 3, 0)) == a[3:].sum()
+
+
+def _fastest_by_tree_walk(net, tables, table, a, b):
+    """The fastest ride as HubTables had it before one compiled call made it: (metres, edges,
+    b lies behind a on a's edge)."""
+    mode = table.mode
+    edges, pos = tables.sides[mode]
+    indptr, src, at = net.in_arcs(mode)
+    tree, none = table.tpred[table.src_of_hub[a]], tables.tree_code[mode][1]
+    s = int(table.side[a, b])
+    eb, pb = int(edges[b, s]), pos[b, s]
+    path, behind = None, False
+    for t in (0, 1):
+        if edges[a, t] == eb:
+            behind = pb < pos[a, t] - 1e-9
+            path = (*tree_path(tree, none, indptr, src, at, table.loops[a][eb][1])[0].tolist(),
+                    eb) if behind else (eb,)
+            break
+    if path is None:
+        path = tuple(tree_path(tree, none, indptr, src, at, eb)[0].tolist())
+    metres = net.ride_length(mode, path, tables.pos_on(mode, a, path[0]),
+                             tables.pos_on(mode, b, path[-1]))
+    return metres, path, behind
+
+
+def test_a_fastest_ride_decoded_in_one_call_is_the_tree_walk_and_its_length(dublin_net):
+    """HubTables._fastest decodes a ride's edges and metres in one compiled call: the same as
+    walking the tree to b's side (round the block when b lies behind a on a's edge) and
+    measuring the path with Network.ride_length, bit for bit."""
+    from ehubsim.hubs import HubState, load_layout
+    from ehubsim.routing.tables import HubTables
+
+    from .conftest import ROOT
+
+    net = dublin_net
+    state = HubState(load_layout(ROOT / "hub_layouts" / "dublin_bikes_100.yaml", net),
+                     net.params)
+    tables = HubTables(net, state)
+    kinds = {"along one edge": 0, "round the block": 0, "over junctions": 0}
+    for mode in (Mode.EBIKE, Mode.ESCOOTER, Mode.ECAR):
+        table = tables.ride[mode]
+        edges = tables.sides[mode][0]
+        finite = np.isfinite(table.T)
+        same = finite & (edges[:, None, 0] == edges[None, :, 0])  # hubs on one edge
+        pairs = np.argwhere(finite)
+        some = pairs[np.random.default_rng(2).permutation(len(pairs))[:300]]
+        for a, b in [*some.tolist(), *np.argwhere(same).tolist()]:
+            metres, path, behind = _fastest_by_tree_walk(net, tables, table, a, b)
+            got = tables._fastest(table, a, b)
+            assert got == (metres, path, tables.pos_on(mode, a, path[0]),
+                           tables.pos_on(mode, b, path[-1]))
+            kinds["round the block" if behind else "along one edge" if len(path) == 1
+                  else "over junctions"] += 1
+    assert all(kinds.values()), kinds
 
 
 def test_a_tree_code_widens_where_a_node_has_many_predecessors():

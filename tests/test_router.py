@@ -295,11 +295,12 @@ def test_a_superseded_prefetch_job_stops_and_the_new_speeds_are_grown(grid_net, 
     import ehubsim.routing.tables as tables
 
     monkeypatch.setattr(tables, "_CHUNK", 1)  # a block per row
-    gate = threading.Event()
+    gate, entered = threading.Event(), threading.Event()
     real = tables.HubTables._grow_rows
 
     def held(self, *a, **k):  # the worker's first block waits for the gate
         if threading.current_thread() is not threading.main_thread():
+            entered.set()
             assert gate.wait(10)
         return real(self, *a, **k)
 
@@ -312,6 +313,7 @@ def test_a_superseded_prefetch_job_stops_and_the_new_speeds_are_grown(grid_net, 
     try:
         t.prefetch_speeds(grid_net.measured_speeds({e: 3.0 for e in grid_net.edge_ids}))
         first = t._prefetch._growing[BIKE]
+        assert entered.wait(10)  # the worker is in its first block (else it would do none)
         t.prefetch_speeds(grid_net.measured_speeds({e: 5.0 for e in grid_net.edge_ids}))
         second = t._prefetch._growing[BIKE]
         assert first.cancelled and not second.cancelled and second is not first

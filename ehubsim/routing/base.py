@@ -2,7 +2,9 @@
 
 from __future__ import annotations
 
+import itertools
 import math
+import time
 from collections.abc import Mapping
 from typing import Protocol, runtime_checkable
 
@@ -12,6 +14,7 @@ from ..journey import Journey, Leg, Place, Status
 from ..modes import Mode
 from ..network import Network
 from ..preferences import Preferences
+from ._legs import change_time_s
 
 
 @runtime_checkable
@@ -59,6 +62,12 @@ def place_problem(net: Network, place: Place, what: str, mode: Mode = Mode.WALK)
 def invalid_query(net: Network, origin: Place, destination: Place, algorithm: str,
                   exact: bool) -> Journey | None:
     """An ``INVALID`` journey naming the first bad place, or None if both can be walked."""
+    eo, ed, po, pd = origin.edge, destination.edge, origin.pos_m, destination.pos_m
+    if type(eo) is str and type(ed) is str and type(po) is float and type(pd) is float:
+        length = net.walk_length_m  # places on walkable edges, within them: nothing more
+        lo, ld = length.get(eo), length.get(ed)
+        if lo is not None and ld is not None and 0.0 <= po <= lo and 0.0 <= pd <= ld:
+            return None
     for place, what in ((origin, "origin"), (destination, "destination")):
         why = place_problem(net, place, what)
         if why:
@@ -71,11 +80,6 @@ def found(net: Network, legs, cost: float, name: str, exact: bool, t0: float, *,
     """The journey a router found: its legs, its cost, its travel time (the legs' and the mode
     changes' between them, docking and unlocking) and the time since ``t0`` (perf_counter);
     every router ends a successful query here."""
-    import itertools
-    import time
-
-    from ._legs import change_time_s
-
     legs = tuple(legs)
     travel = sum(leg.time_s for leg in legs) + sum(
         change_time_s(net, a.mode, b.mode) for a, b in itertools.pairwise(legs))

@@ -29,7 +29,7 @@ from dataclasses import dataclass, field
 import numpy as np
 import scipy.sparse as sp
 
-from .._kernels import ride_ranges, tree_path
+from .._kernels import fastest_ride, ride_ranges, tree_path
 from ..hubs import HubState
 from ..journey import Leg
 from ..modes import VEHICLE_MODES, Mode
@@ -61,7 +61,8 @@ class _RideTable:
     pending: np.ndarray     # (k, k) bool: R still the lower bound T, the range not yet checked
     speed_version: int
     vmax: float
-    #: a -> b -> (metres, edge indices) of the fastest ride, as far as rides were asked for
+    #: a -> b -> (metres, edge indices, start and end position) of the fastest ride, as
+    #: far as rides were asked for
     fastest: dict = field(default_factory=dict)
     #: rows grown on older speeds (lazy tables; R holds ``lower`` there), ``lower`` the times at
     #: free flow (no speed, no pace slower), and the edge times of the current speeds
@@ -437,30 +438,30 @@ class HubTables(WalkTables):
             return list(special[2])
         return list(self._fastest(table, a, b)[1])
 
-    def _fastest(self, table: _RideTable, a: int, b: int) -> tuple[float, tuple[int, ...]]:
-        """(metres, edge indices) of the fastest ride from hub a to hub b, decoded from a's
-        tree once while the row stands (a journey's range check and its leg both ask)."""
+    def _fastest(self, table: _RideTable, a: int, b: int
+                 ) -> tuple[float, tuple[int, ...], float, float]:
+        """(metres, edge indices, start and end position) of the fastest ride from hub a to
+        hub b, decoded from a's tree once while the row stands (a journey's range check and
+        its leg both ask)."""
         row = table.fastest.setdefault(a, {})
         hit = row.get(b)
         if hit is None:
-            edges, pos = self.sides[table.mode]
-            s = int(table.side[a, b])
-            eb, pb = int(edges[b, s]), pos[b, s]
-            tail: tuple[int, ...] = ()
-            end = eb
-            for t in (0, 1):
-                if edges[a, t] == eb:
-                    if pb >= pos[a, t] - _EPS:
-                        end, tail = -1, (eb,)
-                        break
-                    end, tail = table.loops[a][eb][1], (eb,)  # round the block back to it
-            path, arcs = tail, None
-            if end >= 0:
-                found, arcs = tree_path(table.tpred[table.src_of_hub[a]],
-                                        self.tree_code[table.mode][1],
-                                        *self.net.in_arcs(table.mode), end)
-                path = tuple(found.tolist()) + tail
-            hit = row[b] = (self._metres(table.mode, a, b, path, None if tail else arcs), path)
+            mode, net = table.mode, self.net
+            edges, pos = self.sides[mode]
+            found, metres, ok, start, end = fastest_ride(
+                table.tpred[table.src_of_hub[a]], self.tree_code[mode][1], *net.in_arcs(mode),
+                net.ride_length_graph(mode).data, net.length_m, edges, pos, a, b,
+                int(table.side[a, b]), _EPS)
+            if ok:
+                hit = row[b] = (float(metres), tuple(found.tolist()), float(start), float(end))
+            else:  # b behind a on a's edge: round the block back to it
+                eb = int(found[0])
+                back = table.loops[a][eb][1]
+                path = (eb,) if back < 0 else (*tree_path(
+                    table.tpred[table.src_of_hub[a]], self.tree_code[mode][1],
+                    *net.in_arcs(mode), back)[0].tolist(), eb)
+                hit = row[b] = (self._metres(mode, a, b, path), path,
+                                self.pos_on(mode, a, path[0]), self.pos_on(mode, b, path[-1]))
         return hit
 
     def _min_lengths(self, mode: Mode, a: int) -> np.ndarray:
@@ -536,12 +537,12 @@ class HubTables(WalkTables):
         special = self._special.get((mode, a, b))
         if special is not None:
             time_s, metres, path = special
+            start, end = self.pos_on(mode, a, path[0]), self.pos_on(mode, b, path[-1])
         else:
-            metres, path = self._fastest(table, a, b)
+            metres, path, start, end = self._fastest(table, a, b)
             time_s = float(table.T[a, b])
-        net = self.net
-        return Leg(mode, tuple(net.edge_ids[e] for e in path), self.pos_on(mode, a, path[0]),
-                   self.pos_on(mode, b, path[-1]), metres, float(time_s),
+        net, ids = self.net, self.net.edge_ids
+        return Leg(mode, tuple([ids[e] for e in path]), start, end, metres, float(time_s),
                    net.params[mode].energy_wh(metres), self.hub_ids[a], self.hub_ids[b])
 
 

@@ -27,6 +27,7 @@ without walking it (MSPModel_NonInteracting::PState::computeDuration).
 from __future__ import annotations
 
 import contextlib
+import gc
 import hashlib
 import json
 import logging
@@ -672,6 +673,11 @@ def load_topology(path: Path, params: Mapping[Mode, ModeParams], *, cache: bool 
         except (OSError, ValueError, KeyError) as exc:
             log.info("net cache %s unreadable (%s): parsing the net", where, exc)
     topo = _parse(path, params)
+    # sumolib's net is one web of reference cycles (edges, lanes, nodes, connections) that
+    # only a full collection frees, and none came for the run: on the 57,120-edge city its
+    # ~3.4 GB stayed beside SUMO's own net through the first closed loop (9.15 GB peak, 5.73
+    # from the cache); on Dublin 330 MB
+    gc.collect()
     if cache:
         tmp = where.with_name(f".{where.name}.{os.getpid()}.tmp.npz")
         try:

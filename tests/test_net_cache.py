@@ -2,7 +2,9 @@
 
 from __future__ import annotations
 
+import gc
 import shutil
+import weakref
 
 import numpy as np
 import sumolib
@@ -59,3 +61,27 @@ def test_an_unwritable_cache_leaves_no_file_and_the_same_net(tmp_path, monkeypat
     net = Network(tmp_path / "grid.net.xml")
     assert net.edge_ids == Network(NETS / "grid.net.xml", cache=False).edge_ids
     assert sorted(p.name for p in tmp_path.iterdir()) == ["grid.net.xml"]
+
+
+def test_a_parsed_net_frees_sumolibs_objects_before_it_returns(tmp_path, monkeypatch):
+    """sumolib's edges, lanes and nodes are reference cycles: left to the collector they
+    outlived the parse (with collections off, as when none comes in time, the old code kept
+    every edge)."""
+    import ehubsim.network as network
+
+    shutil.copy(NETS / "grid.net.xml", tmp_path / "grid.net.xml")
+    read, alive = sumolib.net.readNet, []
+
+    def read_and_watch(*args, **kwargs):
+        net = read(*args, **kwargs)
+        alive.extend(weakref.ref(e) for e in net.getEdges(withInternal=True))
+        return net
+
+    monkeypatch.setattr(network.sumolib.net, "readNet", read_and_watch)
+    gc.disable()
+    try:
+        net = Network(tmp_path / "grid.net.xml", cache=False)
+        assert alive and not [ref for ref in alive if ref() is not None]
+    finally:
+        gc.enable()
+    assert net.edge_ids == Network(NETS / "grid.net.xml").edge_ids

@@ -434,15 +434,12 @@ class Network(NetGeometry):
         return np.searchsorted(keys, e[:-1] * self.n_edges + e[1:])
 
     def ride_length(self, mode: Mode, edges: Sequence[int], from_pos: float,
-                    to_pos: float, arcs: np.ndarray | None = None) -> float:
+                    to_pos: float) -> float:
         """Metres of a ride over edge indices ``edges`` from ``from_pos`` on the first to
-        ``to_pos`` on the last, junctions included; ``arcs``: the positions of the arcs
-        between them (:meth:`arc_positions`), where the caller has them."""
+        ``to_pos`` on the last, junctions included."""
         if len(edges) == 1:
             return float(to_pos - from_pos)
-        if arcs is None:
-            arcs = self.arc_positions(mode, edges)
-        arcs = self._length_graphs[mode].data[arcs].sum()
+        arcs = self._length_graphs[mode].data[self.arc_positions(mode, edges)].sum()
         return float(self.length_m[edges[0]] - from_pos + arcs
                      - (self.length_m[edges[-1]] - to_pos))
 

@@ -422,9 +422,9 @@ class HubTables(WalkTables):
             return self._metres(table.mode, a, b, special[2])
         return self._fastest(table, a, b)[0]
 
-    def _metres(self, mode: Mode, a: int, b: int, edges, arcs=None) -> float:
+    def _metres(self, mode: Mode, a: int, b: int, edges) -> float:
         return self.net.ride_length(mode, edges, self.pos_on(mode, a, edges[0]),
-                                    self.pos_on(mode, b, edges[-1]), arcs)
+                                    self.pos_on(mode, b, edges[-1]))
 
     def pos_on(self, mode: Mode, hub: int, edge: int) -> float:
         """Where ``hub`` is on ``edge``, one of its sides for ``mode``."""
@@ -460,8 +460,8 @@ class HubTables(WalkTables):
                 path = (eb,) if back < 0 else (*tree_path(
                     table.tpred[table.src_of_hub[a]], self.tree_code[mode][1],
                     *net.in_arcs(mode), back)[0].tolist(), eb)
-                hit = row[b] = (self._metres(mode, a, b, path), path,
-                                self.pos_on(mode, a, path[0]), self.pos_on(mode, b, path[-1]))
+                start, end = self.pos_on(mode, a, path[0]), self.pos_on(mode, b, path[-1])
+                hit = row[b] = (net.ride_length(mode, path, start, end), path, start, end)
         return hit
 
     def _min_lengths(self, mode: Mode, a: int) -> np.ndarray:

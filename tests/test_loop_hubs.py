@@ -131,3 +131,33 @@ def test_a_vehicle_removed_mid_ride_fails_its_rider_and_is_lost(tmp_path):
     assert removed and row["status"] == "failed" and "mid-ride" in row["reason"]
     assert summary.vehicles_lost == {"ebike": {"removed by SUMO mid-ride": 1}}
     assert summary.vehicles_in_use_at_end["ebike"] == 0
+
+
+def test_a_rider_under_way_costs_no_look_until_its_vehicle_arrives(tmp_path, monkeypatch):
+    """A ride is ended by its vehicle's arrival (or its removal, above): the plugin asks SUMO
+    nothing about the rider while its vehicle is on the network and under way (it asked every
+    30 s; at city scale those looks were most of the loop's calls into SUMO)."""
+    from ehubsim import sumo_bridge as bridge
+
+    sc = scenario(tmp_path, hubs=[HUB_A, HUB_B], trips=TWO_RIDERS[:1], profiles=[BIKES_ONLY])
+    looks: list[float] = []
+    real = bridge.SumoBridge.remaining_stages
+
+    def counted(self, pid):
+        looks.append(self.time())
+        return real(self, pid)
+
+    monkeypatch.setattr(bridge.SumoBridge, "remaining_stages", counted)
+    under_way: list[float] = []  # steps after which the rental was on the network, not arrived
+
+    def watch(plugin, conn):
+        checked(plugin, conn)
+        on_net = set(conn.vehicle.getIDList())
+        if any(sid in on_net and not tr.ride.arrived for sid, tr in plugin.rentals.items()):
+            under_way.append(conn.simulation.getTime())
+
+    summary = run(sc, on_step=watch).summary
+    assert summary.completed == 1 and ledger(sc)["r1"]["realised_modes"] == "walk ebike walk"
+    riding = set(under_way)
+    assert len(riding) > 60  # a ride of minutes: the old look every 30 s fell inside it
+    assert [t for t in looks if t in riding and t - 1 in riding] == []

@@ -41,7 +41,6 @@ from .rides import Rides
 from .traveller import (
     _PRESENCE_CHECK_S,
     _RECHECK_S,
-    _RIDE_RECHECK_S,
     Event,
     Phase,
     PlannedLeg,
@@ -225,7 +224,8 @@ class EhubPlugin(Bookkeeping, HubExits, Rides, Unjamming, traci.step.StepListene
                 self._finish(tr, "completed", "", now)
             else:
                 self._finish(tr, "failed", f"left SUMO while {tr.phase.value}", now)
-        if now >= self._next_presence:  # persons SUMO removed without arriving
+        if now >= self._next_presence:  # persons and rentals SUMO removed without arriving
+            self._riders_off_net(now)
             present = self.bridge.persons()
             for pid in sorted(self.active.keys() - present):
                 tr = self.active[pid]
@@ -247,9 +247,10 @@ class EhubPlugin(Bookkeeping, HubExits, Rides, Unjamming, traci.step.StepListene
                 continue
             at_hub = tr.phase is not Phase.FINAL_WALK and \
                 self.bridge.is_current(pid, tr.stages.get("hub")) is True
-            if not at_hub:  # the stage goes on: look again soon
-                riding = tr.phase is Phase.RIDING and not tr.ride.arrived
-                self._later(tr, now + (_RIDE_RECHECK_S if riding else _RECHECK_S))
+            if not at_hub:  # the stage goes on: look again soon (a rider under way: on its
+                # vehicle's arrival, or once that is off the network)
+                if tr.phase is not Phase.RIDING or tr.ride.arrived:
+                    self._later(tr, now + _RECHECK_S)
                 continue
             tr.inserted = True
             tr.replans_now = 0
@@ -259,6 +260,17 @@ class EhubPlugin(Bookkeeping, HubExits, Rides, Unjamming, traci.step.StepListene
                 self._next_leg(tr, now)
             else:
                 self._dropoff(tr, now)
+
+    def _riders_off_net(self, now: float) -> None:
+        """Look now at the riders whose vehicle is not on the network and has not arrived:
+        removed on the way (SUMO reports no arrival, and drops the rider at the ride's end, on
+        its docking wait), or not inserted yet. The rest are looked at on their vehicle's
+        arrival, so a ride costs no look while under way (one list every _PRESENCE_CHECK_S,
+        where a look at every rider every 30 s was most of the loop's calls into SUMO)."""
+        on_net = self.bridge.vehicles()
+        for sid, tr in self.rentals.items():
+            if sid not in on_net and tr.phase is Phase.RIDING and not tr.ride.arrived:
+                self._later(tr, now)
 
     def _later(self, tr: Traveller, when: float) -> None:
         """Look at the traveller's stage again at ``when`` (its current stage cannot end

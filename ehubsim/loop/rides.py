@@ -12,7 +12,6 @@ from ..sumo_bridge import WAIT_S
 from .state import LoopState
 from .traveller import (
     _RECHECK_S,
-    _RIDE_RECHECK_S,
     Event,
     Phase,
     PlannedLeg,
@@ -85,7 +84,8 @@ class Rides(LoopState):
         tr.rides += 1
         sumo_id = f"{pid}_r{tr.rides}"
         tr.rental = Rental(vid, sumo_id, leg.mode, a, b, soc, dock_held,
-                           np.fromiter((self.net.edge_index[e] for e in leg.edges), np.int64))
+                           np.fromiter(map(self.net.edge_index.__getitem__, leg.edges), np.int64,
+                                       len(leg.edges)))
         tr.ride.exit = (a, leg.edges[0])
         self.rentals[sumo_id] = tr
         self.bridge.add_vehicle(sumo_id, leg.mode, leg.edges, leg.from_pos_m, leg.to_pos_m)
@@ -132,13 +132,8 @@ class Rides(LoopState):
             self._inserting[tr.ride.exit] = tr.ride.sumo_id
         tr.ride.boarded_s = now
         tr.move(Event.BOARD)
-        tr.token += 1
-        # the vehicle type's top speed is the mode's planning cap: no ride is faster than this;
-        # a vehicle removed between steps (not in SUMO's arrivals) ends the ride sooner, so a
-        # rider is looked at every _RIDE_RECHECK_S until then (its docking wait is WAIT_S)
-        leg = tr.plan[0].leg
-        first = leg.distance_m / self.net.params[leg.mode].speed_mps
-        self._later(tr, now + min(first, _RIDE_RECHECK_S))
+        tr.token += 1  # looked at on the vehicle's arrival, or once it is off the network
+        # (EhubPlugin._riders_off_net: its docking wait is WAIT_S)
 
     def _end_ride(self, tr: Traveller, now: float) -> None:
         """The ride is over where SUMO left the rider: its leg closes with the metres SUMO

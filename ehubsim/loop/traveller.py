@@ -16,10 +16,11 @@ from ..preferences import Preferences
 from ..sumo_bridge import WAIT_S, Stage
 
 PUSHED = (Mode.EBIKE, Mode.ESCOOTER)  #: the modes a rider can get off and walk
-_PRESENCE_CHECK_S = 30.0  #: how often persons removed by SUMO are looked for (a list of all)
+#: how often persons and rentals removed by SUMO are looked for (a list of each); a rider is
+#: looked at on its vehicle's arrival, else once its vehicle is gone from this list
+_PRESENCE_CHECK_S = 30.0
 _RECHECK_S = 1.0  #: how often a walker past its earliest arrival is looked at
-_RIDE_RECHECK_S = 30.0  #: a rider is looked at on its vehicle's arrival, else this often
-assert _RIDE_RECHECK_S < WAIT_S / 2  # a decision-point wait must outlast the plugin's look
+assert _PRESENCE_CHECK_S < WAIT_S / 2  # a decision-point wait must outlast the plugin's look
 # every tuned behaviour (the speed lag, the departure gap, re-routing, lane ends, held lanes,
 # the crossing, the exit wait, dismounting, replans per step) is a policy: ehubsim.policies
 

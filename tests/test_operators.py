@@ -195,6 +195,50 @@ def test_the_outlook_counts_others_plans_holds_and_the_learned_flow():
     assert out.planned_before(slot, 1e9) == (0, 0, 0, 0)
 
 
+
+def test_the_outlook_agrees_with_a_walk_over_every_plan_through_any_sequence():
+    """Plans, replans, forgets and dones in a seeded random order (ties in time, several
+    owners at a slot, a swap's pickup and return at one slot at one time): the counts by a time
+    are those of summing every other owner's plans there by then."""
+    rng = random.Random(5)
+    out = Outlook(decay_s=0.0)
+    plans: dict[str, list[Planned]] = {}
+    slots = [(h, m) for h in range(3) for m in (E, Mode.ESCOOTER)]
+    for _ in range(3000):
+        owner = f"t{rng.randrange(12)}"
+        r = rng.random()
+        if r < 0.5:
+            entries = [Planned(rng.choice(slots), float(rng.randrange(0, 600, 30)),
+                               rng.choice((-2, -1, 1)), rng.random() < 0.3)
+                       for _ in range(rng.randrange(1, 4))]
+            out.plan(owner, entries)
+            plans[owner] = list(entries)
+        elif r < 0.65:
+            out.forget(owner)
+            plans.pop(owner, None)
+        elif r < 0.8 and plans.get(owner):
+            e = rng.choice(plans[owner])
+            sign = -1 if e.delta < 0 else 1
+            out.done(owner, e.slot, sign)
+            mine = plans[owner]
+            first = next(i for i, x in enumerate(mine)
+                         if x.slot == e.slot and (x.delta > 0) == (sign > 0))
+            del mine[first]
+        slot, t = rng.choice(slots), float(rng.randrange(-30, 660, 15))
+        exclude = rng.choice([None, owner, "t99"])
+        want = [0, 0, 0, 0]
+        for who, entries in plans.items():
+            for e in entries:
+                if who == exclude or e.slot != slot or e.time_s > t:
+                    continue
+                if e.delta < 0:
+                    want[0] += 0 if e.held else -e.delta
+                    want[1] -= e.delta
+                else:
+                    want[2] += e.delta
+                    want[3] += 0 if e.held else e.delta
+        assert out.planned_before(slot, t, exclude) == tuple(want)
+
 @pytest.mark.parametrize(("doc", "field"), [
     ({"vans": 0}, "policies.rebalancing.vans"),
     ({"strategy": "magic"}, "policies.rebalancing.strategy"),

@@ -15,6 +15,7 @@ ones, counted already). Plain Python: the plugin tells it what was planned and w
 
 from __future__ import annotations
 
+import bisect
 import math
 from collections import defaultdict
 from dataclasses import dataclass
@@ -34,11 +35,49 @@ class Planned:
     held: bool  #: the vehicle (pickup) or the dock (return) is held: already in the counts
 
 
+class _Column:
+    """One slot's planned entries in time order, with each one's four counts (unheld pickups,
+    pickups, returns, returns without a held dock) in lists of their own: what others planned
+    by a time is a bisection and four sums over list slices, not a walk over every plan."""
+
+    __slots__ = ("counts", "entries", "times")
+
+    def __init__(self):
+        self.times: list[float] = []
+        self.entries: list[Planned] = []
+        self.counts: tuple[list[int], ...] = ([], [], [], [])
+
+    def add(self, e: Planned) -> None:
+        j = bisect.bisect_right(self.times, e.time_s)
+        self.times.insert(j, e.time_s)
+        self.entries.insert(j, e)
+        for column, n in zip(self.counts, _counts(e), strict=True):
+            column.insert(j, n)
+
+    def remove(self, e: Planned) -> None:
+        j = bisect.bisect_left(self.times, e.time_s)
+        while self.entries[j] is not e:  # an entry is its identity (ties in time are rare)
+            j += 1
+        del self.times[j], self.entries[j]
+        for column in self.counts:
+            del column[j]
+
+    def before(self, t: float) -> list[int]:
+        i = bisect.bisect_right(self.times, t)
+        return [sum(column[:i]) for column in self.counts]
+
+
+def _counts(e: Planned) -> tuple[int, int, int, int]:
+    if e.delta < 0:
+        return (0 if e.held else -e.delta), -e.delta, 0, 0
+    return 0, 0, e.delta, (0 if e.held else e.delta)
+
+
 class Outlook:
     def __init__(self, decay_s: float):
         self.decay_s = float(decay_s)
         self._by_owner: dict[str, list[Planned]] = {}
-        self._by_slot: dict[Slot, dict[str, list[Planned]]] = defaultdict(dict)
+        self._by_slot: dict[Slot, _Column] = defaultdict(_Column)
         self._flow: dict[Slot, tuple[float, float]] = {}  # slot -> (decayed sum, at time)
 
     # -------------------------------------------------------------- planned
@@ -49,12 +88,11 @@ class Outlook:
             return
         self._by_owner[owner] = list(entries)
         for e in entries:
-            self._by_slot[e.slot].setdefault(owner, []).append(e)
+            self._by_slot[e.slot].add(e)
 
     def forget(self, owner: str) -> None:
         for e in self._by_owner.pop(owner, ()):
-            per = self._by_slot[e.slot]
-            per.pop(owner, None)
+            self._by_slot[e.slot].remove(e)
 
     def done(self, owner: str, slot: Slot, sign: int) -> None:
         """``owner``'s first planned pickup (``sign`` -1) or return (+1) at ``slot`` happened
@@ -65,9 +103,7 @@ class Outlook:
         for i, e in enumerate(entries):
             if e.slot == slot and (e.delta > 0) == (sign > 0):
                 del entries[i]
-                self._by_slot[slot][owner] = [x for x in entries if x.slot == slot]
-                if not self._by_slot[slot][owner]:
-                    del self._by_slot[slot][owner]
+                self._by_slot[slot].remove(e)
                 return
 
     # ----------------------------------------------------------------- flow
@@ -90,19 +126,14 @@ class Outlook:
                        ) -> tuple[int, int, int, int]:
         """(unheld pickups, all pickups, returns, returns without a held dock) others planned
         at ``slot`` by ``t``."""
-        pick_free = pick = ret = ret_free = 0
-        for owner, entries in self._by_slot.get(slot, {}).items():
-            if owner == exclude:
-                continue
-            for e in entries:
-                if e.time_s > t:
-                    continue
-                if e.delta < 0:
-                    pick -= e.delta
-                    pick_free -= 0 if e.held else e.delta
-                else:
-                    ret += e.delta
-                    ret_free += 0 if e.held else e.delta
+        column = self._by_slot.get(slot)
+        if column is None:
+            return 0, 0, 0, 0
+        got = column.before(t)
+        for e in self._by_owner.get(exclude, ()) if exclude is not None else ():
+            if e.slot == slot and e.time_s <= t:  # the owner's own (a few entries)
+                got = [a - b for a, b in zip(got, _counts(e), strict=True)]
+        pick_free, pick, ret, ret_free = got
         return pick_free, pick, ret, ret_free
 
     def vehicles(self, slot: Slot, t: float, now: float, available: int,

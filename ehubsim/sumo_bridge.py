@@ -463,8 +463,16 @@ class SumoBridge:
             self.conn.person.remove(pid)
 
     # ------------------------------------------------------------------- gui
+    @property
+    def drawn(self) -> bool:
+        """Whether hubs are drawn: only over traci, the one connection a sumo-gui window is
+        behind (libsumo runs headless here), so a city's labels cost a headless run nothing."""
+        return self._traci
+
     def show_hubs(self, hubs) -> None:
         """A point of interest per hub, labelled with its stock (seen in sumo-gui)."""
+        if not self.drawn:
+            return
         for hub in hubs:
             x, y = lane_xy(self.conn, hub.edge, hub.pos_m)
             self.conn.poi.add(f"{self.prefix}_hub_{hub.id}", float(x), float(y),

@@ -93,7 +93,7 @@ class Bookkeeping(LoopState):
                 row += self.state.charging(hub, mode)
             rows.append(row)
         self.ledger.hub_rows(rows)
-        if not label:
+        if not (label and self.bridge.drawn):
             return
         for i, h in enumerate(self.state.hubs):
             text = " ".join(f"{m.value[1:4]}:{self.state.stock(i, m)}/{self.state.capacity(i, m)}"

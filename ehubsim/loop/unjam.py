@@ -58,7 +58,7 @@ class Unjamming(LoopState):
         list now) and not yet arrived."""
         on_net = self.bridge.vehicles() if on_net is None else on_net
         return [(sid, tr) for sid, tr in self.rentals.items()
-                if sid in on_net and not tr.ride.arrived]
+                if sid in on_net and tr.rental is not None and not tr.rental.arrived]
 
     def _standing(self, on_net: set[str]) -> None:
         """Rentals standing at the end of a lane that does not lead on along their route, or

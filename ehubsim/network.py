@@ -439,8 +439,8 @@ class Network(NetGeometry):
         ``to_pos`` on the last, junctions included."""
         if len(edges) == 1:
             return float(to_pos - from_pos)
-        arcs = self._length_graphs[mode].data[self.arc_positions(mode, edges)].sum()
-        return float(self.length_m[edges[0]] - from_pos + arcs
+        junctions = self._length_graphs[mode].data[self.arc_positions(mode, edges)].sum()
+        return float(self.length_m[edges[0]] - from_pos + junctions
                      - (self.length_m[edges[-1]] - to_pos))
 
     def far_side(self, edges: np.ndarray, pos: np.ndarray, mode: Mode

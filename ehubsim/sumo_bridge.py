@@ -31,7 +31,8 @@ from .errors import SimulationError
 from .modes import VEHICLE_MODES, Mode, ModeParams
 
 #: a decision-point wait: the plugin ends it within 30 s of its start (a walker is looked at
-#: every second from its earliest arrival, a rider on its vehicle's arrival and every 30 s).
+#: every second from its earliest arrival, a rider on its vehicle's arrival or within 30 s of
+#: its vehicle leaving the network without arriving).
 #: SUMO keeps every pending wait end in one map and scans it on each removeStage
 #: (MSTransportableControl::abortWaiting), so day-long waits made every removeStage slower as
 #: the run went on (26 -> 150 us over 40 min at 10x Dublin); short ones keep it flat (~10 us).

@@ -34,10 +34,9 @@ class HubExits(LoopState):
         """Close the hub modes whose rentals SUMO has not inserted (not in ``on_net``)
         exit_wait_s after their unlocking, and open again those it has inserted since."""
         stuck = set()
-        for sid in self.rentals.keys() - on_net:  # the few off the network (in any order:
-            tr = self.rentals[sid]  # a set of hub modes comes of it)
+        for _, tr in self._off_net(on_net):
             rental = tr.ride
-            if rental.arrived or tr.current is None:
+            if tr.current is None:
                 continue
             unlocked = tr.current.start_s + self.net.params[rental.mode].pickup_s
             if self.now - unlocked > self.policy.exit_wait_s + self.policy.hub_departure_gap_s:

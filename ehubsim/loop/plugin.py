@@ -267,9 +267,8 @@ class EhubPlugin(Bookkeeping, HubExits, Rides, Unjamming, traci.step.StepListene
         its docking wait), or not inserted yet. The rest are looked at on their vehicle's
         arrival, so a ride costs no look while under way (one list every _PRESENCE_CHECK_S,
         where a look at every rider every 30 s was most of the loop's calls into SUMO)."""
-        on_net = self.bridge.vehicles()
-        for sid, tr in self.rentals.items():
-            if sid not in on_net and tr.phase is Phase.RIDING and not tr.ride.arrived:
+        for _, tr in self._off_net(self.bridge.vehicles()):
+            if tr.phase is Phase.RIDING:
                 self._later(tr, now)
 
     def _later(self, tr: Traveller, when: float) -> None:

@@ -84,8 +84,7 @@ class Rides(LoopState):
         tr.rides += 1
         sumo_id = f"{pid}_r{tr.rides}"
         tr.rental = Rental(vid, sumo_id, leg.mode, a, b, soc, dock_held,
-                           np.fromiter(map(self.net.edge_index.__getitem__, leg.edges), np.int64,
-                                       len(leg.edges)))
+                           np.fromiter((self.net.edge_index[e] for e in leg.edges), np.int64))
         tr.ride.exit = (a, leg.edges[0])
         self.rentals[sumo_id] = tr
         self.bridge.add_vehicle(sumo_id, leg.mode, leg.edges, leg.from_pos_m, leg.to_pos_m)

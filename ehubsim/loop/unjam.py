@@ -58,7 +58,14 @@ class Unjamming(LoopState):
         list now) and not yet arrived."""
         on_net = self.bridge.vehicles() if on_net is None else on_net
         return [(sid, tr) for sid, tr in self.rentals.items()
-                if sid in on_net and tr.rental is not None and not tr.rental.arrived]
+                if sid in on_net and not tr.ride.arrived]
+
+    def _off_net(self, on_net: set[str]) -> list[tuple[str, Traveller]]:
+        """(SUMO vehicle id, rider) of the rentals not on the network (``on_net``) and not
+        arrived, by id: not inserted yet, or removed by SUMO on the way (a few, found by one set
+        difference)."""
+        return [(sid, tr) for sid in sorted(self.rentals.keys() - on_net)
+                if not (tr := self.rentals[sid]).ride.arrived]
 
     def _standing(self, on_net: set[str]) -> None:
         """Rentals standing at the end of a lane that does not lead on along their route, or

@@ -254,8 +254,11 @@ def _run_study(study, scheduler, workers, serial, progress) -> StudyRun:
 
 
 def _run_dask(study, base, todo, save, scheduler, workers) -> None:
-    quiet = logging.ERROR if not logging.getLogger("ehubsim").isEnabledFor(logging.INFO) \
-        else False  # Dask's messages only with -v
+    # Dask's messages only with -v, in the workers too: a worker whose heartbeat meets the
+    # scheduler already gone after a Ctrl-C logs an ERROR with its traceback (a cell that fails
+    # comes back as a failed cell with its error, not as a log line)
+    quiet = logging.CRITICAL if not logging.getLogger("ehubsim").isEnabledFor(logging.INFO) \
+        else False
     import distributed  # noqa: F401  (its loggers exist from here on)
 
     dask_log = logging.getLogger("distributed")
